@@ -1,0 +1,43 @@
+"""The ``verify`` command line (click).  Commands are thin: they parse, call the library in
+:mod:`verifier` and print.  User errors print one line ``Error: ...`` and exit non-zero."""
+
+from __future__ import annotations
+
+import click
+
+from .config import ConfigError, Configuration, parse_config
+
+
+class UserError(click.ClickException):
+    """A one-line error about the user's input; exit status 2."""
+
+    exit_code = 2
+
+
+class ConfigParam(click.ParamType):
+    """A CONFIG argument: pairs, JSON, ASCII grid or a file holding one of them."""
+
+    name = "config"
+
+    def convert(self, value, param, ctx) -> Configuration:
+        if isinstance(value, Configuration):
+            return value
+        try:
+            return parse_config(value)
+        except ConfigError as exc:
+            raise UserError(f"bad configuration: {exc}") from None
+
+
+CONFIG = ConfigParam()
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="minmax-verify")
+def main() -> None:
+    """Mechanical checks of the claims of 'Min-Max Gathering on Infinite Grid'."""
+
+
+# Each command lives in its own module under verifier/commands; register it here.
+from .commands import analyze as _analyze  # noqa: E402
+
+main.add_command(_analyze.analyze)
