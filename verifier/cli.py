@@ -41,3 +41,6 @@ def main() -> None:
 from .commands import analyze as _analyze  # noqa: E402
 
 main.add_command(_analyze.analyze)
+from .commands import suite as _suite  # noqa: E402
+
+main.add_command(_suite.run_all)
