@@ -44,3 +44,7 @@ main.add_command(_analyze.analyze)
 from .commands import suite as _suite  # noqa: E402
 
 main.add_command(_suite.run_all)
+from .commands import export as _export  # noqa: E402
+
+main.add_command(_export.export_cmd)
+main.add_command(_export.figures_cmd)
