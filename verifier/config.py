@@ -155,12 +155,16 @@ def parse_config_text(text: str) -> Configuration:
     s = text.strip()
     if s.startswith("[") or s.startswith("{"):
         return _parse_json(s)
-    if re.fullmatch(r"[.o0-9\s/]+", s) and not re.search(r"\d\s*,", s) and any(ch in s for ch in ".o"):
-        return _parse_ascii(s)
     if "," in s:
         return _parse_pairs(s)
+    # No comma: an ASCII grid (possibly holding only digits, e.g. "2" or "23/45"), or a grid
+    # with a stray character (reported by the grid parser), or something else.
+    visible = [ch for ch in s if not ch.isspace()]
+    if sum(ch in ".o23456789/" for ch in visible) * 2 >= len(visible):
+        return _parse_ascii(s)
     raise ConfigError(
-        "unrecognised configuration: expected pairs 'x,y x,y', a JSON list of [x, y], or an ASCII grid"
+        f"unrecognised configuration {s if len(s) <= 40 else s[:37] + '...'!r}: not an existing file, "
+        "pairs 'x,y x,y', a JSON list of [x, y], or an ASCII grid"
     )
 
 

@@ -11,7 +11,9 @@ from ..config import Configuration
 from ..cli import CONFIG
 
 
-@click.command()
+# ignore_unknown_options: a CONFIG starting with a negative number ("-1,0 2,3") is an
+# argument, not an unknown option.
+@click.command(context_settings={"ignore_unknown_options": True})
 @click.argument("config", type=CONFIG)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 def analyze(config: Configuration, as_json: bool) -> None:
