@@ -1,0 +1,656 @@
+"""A model of the paper's algorithm Gathering() (Section 4) as one robot's Compute step.
+
+``GatheringModel.compute(snapshot)`` sees only the snapshot: lambda-labelled occupied nodes in
+the robot's local frame, the robot at the origin.  Everything is decided from that snapshot:
+
+1. the snapshot is moved to a canonical position (translation + one of the 8 symmetries,
+   :func:`canonical_cells`, as :func:`verifier.symmetry.canonical_transform`), a *plan* for the whole configuration is
+   computed there (which robots move and their ranked steps; :func:`plan_configuration`), and
+   the robot reads its own entry and maps it back to its frame.  Every choice in the plan
+   uses frame-independent quantities (distances, min-max nodes, views of the key corner), so
+   the plan is the same whoever looks; only a tie between *equivalent* steps (which no
+   configuration quantity can break) is broken in the robot's own frame (+x, +y, -x, -y
+   first), and the alternatives are reported in ``Decision.extra['alternatives']``.
+2. The phase is recognised from the snapshot (robots are oblivious):
+   * one occupied node: gathered, stay;
+   * a multiplicity exists: finalisation towards it (Section 4, Finalisation paragraphs);
+   * the configuration is in U (Corollaries 2-4, option ``u_reading``): stay;
+   * otherwise the class I1-I4 of the *current* configuration selects the target and the
+     creating-multiplicity rule.  The paper's sequential descriptions ("it stops at distance
+     one", "then the next robot moves") are turned into stage rules on the current snapshot;
+     see specs/algorithm.md.
+
+The rule names that can fire are listed in :data:`RULES`; ``specs/algorithm.md`` maps each to
+its paragraph of Section 4.
+"""
+
+from __future__ import annotations
+
+from verifier.classes import algorithm_class, in_U
+from verifier.config import Configuration
+from verifier.definitions import (
+    Diamond,
+    central_nodes,
+    condition_c1,
+    condition_c2,
+    condition_c3,
+    gm_class,
+    minmax_graph,
+    weber_minmax_nodes,
+    weber_nodes,
+)
+from verifier.grid import SYMMETRIES, Node, manhattan, neighbours
+
+from .base import MOVES, STAY, Decision, Snapshot
+from .gathering_core import (
+    Ctx,
+    Plan,
+    closest_robot_distance,
+    group_by,
+    i1_guard_sets,
+    is_movable,
+    move_towards,
+    select,
+)
+
+# ---------------------------------------------------------------------------------------------
+# Options: name -> (default, allowed values, one-line description)
+# ---------------------------------------------------------------------------------------------
+OPTIONS: dict[str, tuple] = {
+    "step": ("safe", ["safe", "view", "frame"],
+             "which of two steps towards the target: safe (free node, inside IR, aligned, min view), "
+             "view (alignment then min view), frame (robot's own frame)"),
+    "guard": ("max-view", ["max-view", "unique"],
+              "movable robot: not the max-view robot of its boundary/side (definition) or not the only one (I1 C2 text)"),
+    "corner": ("all", ["all", "any"],
+               "a robot on two boundaries/sides is movable if free in all of them (default) or in any"),
+    "c3_sides": ("per-side", ["per-side", "union"],
+                 "C3: one guard per co-boundary side (default) or one for both sides together (literal)"),
+    "stop_distance": (1, [1, 0],
+                      "a unique interior robot approaches the target up to this distance before a boundary robot enters"),
+    "i1_sym_online": ("inside", ["inside", "literal"],
+                      "I1 single line: a robot on l may step off l only if movable and staying in the MED (inside) or always (literal)"),
+    "i1_sym_rank": ("line", ["line", "target"],
+                    "I1 single line: robots chosen by distance to the line l (text) or to the target m (Lemmas 26-27)"),
+    "fourcycle_min_interior": (2, [2, 3],
+                               "I2 four-cycle Case 1 needs at least this many interior robots (text: 'more than two')"),
+    "final_i2": ("interior-first", ["interior-first", "closest"],
+                 "I2 finalisation: interior robots of IR first (text) or simply the closest robot"),
+    "i4_final": ("all", ["all", "closest"],
+                 "I4 finalisation: every robot moves (text) or the closest orbit only"),
+    "u_reading": ("literal", ["literal", "partitive", "literal-parallel"],
+                  "which reading of U (Corollaries 2-4) makes the robots stay"),
+    "closest_robot": ("any", ["any", "off-node"],
+                      "target tie-break 'distance to its closest robot': a robot on the node counts (any) or not"),
+    "multi_target": ("weber", ["weber", "stay"],
+                     "several multiplicities: go to the unique Weber node if it is one of them (I4 text), or stay"),
+}
+
+RULES: list[str] = [
+    "gathered",
+    "U-stay",
+    # I1, asymmetric (Case 1-3 with their subcases)
+    "I1-C1-sub1", "I1-C1-sub2", "I1-C1-sub3",
+    "I1-C2-sub1", "I1-C2-sub2", "I1-C2-sub3",
+    "I1-C3-sub1", "I1-C3-sub2",
+    "I1-none",
+    # I1, symmetric
+    "I1-sym-robot-on-line", "I1-sym-HV", "I1-sym-diagonal", "I1-sym-rotation",
+    # I2 (disconnected step-graph, step-graph, four-cycle), Cases 1-3
+    "I2-ds-case1", "I2-ds-case2", "I2-ds-case3",
+    "I2-step-case1", "I2-step-case2", "I2-step-case3",
+    "I2-fc-case1", "I2-fc-case2", "I2-fc-case3",
+    "I2-no-target",
+    # I3
+    "I3-ds-case1", "I3-ds-case2", "I3-ds-case3",
+    "I3-step-case1", "I3-step-case2", "I3-step-case3",
+    "I3-fc-case1", "I3-fc-case2", "I3-fc-case3",
+    "I3-no-target",
+    # I4
+    "I4-create", "I4-no-centre",
+    # finalisation
+    "final-I1-asym", "final-I1-sym-line", "final-I1-rot",
+    "final-I2", "final-I3", "final-I4", "final-I4-closest",
+    "final-no-target",
+]
+
+_SHAPE = {"disconnected-step": "ds", "step": "step", "four-cycle": "fc"}
+
+
+def resolve_options(options: dict | None) -> dict:
+    """Defaults of :data:`OPTIONS` overridden by ``options`` (values may be strings, as from a
+    command line).  Unknown names or values raise ValueError with a one-line message."""
+    out = {name: spec[0] for name, spec in OPTIONS.items()}
+    for name, value in (options or {}).items():
+        if name not in OPTIONS:
+            raise ValueError(f"unknown option {name!r} of model gathering (known: {', '.join(OPTIONS)})")
+        default, allowed, _ = OPTIONS[name]
+        if isinstance(default, int) and not isinstance(value, int):
+            try:
+                value = int(value)
+            except (TypeError, ValueError):
+                raise ValueError(f"option {name} takes one of {allowed}, not {value!r}") from None
+        if value not in allowed:
+            raise ValueError(f"option {name} takes one of {allowed}, not {value!r}")
+        out[name] = value
+    return out
+
+
+def _d(a: Node, b: Node) -> int:
+    return manhattan(a, b)
+
+
+# =============================================================================================
+# Target selection (Section 4, the "Target Min-Max Node Selection Phase" paragraphs)
+# =============================================================================================
+def tie_break_targets(ctx: Ctx, cands: list[Node]) -> tuple[Node | None, str]:
+    """The common tie-break of I2 (two central nodes, four-cycle) and I3 (two nodes on l):
+
+    1. the unique Weber min-max node among ``cands`` (Definition 15, weak centrality: the
+       robots only see lambda, so a multiplicity counts once, as Section 3 says);
+    2. else, among the Weber ones, the unique node of minimum distance to its closest robot;
+    3. else the node of minimum view.  If the remaining nodes are equivalent (equal views), no
+       snapshot quantity distinguishes them: returns (None, "equivalent").
+    """
+    cands = sorted(set(cands))
+    if not cands:
+        return None, "none"
+    if len(cands) == 1:
+        return cands[0], "unique"
+    w = weber_minmax_nodes(ctx.R, among=cands)
+    if len(w) == 1:
+        return w[0], "weber"
+    dist = {c: closest_robot_distance(ctx, c) for c in w}
+    best = min(dist.values())
+    cs = [c for c in w if dist[c] == best]
+    if len(cs) == 1:
+        return cs[0], "closest-robot"
+    cs.sort(key=ctx.view)
+    if ctx.view(cs[0]) == ctx.view(cs[1]):
+        return None, "equivalent"
+    return cs[0], "view"
+
+
+def i1_target_selection(ctx: Ctx) -> Node:
+    """I1, Target Min-Max Node Selection Phase: the unique min-max node m."""
+    return ctx.vm[0]
+
+
+def i2_target_selection(ctx: Ctx, shape: str) -> tuple[Node | None, str]:
+    """I2, Target Min-Max Node Selection Phase.
+
+    * disconnected step-graph or step-graph: the central node of the path of min-max nodes
+      when |V_M| is odd; when even, :func:`tie_break_targets` on the two central nodes m1, m2
+      (Weber, then distance to the closest robot, then minimum view);
+    * four-cycle: :func:`tie_break_targets` on the four min-max nodes.
+    """
+    if shape in ("disconnected-step", "step"):
+        cs = central_nodes(minmax_graph(ctx.R))
+        if len(cs) == 1:
+            return cs[0], "central"
+        return tie_break_targets(ctx, cs)
+    if shape == "four-cycle":
+        return tie_break_targets(ctx, ctx.vm)
+    return None, f"G_M is {shape}"
+
+
+def i3_target_selection(ctx: Ctx, shape: str) -> tuple[Node | None, str]:
+    """I3, Target Min-Max Node Selection Phase (a single line of symmetry l).
+
+    * four-cycle: the two min-max nodes on l, by :func:`tie_break_targets`;
+    * disconnected step-graph: the central node(s) of the path; two by the same tie-break
+      (Reading: "the target is selected among m1 and m2 ... similarly as the four-cycle");
+    * step-graph: the unique min-max node on l, or the two on l by the tie-break.
+    When l is perpendicular to the path and |V_M| is even, m1 and m2 are mirror images and
+    no tie-break separates them: (None, "equivalent").
+    """
+    phi = ctx.axis
+    on_l = [c for c in ctx.vm if phi(c) == c]
+    if shape == "four-cycle":
+        return tie_break_targets(ctx, on_l)
+    if shape == "disconnected-step":
+        cs = central_nodes(minmax_graph(ctx.R))
+        if len(cs) == 1:
+            return cs[0], "central"
+        return tie_break_targets(ctx, cs)
+    if shape == "step":
+        if len(on_l) == 1:
+            return on_l[0], "on-line"
+        return tie_break_targets(ctx, on_l)
+    return None, f"G_M is {shape}"
+
+
+def i4_target_selection(ctx: Ctx) -> Node | None:
+    """I4, Target Min-Max Selection Phase: the centre of rotational symmetry c (the paper:
+    also the central node of the odd path of min-max nodes and the unique Weber node).
+    None when the centre is not a grid node."""
+    return ctx.rotation_centre_node()
+
+
+# =============================================================================================
+# I1: creating multiplicity
+# =============================================================================================
+def i1_condition(ctx: Ctx, M: Diamond) -> str | None:
+    """Which condition of Lemma 8 holds for the unique MED M (None if none does)."""
+    if condition_c1(ctx.R, M):
+        return "C1"
+    if condition_c2(ctx.R, M):
+        return "C2"
+    if condition_c3(ctx.R, M):
+        return "C3"
+    return None
+
+
+def i1_staged(ctx: Ctx, m: Node, M: Diamond, rank) -> tuple[list[Node], str]:
+    """The snapshot form shared by every subcase of I1 (asymmetric and single-line).
+
+    A robot is *ready* if it is on m or is an interior robot (strictly inside M) that is
+    movable.  Then:
+    * ``two-ready`` -- at least two ready robots: the ready robot(s) not on m minimising
+      ``rank`` move towards m (Subcase 1: "the closest movable robot moves towards m; while it
+      reaches m the next closest interior robot moves and creates the multiplicity");
+    * ``approach`` -- exactly one ready robot r, not on m, farther than ``stop_distance``: r
+      moves towards m (Subcase 2: "it stops moving at distance one from m");
+    * ``enter`` -- otherwise (one ready robot at distance <= stop_distance or on m, or none):
+      the movable boundary robot(s) minimising ``rank`` step inside (Subcases 2 and 3: "a
+      movable robot on the boundary ... moves towards m; it becomes an interior robot").
+    """
+    gs = i1_guard_sets(ctx, M)
+    k = ctx.k
+    mov = {v: is_movable(ctx, v, gs) for v in ctx.nodes}
+    ready = [v for v in ctx.nodes if _d(v, m) < k and (v == m or mov[v])]
+    if len(ready) >= 2:
+        return select([v for v in ready if v != m], rank), "two-ready"
+    if len(ready) == 1 and ready[0] != m and _d(ready[0], m) > ctx.opts["stop_distance"]:
+        return [ready[0]], "approach"
+    cands = [v for v in ctx.nodes if _d(v, m) == k and mov[v]]
+    return select(cands, rank), "enter"
+
+
+def i1_case1_subcase1(ctx, m, M, rank):
+    """I1 Case 1 (C1) Subcase 1, at least two interior robots: closest movable robot (min view)
+    moves to m, then the next closest interior robot.  Snapshot form: :func:`i1_staged`."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case1_subcase2(ctx, m, M, rank):
+    """I1 Case 1 Subcase 2, a unique interior robot: it moves up to distance one from m, then
+    the closest movable boundary robot of minimum view moves in.  Form: :func:`i1_staged`."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case1_subcase3(ctx, m, M, rank):
+    """I1 Case 1 Subcase 3, no interior robot: the movable boundary robot of minimum view
+    steps inside; then Subcase 2.  Form: :func:`i1_staged`."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case2_subcase1(ctx, m, M, rank):
+    """I1 Case 2 (C2) Subcase 1, at least two interior robots: interior robots inside the
+    co-boundary move as in Case 1; a single one stops at distance one, then a movable
+    co-boundary robot, else a movable boundary robot, enters.  Reading: "inside the
+    co-boundary" = interior and movable (ready).  Form: :func:`i1_staged`."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case2_subcase2(ctx, m, M, rank):
+    """I1 Case 2 Subcase 2, exactly one interior robot (the unmovable co-boundary guard): a
+    movable boundary robot of minimum view moves up to distance one from m, then another
+    boundary robot enters.  Form: :func:`i1_staged` (stage enter, approach, enter)."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case2_subcase3(ctx, m, M, rank):
+    """I1 Case 2 Subcase 3, no interior robot: impossible under C2 (the robot near the empty
+    boundary is interior).  Kept so that the checker sees it if it happens."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case3_subcase1(ctx, m, M, rank):
+    """I1 Case 3 (C3) Subcase 1, at least two interior robots: as Case 2 Subcase 1 with two
+    guarded co-boundary sides.  Form: :func:`i1_staged`."""
+    return i1_staged(ctx, m, M, rank)
+
+
+def i1_case3_subcase2(ctx, m, M, rank):
+    """I1 Case 3 Subcase 2, at most one interior robot: impossible under C3 (two co-boundary
+    sides hold robots).  Kept for the checker."""
+    return i1_staged(ctx, m, M, rank)
+
+
+_I1_SUBCASES = {
+    ("C1", 1): i1_case1_subcase1, ("C1", 2): i1_case1_subcase2, ("C1", 3): i1_case1_subcase3,
+    ("C2", 1): i1_case2_subcase1, ("C2", 2): i1_case2_subcase2, ("C2", 3): i1_case2_subcase3,
+    ("C3", 1): i1_case3_subcase1, ("C3", 2): i1_case3_subcase2,
+}
+
+
+def i1_subcase_number(cond: str, n_interior: int) -> int:
+    """The subcase of Section 4 by the number of interior robots (strictly inside the MED)."""
+    if cond == "C3":
+        return 1 if n_interior >= 2 else 2
+    return 1 if n_interior >= 2 else (2 if n_interior == 1 else 3)
+
+
+def i1_asymmetric(ctx: Ctx, m: Node, M: Diamond) -> Plan:
+    """I1, asymmetric configuration: Cases 1-3 (conditions C1-C3) and their subcases."""
+    cond = i1_condition(ctx, M)
+    rank = lambda v: (_d(v, m), ctx.view(v))  # noqa: E731  "closest, then minimum view"
+    n_int = sum(1 for v in ctx.nodes if _d(v, m) < ctx.k)
+    if cond is None:
+        sel, stage = i1_staged(ctx, m, M, rank)
+        rule = "I1-none"
+    else:
+        sub = i1_subcase_number(cond, n_int)
+        sel, stage = _I1_SUBCASES[(cond, sub)](ctx, m, M, rank)
+        rule = f"I1-{cond}-sub{sub}"
+    return Plan("I1", "creating-multiplicity", rule, m, move_towards(ctx, sel, m, "ir"),
+                extra={"stage": stage, "condition": cond})
+
+
+def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
+    """I1, a single line of symmetry l (Section 4, "Symmetric cases").
+
+    1. If a robot on l is movable -- it has an empty neighbour off l (``i1_sym_online=literal``;
+       ``inside`` also asks that the robot be movable in the sense of the I1 definition and the
+       neighbour stay in the MED) -- the one of minimum view steps off l (the two mirror-image
+       neighbours are equivalent: the robot's frame picks one).
+    2. Otherwise m is on l; Case 1 (l horizontal/vertical) and Case 2 (l diagonal): the robots
+       are chosen as in :func:`i1_staged` with rank (distance to l, view) (``i1_sym_rank=line``)
+       or (distance to m, view); the chosen robot and its image move together.
+    """
+    phi = ctx.axis
+    gs = i1_guard_sets(ctx, M)
+    literal = ctx.opts["i1_sym_online"] == "literal"
+    cand = {}
+    for v in ctx.nodes:
+        if phi(v) != v:
+            continue
+        if not literal and not is_movable(ctx, v, gs):
+            continue
+        dests = [w for w in neighbours(v) if w not in ctx.occupied and phi(w) != w]
+        if not literal:
+            dests = [w for w in dests if _d(w, m) <= ctx.k]
+        if dests:
+            cand[v] = dests
+    if cand:
+        v = min(cand, key=ctx.view)
+        if ctx.opts["step"] == "frame":
+            groups = [cand[v]]
+        else:
+            groups = group_by(cand[v], lambda w: (_d(w, m), ctx.view(w)))
+        return Plan("I1", "symmetry-breaking", "I1-sym-robot-on-line", m, {v: groups},
+                    extra={"axis": phi.axis})
+    if ctx.opts["i1_sym_rank"] == "line":
+        # "closest to l": the text speaks of pairs off l ("exactly two such robots"), so a
+        # robot on l (left there because it could not step off) comes after every pair.
+        rank = lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), ctx.view(v))  # noqa: E731
+    else:
+        rank = lambda v: (_d(v, m), ctx.view(v))  # noqa: E731
+    sel, stage = i1_staged(ctx, m, M, rank)
+    rule = "I1-sym-HV" if phi.axis in ("vertical", "horizontal") else "I1-sym-diagonal"
+    return Plan("I1", "creating-multiplicity", rule, m, move_towards(ctx, sel, m, "ir"),
+                extra={"stage": stage, "axis": phi.axis})
+
+
+def i1_rotational(ctx: Ctx, m: Node, M: Diamond) -> Plan:
+    """I1 with rotational symmetry: target c = m (the centre); the movable robots closest to m
+    (minimum view; an orbit of two or four) move towards m."""
+    gs = i1_guard_sets(ctx, M)
+    cands = [v for v in ctx.nodes if v != m and is_movable(ctx, v, gs)]
+    sel = select(cands, lambda v: (_d(v, m), ctx.view(v)))
+    return Plan("I1", "creating-multiplicity", "I1-sym-rotation", m, move_towards(ctx, sel, m, "ir"))
+
+
+def i1_creating_multiplicity(ctx: Ctx) -> Plan:
+    m = i1_target_selection(ctx)
+    M = Diamond(m, ctx.k)
+    sym = ctx.symmetry
+    if sym == "asymmetric":
+        return i1_asymmetric(ctx, m, M)
+    if sym == "reflection":
+        return i1_single_line(ctx, m, M)
+    return i1_rotational(ctx, m, M)
+
+
+# =============================================================================================
+# I2 and I3: creating multiplicity (cases by the number of robots inside IR)
+# =============================================================================================
+def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool) -> tuple[list[Node], str, int]:
+    """The snapshot form of the I2/I3 cases.  Interior = strictly inside IR(R); a boundary
+    robot of IR is movable unless it guards a side of IR (the robots of a side that must keep
+    one robot; same ``guard``/``corner`` options as I1).  Returns (selected, stage, case).
+
+    * Case 1 (at least ``min_interior`` interior robots): the interior robot(s) not on t
+      closest to t (minimum view) move towards t;
+    * Case 2 (fewer, at least one): with ``interior_approaches`` (disconnected step-graph,
+      step-graph, all of I3) a unique interior robot farther than ``stop_distance`` moves
+      towards t; otherwise a movable boundary robot of minimum view enters;
+    * Case 3 (none): a movable boundary robot of minimum view enters.
+    In a symmetric configuration each selection is an orbit (robot and image).
+    """
+    interior = ctx.ir_interior()
+    gs = ctx.ir_side_sets()
+    rank_d = lambda v: (_d(v, t), ctx.view(v))  # noqa: E731
+    rank_v = lambda v: (ctx.view(v),)  # noqa: E731
+    if len(interior) >= min_interior:
+        return select([v for v in interior if v != t], rank_d), "closest-interior", 1
+    movable_boundary = [v for v in ctx.ir_boundary() if is_movable(ctx, v, gs)]
+    if interior:
+        if interior_approaches and len(interior) == 1:
+            r = interior[0]
+            if r != t and _d(r, t) > ctx.opts["stop_distance"]:
+                return [r], "approach", 2
+        return select(movable_boundary, rank_v), "enter", 2
+    return select(movable_boundary, rank_v), "enter", 3
+
+
+def i2_creating_multiplicity(ctx: Ctx) -> Plan:
+    """I2, Creating Multiplicity Phase: disconnected step-graph Cases 1-3, four-cycle Cases
+    1-3 (the interior robot of Case 2 does not move; Case 1 needs ``fourcycle_min_interior``),
+    step-graph "similarly as the disconnected step-graph"."""
+    shape = gm_class(ctx.R)
+    t, how = i2_target_selection(ctx, shape)
+    if t is None:
+        return Plan("I2", "creating-multiplicity", "I2-no-target", None, note=how)
+    if shape == "four-cycle":
+        sel, stage, case = ir_staged(ctx, t, ctx.opts["fourcycle_min_interior"], False)
+    else:
+        sel, stage, case = ir_staged(ctx, t, 2, True)
+    rule = f"I2-{_SHAPE[shape]}-case{case}"
+    return Plan("I2", "creating-multiplicity", rule, t, move_towards(ctx, sel, t, "ir"),
+                extra={"stage": stage, "target_by": how, "shape": shape})
+
+
+def i3_creating_multiplicity(ctx: Ctx) -> Plan:
+    """I3, Creating Multiplicity Phase: for every shape the disconnected-step Cases 1-3 (the
+    text sends the four-cycle's Cases 2-3 and the step-graph there; four-cycle Case 1 is the
+    same rule), with the robot and its symmetric image moving together."""
+    shape = gm_class(ctx.R)
+    if shape not in _SHAPE:
+        return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=f"G_M is {shape}")
+    t, how = i3_target_selection(ctx, shape)
+    if t is None:
+        return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=how,
+                    extra={"shape": shape})
+    sel, stage, case = ir_staged(ctx, t, 2, True)
+    rule = f"I3-{_SHAPE[shape]}-case{case}"
+    return Plan("I3", "creating-multiplicity", rule, t, move_towards(ctx, sel, t, "ir"),
+                extra={"stage": stage, "target_by": how, "shape": shape})
+
+
+def i4_creating_multiplicity(ctx: Ctx) -> Plan:
+    """I4, Creating Multiplicity Phase: the robots closest to the centre c (minimum view; an
+    orbit of two or four) move towards c."""
+    c = i4_target_selection(ctx)
+    if c is None:
+        return Plan("I4", "creating-multiplicity", "I4-no-centre", None,
+                    note="the centre of rotation is not a grid node")
+    sel = select([v for v in ctx.nodes if v != c], lambda v: (_d(v, c), ctx.view(v)))
+    return Plan("I4", "creating-multiplicity", "I4-create", c, move_towards(ctx, sel, c, "ir"),
+                extra={"centre_is_minmax": c in ctx.vm})
+
+
+# =============================================================================================
+# Finalisation
+# =============================================================================================
+def finalisation_target(ctx: Ctx) -> tuple[Node | None, str]:
+    """The node the robots gather at once a multiplicity exists: the unique multiplicity node
+    (global-weak multiplicity detection).  With several (the I4 text allows it): the unique
+    Weber node if it holds a multiplicity (``multi_target=weber``), else none."""
+    mults = [v for v in ctx.nodes if ctx.R.lam(v) == 2]
+    if len(mults) == 1:
+        return mults[0], "unique-multiplicity"
+    if ctx.opts["multi_target"] == "weber":
+        w = weber_nodes(ctx.R)
+        if len(w) == 1 and w[0] in mults:
+            return w[0], "weber"
+    return None, "several multiplicities"
+
+
+def finalisation(ctx: Ctx) -> Plan:
+    """The Finalisation paragraphs, by the class of the current configuration:
+
+    * asymmetric I1: the robot not on m closest to m (minimum view) moves, one at a time;
+    * asymmetric I2: the interior robots of IR first, closest first, then the others
+      (``final_i2=interior-first``), or simply the closest (``closest``);
+    * single line, I1: the robots closest to l (``i1_sym_rank=line``) or to m, with their
+      images; single line, I3: interior robots of IR first, closest to m; both aligned first
+      on a grid line through m (the step rule of :func:`alignment_penalty`);
+    * rotation, I4: every robot not on m moves (``i4_final=all``) or the closest orbit;
+      rotation, I1: the closest orbit.
+    """
+    t, how = finalisation_target(ctx)
+    cls = algorithm_class(ctx.R)
+    if t is None:
+        return Plan(cls, "finalisation", "final-no-target", None, note=how)
+    others = [v for v in ctx.nodes if v != t]
+    rank_d = lambda v: (_d(v, t), ctx.view(v))  # noqa: E731
+    sym = ctx.symmetry
+    interior_first = [v for v in ctx.ir_interior() if v != t]
+    if sym == "asymmetric":
+        if cls == "I2":
+            pool = interior_first if (ctx.opts["final_i2"] == "interior-first" and interior_first) else others
+            sel, rule = select(pool, rank_d), "final-I2"
+        else:
+            sel, rule = select(others, rank_d), "final-I1-asym"
+    elif sym == "reflection":
+        if cls == "I1":
+            if ctx.opts["i1_sym_rank"] == "line":
+                rank = lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), _d(v, t), ctx.view(v))  # noqa: E731
+            else:
+                rank = rank_d
+            sel, rule = select(others, rank), "final-I1-sym-line"
+        else:
+            sel, rule = select(interior_first or others, rank_d), "final-I3"
+    else:
+        if cls == "I4" and ctx.opts["i4_final"] == "all":
+            sel, rule = others, "final-I4"
+        elif cls == "I4":
+            sel, rule = select(others, rank_d), "final-I4-closest"
+        else:
+            sel, rule = select(others, rank_d), "final-I1-rot"
+    return Plan(cls, "finalisation", rule, t, move_towards(ctx, sel, t, "none"), extra={"target_by": how})
+
+
+# =============================================================================================
+# The whole Compute step
+# =============================================================================================
+def plan_configuration(R: Configuration, opts: dict) -> Plan:
+    """What every robot does in configuration R (lambda labels only)."""
+    if len(R) == 1:
+        (v,) = R.nodes
+        return Plan("gathered", "gathered", "gathered", v)
+    ctx = Ctx(R, opts)
+    if R.has_multiplicity():
+        return finalisation(ctx)
+    if in_U(R, opts["u_reading"]):
+        return Plan("U", "ungatherable", "U-stay", None)
+    cls = algorithm_class(R)
+    if cls == "I1":
+        return i1_creating_multiplicity(ctx)
+    if cls == "I2":
+        return i2_creating_multiplicity(ctx)
+    if cls == "I3":
+        return i3_creating_multiplicity(ctx)
+    return i4_creating_multiplicity(ctx)
+
+
+class GatheringModel:
+    """The paper's Gathering() as a Compute function on snapshots (see the module docstring)."""
+
+    name = "gathering"
+    rules = RULES
+
+    def __init__(self, options: dict | None = None):
+        self.options = resolve_options(options)
+        self._plans: dict[tuple, Plan] = {}
+        self._decisions: dict = {}
+
+    def plan(self, R: Configuration) -> Plan:
+        """The plan of configuration R in R's own coordinates (no canonicalisation)."""
+        return plan_configuration(R, self.options)
+
+    def _canonical_plan(self, key: tuple) -> Plan:
+        plan = self._plans.get(key)
+        if plan is None:
+            if len(self._plans) > 200_000:
+                self._plans.clear()
+            plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), self.options)
+            self._plans[key] = plan
+        return plan
+
+    def compute(self, snapshot: Snapshot) -> Decision:
+        dec = self._decisions.get(snapshot.cells)
+        if dec is None:
+            if len(self._decisions) > 400_000:
+                self._decisions.clear()
+            dec = self._compute(snapshot)
+            self._decisions[snapshot.cells] = dec
+        return dec
+
+    def _compute(self, snapshot: Snapshot) -> Decision:
+        g, t, key = canonical_cells(snapshot.cells)
+        plan = self._canonical_plan(key)
+        ginv = g.inverse()
+
+        def local(c: Node) -> Node:
+            return ginv((c[0] - t[0], c[1] - t[1]))
+
+        me = t  # the canonical image of the origin
+        move = STAY
+        alternatives: list[Node] = []
+        if me in plan.movers:
+            groups = [[local(w) for w in grp] for grp in plan.movers[me]]
+            move = min(groups[0], key=MOVES.index)  # equivalent steps: the robot's own frame
+            alternatives = [w for grp in groups for w in grp]
+        extra = dict(plan.extra)
+        extra["selected"] = sorted(local(v) for v in plan.movers)
+        extra["alternatives"] = alternatives
+        extra["tied"] = len(plan.movers.get(me, [[None]])[0]) > 1
+        return Decision(
+            move=move,
+            cls=plan.cls,
+            phase=plan.phase,
+            target=local(plan.target) if plan.target is not None else None,
+            rule=plan.rule,
+            note=plan.note,
+            extra=extra,
+        )
+
+
+def canonical_cells(cells) -> tuple:
+    """(g, t, key): the canonical position of a snapshot's cells under the 8 symmetries and
+    translations (the same choice as :func:`verifier.symmetry.canonical_transform`: the
+    lexicographically least sorted tuple of (x, y, lambda), first g in SYMMETRIES order), on
+    plain tuples for speed.  v -> g(v) + t maps the snapshot onto ``key``."""
+    best = None
+    for g in SYMMETRIES:
+        a, b, c, d = g.a, g.b, g.c, g.d
+        pts = [(a * x + b * y, c * x + d * y, lam) for x, y, lam in cells]
+        xmin = min(p[0] for p in pts)
+        ymin = min(p[1] for p in pts)
+        key = tuple(sorted((x - xmin, y - ymin, lam) for x, y, lam in pts))
+        if best is None or key < best[2]:
+            best = (g, (-xmin, -ymin), key)
+    return best
