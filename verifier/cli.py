@@ -48,3 +48,7 @@ from .commands import export as _export  # noqa: E402
 
 main.add_command(_export.export_cmd)
 main.add_command(_export.figures_cmd)
+from .commands import run as _run  # noqa: E402
+
+for _cmd in (_run.run_cmd, _run.replay_cmd, _run.algorithm_cmd, _run.simulate_cmd):
+    main.add_command(_cmd)
