@@ -68,6 +68,11 @@ class AlgorithmClaim:
     kind: str = "algorithm"
     section: str = "5"
     tags: tuple = field(default=())
+    builtin: tuple = ()  # checker properties (verifier.checker.PROPERTY_NAMES) that make up the claim
+
+    def violated_by(self, prop: str) -> bool:
+        """Does a violation of checker property ``prop`` refute this claim?"""
+        return prop == self.id or prop in self.builtin
 
     def as_property(self) -> StateProperty:
         return StateProperty(self.id, self.check, anchor=self.anchor, description=self.statement)
@@ -286,5 +291,26 @@ _CLAIMS = [
        "I \\ U", not_in_U, _no_anchor, never_in_U,
        "no reachable configuration (t > 0) is in U, literal reading; see verifier.checker (u_scope)"),
 ]
+
+def _never(view: StateView, anchor) -> str | None:
+    return None
+
+
+_CLAIMS.append(
+    AlgorithmClaim(
+        "theorem 3",
+        "From every initial configuration outside U (n >= 9), Gathering() gathers all robots at a min-max node of C(0).",
+        "I \\ U (literal U), n >= 9",
+        not_in_U,
+        _no_anchor,
+        _never,
+        "every fair execution reaches a final configuration (no dead end, no fair cycle avoiding final "
+        "configurations) and no robot travels further than the radius k of C(0): the checker's "
+        "properties 'gathering' and 'optimality'",
+        ("Gathering at a min-max node of C(0) follows from optimality: a node within distance k of "
+         "every robot of C(0) is a min-max node.",),
+        builtin=("gathering", "optimality"),
+    )
+)
 
 ALGORITHM_CLAIMS: dict[str, AlgorithmClaim] = {c.id: c for c in _CLAIMS}

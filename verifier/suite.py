@@ -127,14 +127,26 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
     return fields, v.counterexample, v.detail
 
 
-def run_algorithm_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, dict | None, object]:
-    from .sweep import check_algorithm_claim
+def _algo_key(bound: dict) -> tuple:
+    return (bound.get("robots", 9), bound.get("box", 4), bound.get("scheduler", "async"), bound.get("model", "gathering"))
+
+
+def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = None,
+                        group: list[str] | None = None) -> tuple[dict, dict | None, object]:
+    """Model-check one algorithm claim.  With ``batch`` (a cache) and ``group`` (the ids of
+    every algorithm claim with the same bound), all of the group is checked in one pass over
+    the initial configurations (:func:`verifier.sweep.check_algorithm_claims`)."""
+    from .sweep import check_algorithm_claim, check_algorithm_claims
 
     t0 = time.time()
-    res = check_algorithm_claim(
-        entry.id, robots=bound.get("robots", 9), box=bound.get("box", 4),
-        scheduler=bound.get("scheduler", "async"), model=bound.get("model", "gathering"),
-    )
+    robots, box, scheduler, model = _algo_key(bound)
+    if batch is not None and group:
+        key = _algo_key(bound)
+        if key not in batch:
+            batch[key] = check_algorithm_claims(group, robots=robots, box=box, scheduler=scheduler, model=model)
+        res = batch[key][entry.id]
+    else:
+        res = check_algorithm_claim(entry.id, robots=robots, box=box, scheduler=scheduler, model=model)
     fields = {
         "box": bound.get("box", 4),
         "robots": [bound.get("robots", 9), bound.get("robots", 9)],
@@ -143,8 +155,13 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, dict | No
         "seconds": round(res.get("seconds", time.time() - t0), 3),
         "configurations": res.get("configurations"),
         "states": res.get("states"),
+        "matching": res.get("matching"),
     }
-    return fields, res.get("trace"), res
+    if res.get("counterexample"):
+        fields["counterexample_robots"] = res["counterexample"]["robots"]
+        fields["message"] = res["counterexample"].get("message")
+    detail = {k: res.get(k) for k in ("concerns", "matching", "checked", "incomplete", "configurations")}
+    return fields, res.get("trace") or (res.get("counterexample") or {}).get("trace"), detail
 
 
 def export_counterexample(entry: SuiteClaim, cex, detail, out_dir: Path) -> str | None:
@@ -160,19 +177,17 @@ def export_counterexample(entry: SuiteClaim, cex, detail, out_dir: Path) -> str 
     else:
         payload = dict(cex)
         payload.setdefault("claim", entry.id)
-    base.with_suffix(".json").write_text(json.dumps(payload, indent=1, sort_keys=True) + "\n")
-    try:
-        from . import export as ex
+    text = json.dumps(payload, indent=1, sort_keys=True) + "\n"
+    base.with_suffix(".json").write_text(text)
+    from .export import export, load_export_input
 
-        if isinstance(cex, Configuration):
-            base.with_suffix(".svg").write_text(ex.config_to_svg(cex, title=entry.id))
-            base.with_suffix(".tikz").write_text(ex.config_to_tikz(cex))
-        else:
-            base.with_suffix(".svg").write_text(ex.trace_to_svg(payload))
-            base.with_suffix(".tikz").write_text(ex.trace_to_tikz(payload))
-    except (ImportError, AttributeError):  # pragma: no cover - exporters missing
-        pass
-    return str(base.with_suffix(".json").relative_to(out_dir.parent)) if out_dir.parent in base.parents else str(base) + ".json"
+    inp = load_export_input(text)
+    base.with_suffix(".svg").write_text(export(inp, "svg"))
+    base.with_suffix(".tikz").write_text(export(inp, "tikz"))
+    try:
+        return base.with_suffix(".json").resolve().relative_to(ROOT).as_posix()
+    except ValueError:
+        return base.with_suffix(".json").as_posix()
 
 
 def run_suite(
@@ -197,6 +212,11 @@ def run_suite(
         entries = [e for e in entries if e.id in wanted]
     out = Path(out_dir) if out_dir is not None else None
     records: list[dict] = []
+    batch: dict = {}
+    groups: dict = {}
+    for e in entries:
+        if e.family == "algorithm":
+            groups.setdefault(_algo_key(bound_for(prof, "algorithm", e.id)), []).append(e.id)
     for e in entries:
         bound = bound_for(prof, e.family, e.id)
         t0 = time.time()
@@ -204,7 +224,7 @@ def run_suite(
             if e.family == "configuration":
                 fields, cex, detail = run_configuration_claim(e, bound)
             else:
-                fields, cex, detail = run_algorithm_claim(e, bound)
+                fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
         except KeyboardInterrupt:
             raise
         except AssertionError:
@@ -214,7 +234,8 @@ def run_suite(
                       "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
             cex, detail = None, None
         rec = {"id": e.id, "profile": profile, "family": e.family, "section": e.section,
-               "statement": e.statement, "reading": e.reading, **fields, "counterexample": None}
+               "statement": e.statement, "reading": e.reading, "counterexample": None, **fields}
+        rec["counterexample"] = None
         if out is not None and cex is not None:
             rec["counterexample"] = export_counterexample(e, cex, detail, out)
         if isinstance(cex, Configuration):
@@ -303,6 +324,11 @@ def explain(rec: dict) -> str:
     """One sentence for a verdict that is not 'holds'."""
     v = rec["verdict"]
     bound = f"box {rec.get('box')}" + (f", robots {rec['robots'][0]}-{rec['robots'][1]}" if rec.get("robots") else "")
+    if v == "counterexample" and rec.get("family") == "algorithm":
+        n = len(rec.get("counterexample_robots") or [])
+        return (f"Fails: from the initial configuration below ({n} robots) some execution violates the reading "
+                f"({rec['reading']}): {rec.get('message') or 'see the trace'}. The shortest such trace is in the "
+                "JSON file; `verify replay` re-executes it.")
     if v == "counterexample":
         n = len(rec.get("counterexample_robots") or [])
         who = f"a configuration of {n} robots" if n else "an execution"

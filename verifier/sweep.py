@@ -94,7 +94,8 @@ def _work_claim(args):
 
     from .config import parse_config
 
-    line = check_configuration(parse_config(pairs), claims=[ALGORITHM_CLAIMS[cid].as_property()], properties=[])
+    claim = ALGORITHM_CLAIMS[cid]
+    line = check_configuration(parse_config(pairs), claims=[claim.as_property()], properties=list(claim.builtin))
     line["complete"] = line.get("verdict") != "unknown"
     return line
 
@@ -355,7 +356,7 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
                 states += line.get("states", 0)
                 if line.get("verdict") == "error":
                     raise RuntimeError(f"{config_key(R)}: {line.get('error')}")
-                bad = [t for t in line.get("traces", []) if t["property"] == claim.id]
+                bad = [t for t in line.get("traces", []) if claim.violated_by(t["property"])]
                 if bad:
                     rr = replay(bad[0], mobj)
                     if not rr.confirmed:
@@ -375,12 +376,12 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
         if not claim.hypothesis(R):
             continue
         matched += 1
-        ch = Checker(mobj, scheduler, properties=[], claims=[claim.as_property()], max_states=max_states,
+        ch = Checker(mobj, scheduler, properties=list(claim.builtin), claims=[claim.as_property()], max_states=max_states,
                      options=options, oracle=oracle)
         res = ch.run(R)
         checked += 1
         states += res.states
-        bad = [v for v in res.violations if v.property == claim.id]
+        bad = [v for v in res.violations if claim.violated_by(v.property)]
         if bad:
             tr = build_trace(bad[0], R, mobj, scheduler, options, model_name, anchors=res.anchors, claim=claim.id,
                              oracle=oracle)
@@ -420,3 +421,86 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
         "counterexample": counterexample,
         "trace": counterexample["trace"] if counterexample else None,
     }
+
+
+def check_algorithm_claims(claim_ids: Iterable[str], robots: int, box: int, scheduler: str = "async",
+                           model="gathering", options: dict | None = None, max_states: int = 200_000,
+                           progress=None) -> dict[str, dict]:
+    """:func:`check_algorithm_claim` for several claims in one pass over the box.
+
+    Each initial configuration is explored once, with the properties of every claim whose
+    hypothesis it meets and that has no counterexample yet; the verdicts and counterexamples
+    are those that the claims checked one by one would give (the first failing configuration
+    in enumeration order, its shortest trace replayed).
+    """
+    from models.registry import load_model
+    from specs.claims_algorithm import ALGORITHM_CLAIMS
+
+    from .trace import build_trace, replay
+
+    cids = [" ".join(c.lower().split()) for c in claim_ids]
+    for c in cids:
+        if c not in ALGORITHM_CLAIMS:
+            raise KeyError(f"unknown algorithm claim {c!r}")
+    claims = [ALGORITHM_CLAIMS[c] for c in cids]
+    options = dict(options or {})
+    if isinstance(model, str):
+        model_name, mobj = model, load_model(model, options)
+    else:
+        model_name, mobj = getattr(model, "name", "model"), model
+    t0 = time.perf_counter()
+    configs = initial_configurations(robots, box)
+    oracle = Oracle(mobj)
+    acc = {c.id: {"matched": 0, "checked": 0, "incomplete": 0, "states": 0, "counterexample": None, "seconds": 0.0}
+           for c in claims}
+    advance = progress(len(configs), 0) if progress else None
+    for R in configs:
+        if advance:
+            advance(None)
+        live = [c for c in claims if acc[c.id]["counterexample"] is None and c.hypothesis(R)]
+        if not live:
+            continue
+        t1 = time.perf_counter()
+        builtin = sorted({p for c in live for p in c.builtin})
+        ch = Checker(mobj, scheduler, properties=builtin, claims=[c.as_property() for c in live],
+                     max_states=max_states, options=options, oracle=oracle)
+        res = ch.run(R)
+        dt = time.perf_counter() - t1
+        for c in live:
+            a = acc[c.id]
+            a["matched"] += 1
+            a["checked"] += 1
+            a["states"] += res.states
+            a["seconds"] += dt
+            bad = [v for v in res.violations if c.violated_by(v.property)]
+            if bad:
+                tr = build_trace(bad[0], R, mobj, scheduler, options, model_name, anchors=res.anchors, claim=c.id,
+                                 oracle=oracle)
+                rr = replay(tr, mobj)
+                if not rr.confirmed:
+                    raise AssertionError(f"{c.id}: the counterexample trace does not replay: {rr.reason}")
+                a["counterexample"] = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0].message,
+                                       "trace": tr, "replay": rr.reason}
+            elif not res.complete:
+                a["incomplete"] += 1
+    out = {}
+    for c in claims:
+        a = acc[c.id]
+        if a["counterexample"] is not None:
+            verdict = "counterexample"
+        elif a["matched"] == 0:
+            verdict = "vacuous"
+        elif a["incomplete"]:
+            verdict = "unknown"
+        else:
+            verdict = "holds"
+        out[c.id] = {
+            "claim": c.id, "statement": c.statement, "reading": c.reading, "concerns": c.concerns,
+            "robots": robots, "box": box, "scheduler": scheduler, "model": model_name, "method": "model-checker",
+            "verdict": verdict, "configurations": len(configs), "matching": a["matched"], "checked": a["checked"],
+            "incomplete": a["incomplete"], "states": a["states"], "seconds": round(a["seconds"], 3),
+            "counterexample": a["counterexample"],
+            "trace": a["counterexample"]["trace"] if a["counterexample"] else None,
+            "batch_seconds": round(time.perf_counter() - t0, 3),
+        }
+    return out
