@@ -209,10 +209,29 @@ def test_claim_anchor_follows_the_symmetry_reduction():
 def test_algorithm_claims_registry():
     from specs.claims_algorithm import ALGORITHM_CLAIMS
 
-    assert list(ALGORITHM_CLAIMS) == [f"lemma {i}" for i in range(25, 42)]
+    assert list(ALGORITHM_CLAIMS) == [f"lemma {i}" for i in range(25, 42)] + ["theorem 3"]
+    assert ALGORITHM_CLAIMS["theorem 3"].builtin == ("gathering", "optimality")
     R = parse_config("0,0 2,0 1,1 1,-1 4,0 -2,0 1,3 1,-3 3,2")  # 9 robots
     for c in ALGORITHM_CLAIMS.values():
         assert c.statement and c.concerns and c.reading
         p = c.as_property()
         assert p.name == c.id and callable(p.check)
         c.hypothesis(R)  # runs on a 9-robot configuration
+
+
+def test_theorem3_batch_agrees_with_single_claims():
+    """check_algorithm_claims (one pass, several claims) gives each claim the verdict and the
+    counterexample that check_algorithm_claim gives it alone.  With line-gather (correct only
+    for robots on one line) Lemmas 25 and 41 hold on 4 robots in a 5x5 box, while Theorem 3
+    fails on the first configuration off a line: 0,0 0,1 1,0 2,0, where nothing moves."""
+    from verifier.sweep import check_algorithm_claim, check_algorithm_claims
+    from models.reference import LineGatherModel
+
+    ids = ["lemma 25", "lemma 41", "theorem 3"]
+    batch = check_algorithm_claims(ids, 4, 5, "async", LineGatherModel())
+    for cid in ids:
+        one = check_algorithm_claim(cid, 4, 5, "async", LineGatherModel())
+        assert batch[cid]["verdict"] == one["verdict"], cid
+        assert (batch[cid]["counterexample"] or {}).get("robots") == (one["counterexample"] or {}).get("robots")
+    assert [batch[c]["verdict"] for c in ids] == ["holds", "holds", "counterexample"]
+    assert batch["theorem 3"]["counterexample"]["robots"] == [[0, 0], [0, 1], [1, 0], [2, 0]]

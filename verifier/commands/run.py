@@ -52,7 +52,7 @@ def _check_distinct(config: Configuration):
         raise UserError("an initial configuration has robots on distinct nodes (Section 2): no multiplicity")
 
 
-@click.command("run")
+@click.command("run", context_settings={"ignore_unknown_options": True})
 @click.argument("config", type=CONFIG)
 @click.option("--scheduler", type=SCHED, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True, help="gathering, stay, line-gather, min-view-step")
@@ -207,7 +207,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
         click.echo("rules never exercised: " + ", ".join(summary["rules_never"]))
 
 
-@click.command("simulate")
+@click.command("simulate", context_settings={"ignore_unknown_options": True})
 @click.argument("config", type=CONFIG, required=False)
 @click.option("--runs", type=click.IntRange(1), default=10, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)
