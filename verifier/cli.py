@@ -48,6 +48,10 @@ from .commands import export as _export  # noqa: E402
 
 main.add_command(_export.export_cmd)
 main.add_command(_export.figures_cmd)
+from .commands import claims as _claims  # noqa: E402
+
+for _cmd in _claims.CLAIM_COMMANDS + [_claims.claims]:
+    main.add_command(_cmd)
 from .commands import run as _run  # noqa: E402
 
 for _cmd in (_run.run_cmd, _run.replay_cmd, _run.algorithm_cmd, _run.simulate_cmd):
