@@ -93,9 +93,13 @@ def test_tiny_timeout_is_unknown_never_holds():
 
 
 def test_wrong_decoding_raises_encoding_bug(test_encoders):
+    # A decoder that keeps only the first robot of the model: one robot has exactly one
+    # min-max node, so the result is never a counterexample of UNIQUE_MINMAX nor a witness of
+    # THREE_MINMAX, whatever model z3 returns (dropping a single robot of a larger model
+    # could still leave a genuine counterexample and make the test depend on z3's choice).
     def drop_one(enc, model):
         R = decode(enc, model)
-        return Configuration(R.nodes[1:])
+        return Configuration(R.nodes[:1])
 
     with pytest.raises(EncodingBug):
         check_smt(UNIQUE_MINMAX, 4, timeout=60, decoder=drop_one)

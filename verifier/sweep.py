@@ -322,7 +322,7 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
     from models.registry import load_model
     from specs.claims_algorithm import ALGORITHM_CLAIMS
 
-    from .trace import build_trace, replay
+    from .trace import replay
 
     cid = " ".join(claim_id.lower().split())
     if cid not in ALGORITHM_CLAIMS:
@@ -333,66 +333,42 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
         model_name, mobj = model, load_model(model, options)
     else:
         model_name, mobj = getattr(model, "name", "model"), model
+    if not (workers > 1 and isinstance(model, str)):
+        res = check_algorithm_claims([cid], robots, box, scheduler, mobj if not isinstance(model, str) else model,
+                                     options, max_states, progress)[cid]
+        res["seconds"] = res.pop("batch_seconds")
+        return res
     t0 = time.perf_counter()
     configs = initial_configurations(robots, box)
-    oracle = Oracle(mobj)
     matched = checked = states = 0
     unknown = 0
     counterexample = None
-    parallel = workers > 1 and isinstance(model, str)
-    advance = progress(len(configs), 0) if progress and not parallel else None
-    if parallel:
-        import multiprocessing as mp
+    # parallel: the configurations of the claim spread over worker processes
+    import multiprocessing as mp
 
-        matching = [R for R in configs if claim.hypothesis(R)]
-        matched = len(matching)
-        advance = progress(matched, 0) if progress else None
-        with mp.get_context("fork").Pool(workers, initializer=_init_worker,
-                                         initargs=(model, options, scheduler, max_states, None)) as pool:
-            for R, line in zip(matching, pool.imap(_work_claim, [(config_key(R), cid) for R in matching])):
-                if advance:
-                    advance(line)
-                checked += 1
-                states += line.get("states", 0)
-                if line.get("verdict") == "error":
-                    raise RuntimeError(f"{config_key(R)}: {line.get('error')}")
-                bad = [t for t in line.get("traces", []) if claim.violated_by(t["property"])]
-                if bad:
-                    rr = replay(bad[0], mobj)
-                    if not rr.confirmed:
-                        raise AssertionError(f"{claim.id}: the counterexample trace does not replay: {rr.reason}")
-                    counterexample = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0]["message"],
-                                      "trace": bad[0], "replay": rr.reason}
-                    pool.terminate()
-                    break
-                if line.get("verdict") == "unknown":
-                    unknown += 1
-        configs_iter = []
-    else:
-        configs_iter = configs
-    for R in configs_iter:
-        if advance:
-            advance(None)
-        if not claim.hypothesis(R):
-            continue
-        matched += 1
-        ch = Checker(mobj, scheduler, properties=list(claim.builtin), claims=[claim.as_property()], max_states=max_states,
-                     options=options, oracle=oracle)
-        res = ch.run(R)
-        checked += 1
-        states += res.states
-        bad = [v for v in res.violations if claim.violated_by(v.property)]
-        if bad:
-            tr = build_trace(bad[0], R, mobj, scheduler, options, model_name, anchors=res.anchors, claim=claim.id,
-                             oracle=oracle)
-            rr = replay(tr, mobj)
-            if not rr.confirmed:
-                raise AssertionError(f"{claim.id}: the counterexample trace does not replay: {rr.reason}")
-            counterexample = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0].message, "trace": tr,
-                              "replay": rr.reason}
-            break
-        if not res.complete:
-            unknown += 1
+    matching = [R for R in configs if claim.hypothesis(R)]
+    matched = len(matching)
+    advance = progress(matched, 0) if progress else None
+    with mp.get_context("fork").Pool(workers, initializer=_init_worker,
+                                     initargs=(model, options, scheduler, max_states, None)) as pool:
+        for R, line in zip(matching, pool.imap(_work_claim, [(config_key(R), cid) for R in matching])):
+            if advance:
+                advance(line)
+            checked += 1
+            states += line.get("states", 0)
+            if line.get("verdict") == "error":
+                raise RuntimeError(f"{config_key(R)}: {line.get('error')}")
+            bad = [t for t in line.get("traces", []) if claim.violated_by(t["property"])]
+            if bad:
+                rr = replay(bad[0], mobj)
+                if not rr.confirmed:
+                    raise AssertionError(f"{claim.id}: the counterexample trace does not replay: {rr.reason}")
+                counterexample = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0]["message"],
+                                  "trace": bad[0], "replay": rr.reason}
+                pool.terminate()
+                break
+            if line.get("verdict") == "unknown":
+                unknown += 1
     if counterexample is not None:
         verdict = "counterexample"
     elif matched == 0:

@@ -11,13 +11,12 @@ from ..suite import (
     DEFAULT_BOUNDS,
     DEFAULT_RESULTS,
     SuiteError,
-    algorithm_entries,
     compare,
-    configuration_entries,
     load_bounds,
     load_results,
     merge_results,
     run_suite,
+    select_entries,
     write_report,
 )
 
@@ -41,19 +40,9 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
     try:
         load_bounds(bounds_file, profile)
         committed = load_results(check_file)["records"] if check_file else None
+        entries = select_entries(families, only)
     except SuiteError as exc:
         raise UserError(str(exc)) from None
-    entries = []
-    if "configuration" in families:
-        entries += configuration_entries()
-    if "algorithm" in families:
-        entries += algorithm_entries()
-    if only:
-        wanted = {" ".join(w.lower().split()) for w in only}
-        unknown = wanted - {e.id for e in entries}
-        if unknown:
-            raise UserError(f"unknown claim(s): {', '.join(sorted(unknown))}")
-        entries = [e for e in entries if e.id in wanted]
     out_dir = None if check_file else Path(results_dir)
     with Progress(TextColumn("[bold]verify all[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
                   TimeElapsedColumn(), transient=True) as progress:
