@@ -288,8 +288,9 @@ def merge_results(path: Path, profile: str, records: list[dict]) -> dict:
             old = [r for r in load_results(path)["records"] if r.get("profile") != profile]
         except SuiteError:
             old = []
-    data = {"tool": "minmax-verify", "paper": "Min-Max Gathering on Infinite Grid",
-            "records": sorted(old + records, key=lambda r: (r["profile"], _paper_order(r["id"])))}
+    order = {"full": 0, "quick": 1}
+    merged = sorted(old + records, key=lambda r: order.get(r["profile"], 2))  # stable: run order kept
+    data = {"tool": "minmax-verify", "paper": "Min-Max Gathering on Infinite Grid", "records": merged}
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     return data
@@ -401,7 +402,11 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
             for r in [r for r in prs if r["section"] == sec]:
                 bound = f"box {r.get('box')}" + (f", n {r['robots'][0]}-{r['robots'][1]}" if r.get("robots") else "")
                 verdict = f"**{r['verdict']}**" if r["verdict"] not in ("holds", "witness") else r["verdict"]
-                lines.append(f"| {r['id']} | {r['statement']} | {bound} | {r['method']} | {verdict} | {r['seconds']} |")
+                method = r["method"]
+                for c in r.get("cross_checks") or []:
+                    method += f"; {c['method']} box {c['box']}: {c['verdict']}"
+                cells = [r["id"], r["statement"], bound, method, verdict, str(r["seconds"])]
+                lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
             lines.append("")
             for r in [r for r in prs if r["section"] == sec and r["verdict"] not in ("holds",)]:
                 lines.append(f"**{r['id']}** ({r['verdict']}). {explain(r)}")
