@@ -182,11 +182,13 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
     return fields, res.get("trace") or (res.get("counterexample") or {}).get("trace"), detail
 
 
-def export_counterexample(entry: SuiteClaim, cex, detail, out_dir: Path) -> str | None:
-    """Write JSON, SVG and TikZ of a counterexample (a Configuration) or a trace (a dict)."""
+def export_counterexample(entry: SuiteClaim, cex, detail, out_dir: Path, profile: str = "full") -> str | None:
+    """Write JSON, SVG and TikZ of a counterexample (a Configuration) or a trace (a dict):
+    ``counterexamples/<claim>.*`` for the full profile, ``counterexamples/<profile>/<claim>.*``
+    for any other."""
     if cex is None:
         return None
-    cdir = out_dir / "counterexamples"
+    cdir = out_dir / "counterexamples" if profile == "full" else out_dir / "counterexamples" / profile
     cdir.mkdir(parents=True, exist_ok=True)
     base = cdir / slug(entry.id)
     if isinstance(cex, Configuration):
@@ -248,7 +250,7 @@ def run_suite(
                "statement": e.statement, "reading": e.reading, "counterexample": None, **fields}
         rec["counterexample"] = None
         if out is not None and cex is not None:
-            rec["counterexample"] = export_counterexample(e, cex, detail, out)
+            rec["counterexample"] = export_counterexample(e, cex, detail, out, profile)
         if isinstance(cex, Configuration):
             rec["counterexample_robots"] = [[x, y] for x, y in cex.robots()]
         records.append(rec)
