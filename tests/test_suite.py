@@ -73,7 +73,7 @@ def test_run_records_counterexample_and_vacuous(tmp_path):
     assert sorted(map(tuple, by["observation 4"]["counterexample_robots"])) == [(0, 0), (0, 1), (1, 0)]
     assert by["lemma 20"]["verdict"] == "vacuous"
     assert by["lemma 3"]["verdict"] == "holds"
-    cx = tmp_path / "results" / "counterexamples"
+    cx = tmp_path / "results" / "counterexamples" / "t"  # profiles other than full get a subfolder
     for ext in ("json", "svg", "tikz"):
         assert (cx / f"observation-4.{ext}").exists()
     assert "\\begin{tikzpicture}" in (cx / "observation-4.tikz").read_text()

@@ -127,46 +127,10 @@ def ascii_picture(R: Configuration) -> str:
 
 
 def svg_picture(R: Configuration, title: str) -> str:
-    """An SVG of R: verifier.export's renderer when available, else a minimal one here."""
-    try:
-        from ..export import build_scene, svg_document
+    """An SVG of R drawn by verifier.export (grid, robots, min-max nodes, MEDs)."""
+    from ..export import build_scene, svg_document
 
-        return svg_document([build_scene(R, title=title)], title)
-    except ImportError:  # pragma: no cover - verifier.export is part of the package
-        return minimal_svg(R, title)
-
-
-def minimal_svg(R: Configuration, title: str) -> str:
-    """Fallback SVG: grid, robots as discs, min-max nodes as red squares."""
-    from html import escape
-
-    vm = minmax_nodes(R)
-    pts = list(R.nodes) + list(vm)
-    xs = [p[0] for p in pts]
-    ys = [p[1] for p in pts]
-    x0, x1, y0, y1 = min(xs) - 1, max(xs) + 1, min(ys) - 1, max(ys) + 1
-    S = 30
-    W, H = (x1 - x0) * S + 2 * S, (y1 - y0) * S + 3 * S
-
-    def px(v):
-        return (v[0] - x0) * S + S, (y1 - v[1]) * S + 2 * S
-
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}">',
-           f'<text x="{S}" y="{S}" font-family="sans-serif" font-size="14">{escape(title)}</text>']
-    for x in range(x0, x1 + 1):
-        a, b = px((x, y0)), px((x, y1))
-        out.append(f'<line x1="{a[0]}" y1="{a[1]}" x2="{b[0]}" y2="{b[1]}" stroke="#ccc"/>')
-    for y in range(y0, y1 + 1):
-        a, b = px((x0, y)), px((x1, y))
-        out.append(f'<line x1="{a[0]}" y1="{a[1]}" x2="{b[0]}" y2="{b[1]}" stroke="#ccc"/>')
-    for v in vm:
-        cx, cy = px(v)
-        out.append(f'<rect x="{cx - 10}" y="{cy - 10}" width="20" height="20" fill="none" stroke="red" stroke-width="2"/>')
-    for v in R.nodes:
-        cx, cy = px(v)
-        out.append(f'<circle cx="{cx}" cy="{cy}" r="7" fill="black"/>')
-    out.append("</svg>")
-    return "\n".join(out) + "\n"
+    return svg_document([build_scene(R, title=title)], title)
 
 
 def write_counterexample(v: Verdict, claim: Claim, directory: Path, robots=None) -> str | None:
