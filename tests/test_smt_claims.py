@@ -62,6 +62,8 @@ def test_false_claim_gives_a_rechecked_minimal_counterexample(test_encoders):
     xs = [x for x, _ in R.nodes]
     ys = [y for _, y in R.nodes]
     assert max(max(xs) - min(xs), max(ys) - min(ys)) == 1
+    # and check_smt says, as a structured field, that it shrank it and proved it smallest
+    assert v.minimality == {"n": 2, "mer_side": 2, "proven": True}
 
 
 def test_robot_range_is_honoured(test_encoders):

@@ -8,9 +8,9 @@ claim's ``min_robots``).
   the grid's automorphisms) in the order "fewest robots, then smallest box", so the first
   counterexample (or witness) it meets is a smallest one.
 * :func:`check_smt_minimal` asks :func:`verifier.smt.check_smt` (another module; used when it
-  can be imported).  check_smt shrinks its counterexample itself (it says so in a note
-  "smallest found: ..."); for a solver that does not, this module shrinks it: first fewer
-  robots, then a smaller box.
+  can be imported).  check_smt shrinks its counterexample itself (``Verdict.minimality``
+  says so); for a solver that does not, this module shrinks it: first fewer robots, then a
+  smaller box.
 * :func:`check` dispatches (``method`` = ``enum``, ``smt`` or ``both``).  With ``both`` the
   two verdicts must agree; a disagreement raises :class:`MethodDisagreement` naming both.
 
@@ -280,11 +280,10 @@ def check_smt_minimal(
     best = v.counterexample
     proven = True
     queries = 1
-    own = [n for n in v.notes if n.startswith("smallest found:")]
-    if own:
-        # check_smt shrank it itself (fewest robots, then smallest MER side, incrementally);
-        # it says so in a note, with "minimality not established" when a query ran out of time
-        proven = "not established" not in own[0]
+    if v.minimality is not None:
+        # check_smt shrank it itself (fewest robots, then smallest MER side, incrementally)
+        # and says whether every smaller query was unsat
+        proven = bool(v.minimality.get("proven"))
         witness = recheck(claim, best, v.verdict, box, lo, hi, "the SMT encoding")
         detail = {"n": best.n, "mer_side": mer_side(best), "minimal": proven,
                   "minimality": ("fewest robots, then smallest MER side (check_smt's own shrinking, every smaller query unsat)"

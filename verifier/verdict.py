@@ -38,6 +38,9 @@ class Verdict:
     configurations: int | None = None  # configurations examined (enum)
     hypothesis_met: int | None = None  # configurations meeting the hypothesis (enum)
     notes: list[str] = field(default_factory=list)
+    # Set by a method that shrank its own counterexample / witness: {"n", "mer_side",
+    # "proven"} (proven: every query for fewer robots / a smaller MER side was unsat).
+    minimality: dict | None = None
 
     def __post_init__(self):
         if self.verdict not in VERDICTS:
@@ -60,4 +63,5 @@ class Verdict:
             "configurations": self.configurations,
             "hypothesis_met": self.hypothesis_met,
             "notes": self.notes,
+            "minimality": self.minimality,
         }

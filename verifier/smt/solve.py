@@ -115,7 +115,7 @@ def _side(R: Configuration) -> int:
     return max(max(xs) - min(xs), max(ys) - min(ys)) + 1
 
 
-def _minimise(enc, solver, budget, claim, R, decoder, notes, lo):
+def _minimise(enc, solver, budget, claim, R, decoder, notes, lo, info=None):
     """Fewest robots, then the smallest MER side at that count (the MER is anchored, so side s
     means the cells [0, s-1]^2).  Both searches go upwards from the smallest candidate, so the
     first satisfiable query gives the minimum; the queries below it are unsat (small counts
@@ -162,6 +162,8 @@ def _minimise(enc, solver, budget, claim, R, decoder, notes, lo):
     )
     if not count_minimal:
         notes.append(f"fewer than {best.n} robots: not decided within the time budget")
+    if info is not None:
+        info.update(n=best.n, mer_side=side, proven=minimal)
     return best
 
 
@@ -188,9 +190,12 @@ def check_smt(
     lo, hi = _robot_range(claim, box, robots)
     notes = [f"encoding: {encoding}", "configurations: robots on distinct nodes, MER anchored at the origin"]
 
+    shrink: dict = {}
+
     def verdict(v, R=None, detail=None):
         return Verdict(claim=claim.id, box=box, method="smt", verdict=v, seconds=time.monotonic() - t0,
-                       counterexample=R, detail=detail, robots=(lo, hi), notes=notes)
+                       counterexample=R, detail=detail, robots=(lo, hi), notes=notes,
+                       minimality=dict(shrink) if shrink else None)
 
     if lo > hi:
         notes.append(f"no robot count in range: the box holds at most {box * box} robots")
@@ -215,7 +220,7 @@ def check_smt(
         R = decoder(enc, solver.model())
         confirm(claim, R)
         if minimise:
-            R = _minimise(enc, solver, budget, claim, R, decoder, notes, lo)
+            R = _minimise(enc, solver, budget, claim, R, decoder, notes, lo, shrink)
         return verdict("witness", R, detail=confirm(claim, R))
 
     solver.push()
@@ -228,7 +233,7 @@ def check_smt(
         R = decoder(enc, solver.model())
         confirm(claim, R)
         if minimise:
-            R = _minimise(enc, solver, budget, claim, R, decoder, notes, lo)
+            R = _minimise(enc, solver, budget, claim, R, decoder, notes, lo, shrink)
         return verdict("counterexample", R)
     solver.pop()
     solver.add(b.hypothesis)
