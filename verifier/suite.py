@@ -382,6 +382,11 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
                  "(universal claims), witness / no-witness (existential claims). A counterexample has been "
                  "re-checked by the plain Python definitions; \"holds\" means within the stated bound only.")
     lines.append("")
+    lines.append("Also: the model checker's sweep of Gathering() by class with its rule coverage "
+                 "(`checker/algorithm-gathering-n9-b4-async.md`), the algorithm's rules and readings with the "
+                 "findings F1-F5 (`specs/algorithm.md`), the readings of every claim (`verify claims`, "
+                 "`specs/configuration_claims.py`), the paper's figures rebuilt (`figures/README.md`).")
+    lines.append("")
     recs = data["records"]
     profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
     for profile in profiles:
