@@ -13,7 +13,6 @@ from .definitions import (
     intersection_rectangle,
     minmax_nodes,
 )
-from .grid import rotated
 from .symmetry import Automorphism, automorphisms
 
 CLASSES = ("I1", "I2", "I3", "I4", "U")
@@ -176,8 +175,3 @@ def configuration_class(R: Configuration, u_reading: str = "literal") -> str:
     """"U" if R is in U (under ``u_reading``), otherwise its class I1-I4."""
     return "U" if in_U(R, u_reading) else algorithm_class(R)
 
-
-def rotated_extent(R: Configuration) -> tuple[int, int]:
-    us = [rotated(v)[0] for v in R.nodes]
-    ws = [rotated(v)[1] for v in R.nodes]
-    return max(us) - min(us), max(ws) - min(ws)

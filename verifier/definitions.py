@@ -299,10 +299,6 @@ def minmax_nodes(R: Configuration) -> list[Node]:
     return list(_minmax_fast_cached(R))
 
 
-def is_minmax_node(R: Configuration, v: Node) -> bool:
-    return v in set(minmax_nodes(R))
-
-
 # ---------------------------------------------------------------------------------------
 # Definition 10: the intersection rectangle
 # ---------------------------------------------------------------------------------------

@@ -55,14 +55,6 @@ class Claim:
         else:  # pragma: no cover
             raise ValueError(self.kind)
 
-    @property
-    def kind_word(self) -> str:
-        return self.id.split()[0]
-
-    def holds_on(self, R: Configuration) -> bool:
-        """For a universal claim: hypothesis(R) => conclusion(R)."""
-        return (not self.hypothesis(R)) or self.conclusion(R)
-
     def is_counterexample(self, R: Configuration) -> bool:
         return bool(self.hypothesis(R)) and not self.conclusion(R)
 
