@@ -28,9 +28,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from models.registry import load_model  # noqa: E402
-from verifier.checker import Checker, Oracle  # noqa: E402
-from verifier.classes import configuration_class  # noqa: E402
-from verifier.sweep import initial_configurations, sweep  # noqa: E402
+from verifier.modelcheck.engine import Checker, Oracle  # noqa: E402
+from verifier.paper.classes import configuration_class  # noqa: E402
+from verifier.modelcheck.sweep import initial_configurations, sweep  # noqa: E402
 
 
 def sample(model_name: str, scheduler: str, robots: int, box: int, k: int, max_states: int) -> dict:

@@ -16,8 +16,8 @@ import json
 import os
 import time
 
-from verifier.registry import all_claims
-from verifier.smt import check_smt
+from verifier.claims.registry import all_claims
+from verifier.claims.smt import check_smt
 
 
 def _load(path):

@@ -13,8 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Protocol
 
-from verifier.config import Configuration
-from verifier.grid import Linear, Node, translate
+from verifier.paper.configuration import Configuration
+from verifier.paper.grid import Linear, Node, translate
 
 STAY: Node = (0, 0)
 MOVES: tuple[Node, ...] = ((0, 0), (1, 0), (0, 1), (-1, 0), (0, -1))

@@ -26,9 +26,9 @@ its paragraph of Section 4.
 
 from __future__ import annotations
 
-from verifier.classes import algorithm_class, in_U
-from verifier.config import Configuration
-from verifier.definitions import (
+from verifier.paper.classes import algorithm_class, in_U
+from verifier.paper.configuration import Configuration
+from verifier.paper.definitions import (
     Diamond,
     central_nodes,
     condition_c1,
@@ -39,7 +39,7 @@ from verifier.definitions import (
     weber_minmax_nodes,
     weber_nodes,
 )
-from verifier.grid import SYMMETRIES, Node, manhattan, neighbours
+from verifier.paper.grid import SYMMETRIES, Node, manhattan, neighbours
 
 from .base import MOVES, STAY, Decision, Snapshot
 from .gathering_core import (

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from verifier.config import Configuration
-from verifier.definitions import (
+from verifier.paper.configuration import Configuration
+from verifier.paper.definitions import (
     BOUNDARY_NAMES,
     Diamond,
     boundary,
@@ -33,8 +33,8 @@ from verifier.definitions import (
     occupied_boundaries,
     radius,
 )
-from verifier.grid import Node, manhattan, neighbours, rotated
-from verifier.symmetry import Automorphism, automorphisms, key_frames
+from verifier.paper.grid import Node, manhattan, neighbours, rotated
+from verifier.paper.symmetry import Automorphism, automorphisms, key_frames
 
 FAR = 10**9
 

@@ -179,8 +179,8 @@ class MinViewStepModel:
         self.options = dict(options or {})
 
     def compute(self, snapshot: Snapshot) -> Decision:
-        from verifier.definitions import minmax_nodes
-        from verifier.symmetry import min_view
+        from verifier.paper.definitions import minmax_nodes
+        from verifier.paper.symmetry import min_view
 
         R = snapshot.configuration()
         vm = minmax_nodes(R)

@@ -45,11 +45,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable
 
-from verifier.checker import StateProperty, StateView
-from verifier.classes import configuration_class
-from verifier.config import Configuration
-from verifier.definitions import central_nodes, gm_class, minmax_graph, minmax_nodes
-from verifier.symmetry import automorphisms
+from verifier.modelcheck.engine import StateProperty, StateView
+from verifier.paper.classes import configuration_class
+from verifier.paper.configuration import Configuration
+from verifier.paper.definitions import central_nodes, gm_class, minmax_graph, minmax_nodes
+from verifier.paper.symmetry import automorphisms
 
 
 @dataclass(frozen=True)
@@ -219,7 +219,7 @@ def final_on_anchor(view: StateView, anchor) -> str | None:
 
 
 def never_in_U(view: StateView, anchor) -> str | None:
-    from verifier.checker import never_u_check
+    from verifier.modelcheck.engine import never_u_check
 
     return never_u_check(view, anchor)
 

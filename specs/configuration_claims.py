@@ -24,8 +24,8 @@ Conventions of the readings
 
 from __future__ import annotations
 
-from verifier.config import Configuration
-from verifier.classes import (
+from verifier.paper.configuration import Configuration
+from verifier.paper.classes import (
     algorithm_class,
     corollary2_applies,
     corollary3_applies,
@@ -34,7 +34,7 @@ from verifier.classes import (
     reflections,
     rotations,
 )
-from verifier.definitions import (
+from verifier.paper.definitions import (
     ADJACENT_PAIRS,
     BOUNDARY_NAMES,
     OPPOSITE,
@@ -53,9 +53,9 @@ from verifier.definitions import (
     radius,
     weber_nodes,
 )
-from verifier.grid import Node, diagonals, manhattan, neighbours, rotated
-from verifier.registry import Claim
-from verifier.symmetry import admits_partitive_automorphism, automorphisms, key_frames, view
+from verifier.paper.grid import Node, diagonals, manhattan, neighbours, rotated
+from verifier.claims.registry import Claim
+from verifier.paper.symmetry import admits_partitive_automorphism, automorphisms, key_frames, view
 
 import networkx as nx
 
@@ -132,7 +132,7 @@ def has_node_rotation(R: Configuration) -> bool:
 # ---------------------------------------------------------------------------------------
 def _obs6_conclusion(R):
     phi = the_single_reflection(R)
-    from verifier.definitions import mer
+    from verifier.paper.definitions import mer
 
     rect = mer(R)
     axis_nodes = [v for v in rect.nodes() if on_axis(phi, v)]
@@ -187,7 +187,7 @@ def _def10_conclusion(R):
         return False
     us = [rotated(v)[0] for v in nodes]
     ws = [rotated(v)[1] for v in nodes]
-    from verifier.definitions import RotatedBox
+    from verifier.paper.definitions import RotatedBox
 
     box = RotatedBox(min(us), max(us), min(ws), max(ws))
     return set(box.nodes()) == nodes
@@ -434,7 +434,7 @@ def _i4_shape(R):
     vm = VM(R)
     if _kind(R) != "disconnected-step" or len(vm) % 2 == 0:
         return False
-    from verifier.definitions import central_nodes
+    from verifier.paper.definitions import central_nodes
 
     (c,) = central_nodes(GM(R))
     return all(a.center_kind == "node" and (int(a.center[0]), int(a.center[1])) == c for a in rotations(R))

@@ -16,8 +16,8 @@ from itertools import product
 
 from hypothesis import strategies as st
 
-from verifier.config import Configuration
-from verifier.grid import SYMMETRIES, Linear
+from verifier.paper.configuration import Configuration
+from verifier.paper.grid import SYMMETRIES, Linear
 
 # ------------------------------------------------------------------------------------------
 # Hypothesis strategies

@@ -1,0 +1,118 @@
+"""verify all: bounds, records, comparison with committed results, the report.
+
+The regression test at the bottom re-runs the quick profile and compares every verdict with
+results/claims.json, as a user's CI would.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from verifier.cli import main
+from verifier.report.suite import (
+    DEFAULT_RESULTS,
+    SuiteError,
+    compare,
+    load_bounds,
+    load_results,
+    merge_results,
+    run_suite,
+    write_report,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+COMMITTED = ROOT / "results" / "claims.json"
+
+
+def run(*args):
+    return CliRunner().invoke(main, list(args))
+
+
+def test_bounds_profiles_and_errors(tmp_path):
+    quick = load_bounds(profile="quick")
+    full = load_bounds(profile="full")
+    assert quick["configuration"]["box"] <= full["configuration"]["box"]
+    assert quick["configuration"]["method"] == "both"  # enum and smt must agree in the quick run
+    with pytest.raises(SuiteError, match="no profile"):
+        load_bounds(profile="nope")
+    bad = tmp_path / "b.toml"
+    bad.write_text("[quick]\n[quick.configuration]\nbox = 0\n[quick.algorithm]\n")
+    with pytest.raises(SuiteError, match="positive integer"):
+        load_bounds(bad, "quick")
+    bad.write_text("not toml [")
+    with pytest.raises(SuiteError):
+        load_bounds(bad, "quick")
+
+
+def test_cli_errors_are_one_line(tmp_path):
+    for args in (["all", "--profile", "nope"], ["all", "--check", str(tmp_path / "missing.json")],
+                 ["all", "--only", "lemma 999"]):
+        r = run(*args)
+        assert r.exit_code == 2, r.output
+        lines = [ln for ln in r.output.splitlines() if ln.strip()]
+        assert len(lines) == 1 and lines[0].startswith("Error:") and "Traceback" not in r.output
+
+
+def test_run_records_counterexample_and_vacuous(tmp_path):
+    """Observation 4 fails with 3 robots in a 2x2 box (the single MED's lower-left side is
+    empty); Lemma 20's hypothesis (a V/H axis with a disconnected step-graph) cannot be met;
+    Lemma 3 holds.  The records carry the verdicts, the counterexample is exported."""
+    bounds = tmp_path / "bounds.toml"
+    bounds.write_text(
+        "[t]\n[t.configuration]\nbox = 3\nmethod = \"both\"\ntimeout = 60\n"
+        "[t.algorithm]\nrobots = 9\nbox = 3\n"
+    )
+    recs = run_suite("t", bounds, tmp_path / "results", only=["observation 4", "lemma 20", "lemma 3"],
+                     families=("configuration",))
+    by = {r["id"]: r for r in recs}
+    assert by["observation 4"]["verdict"] == "counterexample"
+    assert sorted(map(tuple, by["observation 4"]["counterexample_robots"])) == [(0, 0), (0, 1), (1, 0)]
+    assert by["lemma 20"]["verdict"] == "vacuous"
+    assert by["lemma 3"]["verdict"] == "holds"
+    cx = tmp_path / "results" / "counterexamples" / "t"  # profiles other than full get a subfolder
+    for ext in ("json", "svg", "tikz"):
+        assert (cx / f"observation-4.{ext}").exists()
+    assert "\\begin{tikzpicture}" in (cx / "observation-4.tikz").read_text()
+    data = merge_results(tmp_path / "results" / "claims.json", "t", recs)
+    write_report(data, tmp_path / "results" / "REPORT.md")
+    report = (tmp_path / "results" / "REPORT.md").read_text()
+    assert "**observation 4** (counterexample)" in report and "**lemma 20** (vacuous)" in report
+    assert "0,0 0,1 1,0" in report
+
+
+def test_merge_keeps_other_profiles_and_compare_lists_differences(tmp_path):
+    path = tmp_path / "claims.json"
+    a = [{"id": "lemma 3", "profile": "quick", "verdict": "holds"}]
+    b = [{"id": "lemma 3", "profile": "full", "verdict": "holds"}]
+    merge_results(path, "quick", a)
+    data = merge_results(path, "full", b)
+    assert {r["profile"] for r in data["records"]} == {"quick", "full"}
+    fresh = [{"id": "lemma 3", "verdict": "counterexample"}, {"id": "lemma 4", "verdict": "holds"}]
+    diffs = compare(load_results(path)["records"], fresh, "quick")
+    assert any(d.startswith("lemma 3: committed holds, now counterexample") for d in diffs)
+    assert any(d.startswith("lemma 4: new claim") for d in diffs)
+    assert compare(load_results(path)["records"], [{"id": "lemma 3", "verdict": "holds"}], "quick") == []
+
+
+def test_check_detects_a_changed_verdict(tmp_path):
+    """A committed file whose verdict for Lemma 3 is altered makes --check exit 1 and name it."""
+    data = {"records": [{"id": "lemma 3", "profile": "quick", "verdict": "counterexample"}]}
+    f = tmp_path / "claims.json"
+    f.write_text(json.dumps(data))
+    r = run("all", "--quick", "--family", "configuration", "--only", "lemma 3", "--check", str(f))
+    assert r.exit_code == 1, r.output
+    assert "lemma 3: committed counterexample, now holds" in r.output
+
+
+@pytest.mark.skipif(not COMMITTED.exists(), reason="no committed results")
+def test_quick_profile_reproduces_the_committed_verdicts():
+    """The regression: every verdict of the quick profile equals the committed one."""
+    committed = load_results(COMMITTED)["records"]
+    assert any(r["profile"] == "quick" for r in committed), "results/claims.json holds no quick-profile records"
+    fresh = run_suite("quick", out_dir=None)
+    assert compare(committed, fresh, "quick") == []
+    assert DEFAULT_RESULTS == ROOT / "results"

@@ -1,0 +1,1 @@
+"""verifier.claims (see verifier/__init__.py)."""

@@ -1,0 +1,83 @@
+"""The ``verify`` command line (click).  Commands are thin: they parse, call the library in
+:mod:`verifier` and print.  User errors print one line ``Error: ...`` and exit non-zero."""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from ..paper.configuration import ConfigError, Configuration, parse_config
+
+
+class UserError(click.ClickException):
+    """A one-line error about the user's input; exit status 2."""
+
+    exit_code = 2
+
+
+class ConfigParam(click.ParamType):
+    """A CONFIG argument: pairs, JSON, ASCII grid or a file holding one of them."""
+
+    name = "config"
+
+    def convert(self, value, param, ctx) -> Configuration:
+        if isinstance(value, Configuration):
+            return value
+        try:
+            return parse_config(value)
+        except ConfigError as exc:
+            raise UserError(f"bad configuration: {exc}") from None
+
+
+CONFIG = ConfigParam()
+
+
+class OneLineErrors(click.Group):
+    """A click group whose usage errors (missing argument, bad option value, unknown
+    command) print a single line ``Error: ...`` instead of click's usage block."""
+
+    def main(self, *args, **kwargs):
+        kwargs["standalone_mode"] = False
+        try:
+            rv = super().main(*args, **kwargs)
+        except click.UsageError as exc:
+            hint = f" (see 'verify {exc.ctx.command_path.split(' ', 1)[1]} --help')" if exc.ctx and " " in exc.ctx.command_path else ""
+            click.echo(f"Error: {exc.format_message()}{hint}", err=True)
+            sys.exit(2)
+        except click.ClickException as exc:
+            exc.show()
+            sys.exit(exc.exit_code)
+        except click.Abort:
+            click.echo("Aborted!", err=True)
+            sys.exit(1)
+        if isinstance(rv, int):  # --help / --version end with click's Exit code
+            sys.exit(rv)
+        return rv
+
+
+@click.group(cls=OneLineErrors, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="minmax-verify")
+def main() -> None:
+    """Mechanical checks of the claims of 'Min-Max Gathering on Infinite Grid'."""
+
+
+# Each command lives in its own module under verifier/commands; register it here.
+from . import analyze as _analyze  # noqa: E402
+
+main.add_command(_analyze.analyze)
+from . import suite as _suite  # noqa: E402
+
+main.add_command(_suite.run_all)
+from . import export as _export  # noqa: E402
+
+main.add_command(_export.export_cmd)
+main.add_command(_export.figures_cmd)
+from . import claims as _claims  # noqa: E402
+
+for _cmd in _claims.CLAIM_COMMANDS + [_claims.claims]:
+    main.add_command(_cmd)
+from . import run as _run  # noqa: E402
+
+for _cmd in (_run.run_cmd, _run.replay_cmd, _run.algorithm_cmd, _run.simulate_cmd):
+    main.add_command(_cmd)

@@ -1,0 +1,253 @@
+"""``verify run``, ``verify algorithm``, ``verify replay``, ``verify simulate`` (the model checker)."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import click
+
+from ..modelcheck.engine import PROPERTY_NAMES, SCHEDULERS
+from ..cli import CONFIG, UserError
+from ..paper.configuration import Configuration, render_ascii
+
+SCHED = click.Choice(SCHEDULERS)
+
+
+def _model(name: str, option_pairs):
+    from models.registry import ModelError, load_model, parse_options
+
+    try:
+        opts = parse_options(option_pairs)
+        return load_model(name, opts), opts
+    except ModelError as exc:
+        raise UserError(str(exc)) from None
+
+
+def _properties(text: str | None):
+    if not text:
+        return None
+    props = [p.strip() for p in text.split(",") if p.strip()]
+    bad = [p for p in props if p not in PROPERTY_NAMES]
+    if bad:
+        raise UserError(f"unknown property {bad[0]!r}; choose from {', '.join(PROPERTY_NAMES)}")
+    return props
+
+
+def _write_export(directory: str, stem: str, trace: dict) -> str:
+    from ..modelcheck.trace import render_trace
+
+    os.makedirs(directory, exist_ok=True)
+    path = os.path.join(directory, f"{stem}.json")
+    with open(path, "w", encoding="utf-8") as fh:
+        json.dump(trace, fh, indent=1, sort_keys=True)
+        fh.write("\n")
+    with open(os.path.join(directory, f"{stem}.txt"), "w", encoding="utf-8") as fh:
+        fh.write(render_trace(trace) + "\n")
+    return path
+
+
+def _check_distinct(config: Configuration):
+    if config.has_multiplicity():
+        raise UserError("an initial configuration has robots on distinct nodes (Section 2): no multiplicity")
+
+
+@click.command("run", context_settings={"ignore_unknown_options": True})
+@click.argument("config", type=CONFIG)
+@click.option("--scheduler", type=SCHED, default="async", show_default=True)
+@click.option("--model", "model_name", default="gathering", show_default=True, help="gathering, stay, line-gather, min-view-step")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE", help="A model option (repeatable).")
+@click.option("--properties", default=None, help=f"Comma-separated subset of: {', '.join(PROPERTY_NAMES)}.")
+@click.option("--claim", "claim_ids", multiple=True, help="Also check an algorithm claim, e.g. 'lemma 28' (repeatable).")
+@click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
+@click.option("--u-scope", type=click.Choice(["all", "distinct", "quiescent"]), default="all", show_default=True,
+              help="Which reachable configurations the never-U property applies to.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@click.option("--export", "export_dir", default=None, metavar="DIR", help="Write each violation's trace (JSON + ASCII).")
+@click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
+def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
+            export_dir, show_trace):
+    """Model-check every execution of the model from the initial configuration CONFIG."""
+    from ..modelcheck.engine import Checker
+    from ..modelcheck.trace import build_trace, render_trace
+
+    _check_distinct(config)
+    model, opts = _model(model_name, option_pairs)
+    claims = []
+    if claim_ids:
+        from specs.claims_algorithm import ALGORITHM_CLAIMS
+
+        for c in claim_ids:
+            cid = " ".join(c.lower().split())
+            if cid not in ALGORITHM_CLAIMS:
+                raise UserError(f"unknown algorithm claim {c!r}; known: {', '.join(ALGORITHM_CLAIMS)}")
+            claims.append(ALGORITHM_CLAIMS[cid].as_property())
+    checker = Checker(model, scheduler, properties=_properties(properties), claims=claims, max_states=max_states,
+                      options={**opts, "u_scope": u_scope})
+    res = checker.run(config)
+    for i, v in enumerate(res.violations):
+        v.trace = build_trace(v, config, model, scheduler, opts, model_name, anchors=res.anchors,
+                              claim=v.property if v.property.startswith("lemma") else None, oracle=checker.oracle)
+        if export_dir:
+            _write_export(export_dir, f"trace-{i + 1}-{v.property.replace(' ', '')}-{v.kind}", v.trace)
+    if as_json:
+        click.echo(json.dumps(res.to_json(), sort_keys=True))
+    else:
+        click.echo(render_ascii(config))
+        click.echo("")
+        click.echo(f"model {model_name}, scheduler {scheduler}: {res.verdict}")
+        click.echo(f"states {res.states}, transitions {res.transitions}, final states {res.final_states}, "
+                   f"{res.seconds:.2f} s ({res.states / res.seconds if res.seconds else 0:.0f} states/s)")
+        for note in res.notes:
+            click.echo(f"note: {note}")
+        for v in res.violations:
+            click.echo(f"violation of {v.property} ({v.kind}, {len(v.trace['events'])} events): {v.message}")
+            if show_trace:
+                click.echo("")
+                click.echo(render_trace(v.trace))
+                click.echo("")
+        cov = res.rule_counts
+        if cov:
+            click.echo("rule coverage (states): " + ", ".join(f"{r} {c}" for r, c in sorted(cov.items())))
+        if res.rules_never:
+            click.echo("rules never exercised: " + ", ".join(res.rules_never))
+    if export_dir and not as_json:
+        click.echo(f"traces written to {export_dir}")
+    if res.verdict == "violation":
+        raise SystemExit(1)
+
+
+@click.command("replay")
+@click.argument("trace_file", type=click.Path(dir_okay=False))
+@click.option("--json", "as_json", is_flag=True)
+@click.option("--quiet", is_flag=True, help="Do not print the ASCII frames.")
+def replay_cmd(trace_file, as_json, quiet):
+    """Re-execute TRACE_FILE with its model, event by event, and confirm its violation."""
+    from models.registry import ModelError
+
+    from ..modelcheck.trace import TraceError, load_trace, render_trace, replay
+
+    try:
+        trace = load_trace(trace_file)
+        res = replay(trace)
+    except (TraceError, ModelError) as exc:
+        raise UserError(str(exc)) from None
+    if as_json:
+        click.echo(json.dumps(res.to_json(), sort_keys=True))
+    else:
+        if not quiet:
+            click.echo(render_trace(trace))
+            click.echo("")
+        click.echo(("confirmed: " if res.confirmed else "NOT confirmed: ") + res.reason)
+    if not res.confirmed:
+        raise SystemExit(1)
+
+
+@click.command("algorithm")
+@click.option("--robots", type=click.IntRange(1), required=True)
+@click.option("--box", type=click.IntRange(1), required=True)
+@click.option("--scheduler", type=SCHED, default="async", show_default=True)
+@click.option("--model", "model_name", default="gathering", show_default=True)
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
+@click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
+@click.option("--resume", is_flag=True, help="Skip the configurations already in the results file.")
+@click.option("--out", default=None, help="Results file (JSON lines); default results/checker/algorithm-...jsonl")
+@click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
+@click.option("--report", default=None, help="Also write the Markdown table here.")
+@click.option("--export", "export_dir", default=None, metavar="DIR",
+              help="Write traces here: the first per class, property and kind (all with --export-all).")
+@click.option("--export-all", is_flag=True)
+@click.option("--json", "as_json", is_flag=True)
+def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
+                  export_dir, export_all, as_json):
+    """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    from ..modelcheck.sweep import render_report, render_table, sweep
+
+    if robots > box * box:
+        raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
+    _model(model_name, option_pairs)  # validate name and options before starting workers
+    from models.registry import parse_options
+
+    opts = parse_options(option_pairs)
+    prog = Progress(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
+                    transient=False, disable=as_json)
+    state = {"viol": 0, "states": 0}
+
+    def progress(total, done_before):
+        task = prog.add_task("configurations", total=total, completed=done_before, info="")
+
+        def advance(line):
+            state["states"] += line.get("states", 0)
+            state["viol"] += line.get("verdict") == "violation"
+            prog.update(task, advance=1, info=f"violations {state['viol']}, states {state['states']}")
+
+        return advance
+
+    try:
+        with prog:
+            summary = sweep(robots, box, scheduler, model_name, opts, workers, resume, out, max_states, progress,
+                            export=export_dir, export_all=export_all)
+    except KeyboardInterrupt:
+        raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
+    if report:
+        os.makedirs(os.path.dirname(report) or ".", exist_ok=True)
+        with open(report, "w", encoding="utf-8") as fh:
+            fh.write(render_report(summary))
+    if as_json:
+        click.echo(json.dumps(summary, sort_keys=True))
+        return
+    click.echo(render_table(summary))
+    click.echo("")
+    click.echo(f"{summary['configurations']} configurations ({summary['resumed']} resumed), wall {summary['wall_seconds']} s; "
+               f"results in {summary['out']}")
+    if summary["rules_never"]:
+        click.echo("rules never exercised: " + ", ".join(summary["rules_never"]))
+
+
+@click.command("simulate", context_settings={"ignore_unknown_options": True})
+@click.argument("config", type=CONFIG, required=False)
+@click.option("--runs", type=click.IntRange(1), default=10, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--robots", type=click.IntRange(1), default=None, help="Random initial configurations (with --box).")
+@click.option("--box", type=click.IntRange(1), default=None)
+@click.option("--scheduler", type=SCHED, default="async", show_default=True)
+@click.option("--model", "model_name", default="gathering", show_default=True)
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
+@click.option("--max-steps", type=click.IntRange(1), default=2000, show_default=True)
+@click.option("--json", "as_json", is_flag=True)
+@click.option("--export", "export_dir", default=None, metavar="DIR")
+def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_pairs, max_steps, as_json, export_dir):
+    """Random fair schedules from CONFIG (or random configurations: --robots N --box B)."""
+    from rich.progress import Progress
+
+    from ..modelcheck.simulate import simulate
+
+    if config is None and (robots is None or box is None):
+        raise UserError("give a CONFIG, or --robots and --box for random initial configurations")
+    if config is not None:
+        _check_distinct(config)
+    if config is None and robots > box * box:
+        raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
+    model, opts = _model(model_name, option_pairs)
+    with Progress(disable=as_json, transient=True) as prog:
+        task = prog.add_task("runs", total=runs)
+        outs = simulate(model, scheduler, runs, seed, config, robots, box, max_steps, model_name, opts,
+                        progress=lambda: prog.update(task, advance=1))
+    for o in outs:
+        if o.trace and export_dir:
+            _write_export(export_dir, f"sim-{o.run}-{o.property}-{o.kind}", o.trace)
+    if as_json:
+        click.echo(json.dumps({"scheduler": scheduler, "model": model_name, "seed": seed,
+                               "runs": [o.to_json() for o in outs]}, sort_keys=True))
+    else:
+        tally: dict = {}
+        for o in outs:
+            tally[o.outcome] = tally.get(o.outcome, 0) + 1
+            extra = f" {o.property} ({o.kind}): {o.message}" if o.outcome == "violation" else ""
+            click.echo(f"run {o.run} (seed {o.seed}): {o.outcome} after {o.steps} events, {o.rounds} rounds{extra}")
+        click.echo("summary: " + ", ".join(f"{k} {v}" for k, v in sorted(tally.items())))
+    if any(o.outcome == "violation" for o in outs):
+        raise SystemExit(1)

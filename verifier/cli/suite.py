@@ -1,0 +1,78 @@
+"""``verify all``: every registered claim at the bounds of specs/bounds.toml."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from ..cli import UserError
+from ..report.suite import (
+    DEFAULT_BOUNDS,
+    DEFAULT_RESULTS,
+    SuiteError,
+    compare,
+    load_bounds,
+    load_results,
+    merge_results,
+    run_suite,
+    select_entries,
+    write_report,
+)
+
+
+@click.command("all")
+@click.option("--quick", is_flag=True, help="Use the quick profile (a few minutes).")
+@click.option("--profile", default=None, help="Profile of the bounds file (default: full, or quick with --quick).")
+@click.option("--check", "check_file", type=click.Path(dir_okay=False), default=None,
+              help="Re-run and compare with this committed results file; exit 1 on any difference. Writes nothing.")
+@click.option("--bounds", "bounds_file", type=click.Path(dir_okay=False), default=str(DEFAULT_BOUNDS), show_default=True)
+@click.option("--results", "results_dir", type=click.Path(file_okay=False), default=str(DEFAULT_RESULTS), show_default=True)
+@click.option("--only", multiple=True, help="Run only this claim id (repeatable), e.g. --only 'lemma 16'.")
+@click.option("--family", type=click.Choice(["all", "configuration", "algorithm"]), default="all", show_default=True)
+def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
+    """Run the paper's claims as a regression suite and write results/ (claims.json,
+    REPORT.md, counterexamples/)."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    profile = profile or ("quick" if quick else "full")
+    families = ("configuration", "algorithm") if family == "all" else (family,)
+    try:
+        load_bounds(bounds_file, profile)
+        committed = load_results(check_file)["records"] if check_file else None
+        entries = select_entries(families, only)
+    except SuiteError as exc:
+        raise UserError(str(exc)) from None
+    out_dir = None if check_file else Path(results_dir)
+    with Progress(TextColumn("[bold]verify all[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
+                  TimeElapsedColumn(), transient=True) as progress:
+        task = progress.add_task(profile, total=len(entries))
+
+        def on_record(rec):
+            progress.advance(task)
+            progress.console.print(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}")
+
+        try:
+            records = run_suite(profile, bounds_file, out_dir, only=only or None, families=families, on_record=on_record)
+        except SuiteError as exc:
+            raise UserError(str(exc)) from None
+        except KeyboardInterrupt:
+            raise UserError("interrupted: finished claims are kept in "
+                            f"{Path(results_dir) / ('.partial-' + profile + '.json')}") from None
+    if check_file:
+        diffs = compare(committed, records, profile)
+        if only:
+            diffs = [d for d in diffs if d.split(":")[0] in {e.id for e in entries}]
+        if diffs:
+            click.echo(f"{len(diffs)} verdict(s) differ from {check_file}:")
+            for d in diffs:
+                click.echo(f"  {d}")
+            raise SystemExit(1)
+        click.echo(f"all {len(records)} verdicts of profile {profile!r} agree with {check_file}")
+        return
+    data = merge_results(Path(results_dir) / "claims.json", profile, records)
+    write_report(data, Path(results_dir) / "REPORT.md")
+    partial = Path(results_dir) / f".partial-{profile}.json"
+    if partial.exists():
+        partial.unlink()
+    click.echo(f"wrote {Path(results_dir) / 'claims.json'} and {Path(results_dir) / 'REPORT.md'} ({len(records)} records)")

@@ -1,0 +1,1 @@
+"""verifier.modelcheck (see verifier/__init__.py)."""

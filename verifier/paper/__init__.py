@@ -1,0 +1,1 @@
+"""verifier.paper (see verifier/__init__.py)."""

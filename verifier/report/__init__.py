@@ -1,0 +1,1 @@
+"""verifier.report (see verifier/__init__.py)."""
