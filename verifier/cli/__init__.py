@@ -1,36 +1,18 @@
-"""The ``verify`` command line (click).  Commands are thin: they parse, call the library in
-:mod:`verifier` and print.  User errors print one line ``Error: ...`` and exit non-zero."""
+"""The ``verify`` command line (click): the ``main`` group and its commands.
+
+Commands are thin: they parse (:mod:`.params`), call one function of the library and print.
+User errors print one line ``Error: ...`` and exit non-zero.  The command modules import
+:mod:`.params`, never this module, so the group can import them without a cycle.
+
+May import every package of :mod:`verifier` and :mod:`models`; the claims of ``specs/``
+come through :mod:`verifier.report.catalogue`.
+"""
 
 from __future__ import annotations
 
 import sys
 
 import click
-
-from ..paper.configuration import ConfigError, Configuration, parse_config
-
-
-class UserError(click.ClickException):
-    """A one-line error about the user's input; exit status 2."""
-
-    exit_code = 2
-
-
-class ConfigParam(click.ParamType):
-    """A CONFIG argument: pairs, JSON, ASCII grid or a file holding one of them."""
-
-    name = "config"
-
-    def convert(self, value, param, ctx) -> Configuration:
-        if isinstance(value, Configuration):
-            return value
-        try:
-            return parse_config(value)
-        except ConfigError as exc:
-            raise UserError(f"bad configuration: {exc}") from None
-
-
-CONFIG = ConfigParam()
 
 
 class OneLineErrors(click.Group):
@@ -62,7 +44,7 @@ def main() -> None:
     """Mechanical checks of the claims of 'Min-Max Gathering on Infinite Grid'."""
 
 
-# Each command lives in its own module under verifier/commands; register it here.
+# Each command lives in its own module of this package; register it here.
 from . import analyze as _analyze  # noqa: E402
 
 main.add_command(_analyze.analyze)

@@ -8,7 +8,7 @@ import click
 
 from ..paper.analysis import analyze as analyze_config, picture
 from ..paper.configuration import Configuration
-from ..cli import CONFIG
+from .params import CONFIG
 
 
 # ignore_unknown_options: a CONFIG starting with a negative number ("-1,0 2,3") is an

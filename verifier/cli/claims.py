@@ -25,6 +25,7 @@ from ..paper.definitions import gm_class, minmax_nodes
 from ..claims.registry import Claim, UnknownClaim, all_claims, get_claim
 from ..paper.symmetry import automorphisms
 from ..claims.verdict import EncodingBug, Verdict
+from .params import SCHEDULER, CheckerBug, UserError, parse_robots
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
 SECTION_TITLES = {
@@ -43,42 +44,9 @@ RUNS_JSON = "claims-by-box.json"
 RUNS_MD = "claims-by-box.md"
 
 
-def UserError(message: str) -> click.ClickException:
-    """verifier.cli.UserError (one line, exit 2), imported late: verifier.cli imports this
-    module at its end, so importing it at the top would be circular."""
-    from ..cli import UserError as _UserError
-
-    return _UserError(message)
-
-
-class CheckerBug(click.ClickException):
-    """The checkers contradict each other or an SMT model is not confirmed: exit 3."""
-
-    exit_code = 3
-
-    def format_message(self) -> str:
-        return f"CHECKER DISAGREEMENT / ENCODING BUG: {self.message}"
-
-
 # ---------------------------------------------------------------------------------------
 # option parsing
 # ---------------------------------------------------------------------------------------
-def parse_robots(text: str | None) -> tuple[int, int] | None:
-    """``N`` or ``A-B`` (inclusive) -> (lo, hi); None when not given."""
-    if text is None:
-        return None
-    m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", text)
-    if not m:
-        raise UserError(f"bad --robots {text!r}: expected a number N or a range A-B")
-    lo = int(m.group(1))
-    hi = int(m.group(2)) if m.group(2) is not None else lo
-    if lo < 1:
-        raise UserError(f"bad --robots {text!r}: at least 1 robot")
-    if lo > hi:
-        raise UserError(f"bad --robots {text!r}: the range is empty ({lo} > {hi})")
-    return lo, hi
-
-
 def validate_box(box: int, robots: tuple[int, int] | None) -> None:
     if box < 1 or box > MAX_BOX:
         raise UserError(f"bad --box {box}: use a side between 1 and {MAX_BOX}")
@@ -292,7 +260,7 @@ def _claim_options(f):
                      help="smt (z3), enum (every configuration up to symmetry), or both (must agree).")(f)
     f = click.option("--box", type=int, default=None,
                      help="Side of the box (nodes); default 7, or 4 for the algorithm's claims.")(f)
-    f = click.option("--scheduler", type=click.Choice(["async", "ssync", "fsync"]), default="async", show_default=True,
+    f = click.option("--scheduler", type=SCHEDULER, default="async", show_default=True,
                      help="Algorithm claims (Lemmas 25-41, Theorem 3): the scheduler.")(f)
     f = click.option("--model", "model_name", default="gathering", show_default=True,
                      help="Algorithm claims: the model under verification (models/registry.py).")(f)

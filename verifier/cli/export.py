@@ -8,7 +8,7 @@ import re
 
 import click
 
-from ..cli import UserError
+from .params import UserError
 from ..paper.configuration import ConfigError
 from ..report.export import (
     FORMATS,

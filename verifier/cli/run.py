@@ -7,11 +7,9 @@ import os
 
 import click
 
-from ..modelcheck.engine import PROPERTY_NAMES, SCHEDULERS
-from ..cli import CONFIG, UserError
+from ..modelcheck.engine import PROPERTY_NAMES
+from .params import CONFIG, SCHEDULER, UserError
 from ..paper.configuration import Configuration, render_ascii
-
-SCHED = click.Choice(SCHEDULERS)
 
 
 def _model(name: str, option_pairs):
@@ -54,7 +52,7 @@ def _check_distinct(config: Configuration):
 
 @click.command("run", context_settings={"ignore_unknown_options": True})
 @click.argument("config", type=CONFIG)
-@click.option("--scheduler", type=SCHED, default="async", show_default=True)
+@click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True, help="gathering, stay, line-gather, min-view-step")
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE", help="A model option (repeatable).")
 @click.option("--properties", default=None, help=f"Comma-separated subset of: {', '.join(PROPERTY_NAMES)}.")
@@ -146,7 +144,7 @@ def replay_cmd(trace_file, as_json, quiet):
 @click.command("algorithm")
 @click.option("--robots", type=click.IntRange(1), required=True)
 @click.option("--box", type=click.IntRange(1), required=True)
-@click.option("--scheduler", type=SCHED, default="async", show_default=True)
+@click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
@@ -213,7 +211,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
 @click.option("--seed", type=int, default=0, show_default=True)
 @click.option("--robots", type=click.IntRange(1), default=None, help="Random initial configurations (with --box).")
 @click.option("--box", type=click.IntRange(1), default=None)
-@click.option("--scheduler", type=SCHED, default="async", show_default=True)
+@click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
 @click.option("--max-steps", type=click.IntRange(1), default=2000, show_default=True)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from ..cli import UserError
+from .params import UserError
 from ..report.suite import (
     DEFAULT_BOUNDS,
     DEFAULT_RESULTS,
