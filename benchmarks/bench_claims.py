@@ -31,7 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from verifier.paper import enumeration as en  # noqa: E402
 from verifier.claims.dispatch import check, robot_range, smt_available  # noqa: E402
-from verifier.claims.registry import all_claims, get_claim  # noqa: E402
+from verifier.report.catalogue import all_claims, get_claim  # noqa: E402
 
 SCAN_LIMIT = 10**9
 

@@ -16,7 +16,7 @@ import json
 import os
 import time
 
-from verifier.claims.registry import all_claims
+from verifier.report.catalogue import all_claims
 from verifier.claims.smt import check_smt
 
 

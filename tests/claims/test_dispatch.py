@@ -13,7 +13,8 @@ from verifier.claims.dispatch import MethodDisagreement, check, check_enum, mer_
 from verifier.paper.configuration import Configuration
 from verifier.paper.definitions import minmax_nodes_bruteforce
 from verifier.paper.grid import manhattan
-from verifier.claims.registry import Claim, all_claims
+from verifier.claims.registry import Claim
+from verifier.report.catalogue import all_claims
 from verifier.paper.symmetry import canonical_form
 from verifier.claims.verdict import EncodingBug, Verdict
 
@@ -217,8 +218,9 @@ def test_bad_method_and_box():
 @pytest.mark.skipif(not dispatch.smt_available(), reason="verifier.smt not available")
 @pytest.mark.parametrize("cid", list(all_claims()))
 def test_registry_entry_box3_both_agree(cid):
-    v = check(cid, 3, method="both", timeout=20)  # raises MethodDisagreement on disagreement
-    e = check_enum(cid, 3)
+    claim = all_claims()[cid]
+    v = check(claim, 3, method="both", timeout=20)  # raises MethodDisagreement on disagreement
+    e = check_enum(claim, 3)
     assert v.verdict == e.verdict
     assert v.detail["smt"]["verdict"] in (e.verdict, "unknown")
 

@@ -10,7 +10,8 @@ import z3
 
 from verifier.paper.configuration import Configuration
 from verifier.paper.definitions import minmax_nodes_bruteforce, radius
-from verifier.claims.registry import Claim, all_claims
+from verifier.claims.registry import Claim
+from verifier.report.catalogue import all_claims
 from verifier.claims.smt import encoders as smt_claims
 from verifier.claims.smt.solve import check_smt, confirm, decode
 from verifier.claims.verdict import EncodingBug

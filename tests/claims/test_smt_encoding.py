@@ -36,7 +36,7 @@ from verifier.paper.definitions import (
     within_distance_one_of,
 )
 from verifier.paper.grid import SYMMETRIES
-from verifier.claims.registry import all_claims
+from verifier.report.catalogue import all_claims
 from verifier.claims.smt.rotated import make_encoding
 from verifier.claims.smt.solve import check_smt
 from verifier.paper.symmetry import admits_partitive_automorphism, automorphisms, key_frames

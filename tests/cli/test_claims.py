@@ -10,7 +10,7 @@ from click.testing import CliRunner
 
 from verifier.cli import main
 from verifier.paper.configuration import Configuration
-from verifier.claims.registry import all_claims
+from verifier.report.catalogue import all_claims
 
 KEYS = {"claim", "box", "method", "verdict", "seconds", "counterexample"}
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 
+import pytest
 from click.testing import CliRunner
 
 from models.reference import LineGatherModel, MinViewStepModel
@@ -14,7 +15,8 @@ from verifier.paper.configuration import Configuration, parse_config
 from verifier.modelcheck.simulate import simulate, simulate_one
 from verifier.modelcheck.sweep import check_algorithm_claim, initial_configurations, read_done, sweep
 from verifier.paper.symmetry import canonical_form
-from verifier.modelcheck.trace import load_trace, replay
+from verifier.modelcheck.trace import TraceError, load_trace, replay
+from verifier.report.catalogue import algorithm_claim, claim_properties
 
 
 def invoke(*args):
@@ -137,16 +139,20 @@ def test_algorithm_command_table(tmp_path):
 def test_check_algorithm_claim_counterexample_and_vacuous():
     # min-view-step gathers 0,0 2,0 (an I1 configuration) on (2,0), not on m = (1,0): a
     # counterexample to "gathering is finalised at the target" (lemma 27 read on this model).
-    v = check_algorithm_claim("lemma 27", 2, 3, "async", MinViewStepModel())
+    v = check_algorithm_claim(algorithm_claim("lemma 27"), 2, 3, "async", MinViewStepModel())
     assert v["verdict"] == "counterexample"
-    assert replay(v["counterexample"]["trace"], MinViewStepModel()).confirmed
-    par = check_algorithm_claim("lemma 27", 2, 3, "async", "min-view-step", workers=2)
+    assert replay(v["counterexample"]["trace"], MinViewStepModel(), claim_properties()).confirmed
+    # the model checker does not load the claims itself: without their properties, a trace of
+    # a claim cannot be re-checked
+    with pytest.raises(TraceError, match="unknown property 'lemma 27'"):
+        replay(v["counterexample"]["trace"], MinViewStepModel())
+    par = check_algorithm_claim(algorithm_claim("lemma 27"), 2, 3, "async", "min-view-step", workers=2)
     assert par["verdict"] == "counterexample" and par["counterexample"]["robots"] == v["counterexample"]["robots"]
     # line-gather never finishes on two robots, so nothing is gathered anywhere: holds
-    h = check_algorithm_claim("lemma 27", 2, 3, "async", LineGatherModel())
+    h = check_algorithm_claim(algorithm_claim("lemma 27"), 2, 3, "async", LineGatherModel())
     assert h["verdict"] == "holds" and h["matching"] > 0
     # no four-cycle I2 configuration of 2 robots in a 2x2 box: vacuous
-    assert check_algorithm_claim("lemma 30", 2, 2, "async", LineGatherModel())["verdict"] == "vacuous"
+    assert check_algorithm_claim(algorithm_claim("lemma 30"), 2, 2, "async", LineGatherModel())["verdict"] == "vacuous"
 
 
 def test_simulate_reproducible_and_traces_replay():
@@ -197,12 +203,12 @@ def test_claim_anchor_follows_the_symmetry_reduction():
     # Lemma 25 compares the target each robot reports, mapped to global coordinates, with
     # the unique min-max node m of C(0).  A model reporting m holds; one reporting another
     # node is refuted at once (a trace of 0 events), whatever the frame.
-    assert check_algorithm_claim("lemma 25", 3, 3, "async", ReportsTarget(True))["verdict"] == "holds"
-    bad = check_algorithm_claim("lemma 25", 3, 3, "async", ReportsTarget(False))
+    assert check_algorithm_claim(algorithm_claim("lemma 25"), 3, 3, "async", ReportsTarget(True))["verdict"] == "holds"
+    bad = check_algorithm_claim(algorithm_claim("lemma 25"), 3, 3, "async", ReportsTarget(False))
     assert bad["verdict"] == "counterexample" and bad["trace"]["events"] == []
     # line-gather reports the middle node while robots walk towards it: the anchor must be
     # carried correctly through every canonicalised state of these runs
-    ok = check_algorithm_claim("lemma 25", 4, 5, "async", LineGatherModel())
+    ok = check_algorithm_claim(algorithm_claim("lemma 25"), 4, 5, "async", LineGatherModel())
     assert ok["verdict"] == "holds" and ok["states"] > ok["checked"]
 
 
@@ -228,9 +234,9 @@ def test_theorem3_batch_agrees_with_single_claims():
     from models.reference import LineGatherModel
 
     ids = ["lemma 25", "lemma 41", "theorem 3"]
-    batch = check_algorithm_claims(ids, 4, 5, "async", LineGatherModel())
+    batch = check_algorithm_claims([algorithm_claim(c) for c in ids], 4, 5, "async", LineGatherModel())
     for cid in ids:
-        one = check_algorithm_claim(cid, 4, 5, "async", LineGatherModel())
+        one = check_algorithm_claim(algorithm_claim(cid), 4, 5, "async", LineGatherModel())
         assert batch[cid]["verdict"] == one["verdict"], cid
         assert (batch[cid]["counterexample"] or {}).get("robots") == (one["counterexample"] or {}).get("robots")
     assert [batch[c]["verdict"] for c in ids] == ["holds", "holds", "counterexample"]

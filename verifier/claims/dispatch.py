@@ -38,7 +38,7 @@ from typing import Iterator
 
 from ..paper.configuration import Configuration
 from ..paper.grid import bounding_box
-from .registry import Claim, get_claim
+from .registry import Claim
 from .verdict import EncodingBug, Verdict
 from ..paper import enumeration as en
 
@@ -61,10 +61,6 @@ class SMTUnavailable(RuntimeError):
 # ---------------------------------------------------------------------------------------
 # helpers
 # ---------------------------------------------------------------------------------------
-def as_claim(claim: Claim | str) -> Claim:
-    return get_claim(claim) if isinstance(claim, str) else claim
-
-
 def mer_side(R: Configuration) -> int:
     """The longer side (in nodes) of the minimum enclosing rectangle of R."""
     xmin, ymin, xmax, ymax = bounding_box(R.nodes)
@@ -148,7 +144,7 @@ def _progress(enabled: bool, description: str, total: int) -> Iterator:
 # enumeration
 # ---------------------------------------------------------------------------------------
 def check_enum(
-    claim: Claim | str,
+    claim: Claim,
     box: int,
     robots: int | tuple[int, int] | None = None,
     timeout: float | None = None,
@@ -161,7 +157,6 @@ def check_enum(
     ``holds``; if none meets it, ``vacuous``.  Existential: the first witness, else
     ``no-witness``.  A timeout (seconds, wall clock) or Ctrl-C stops the walk: ``unknown``,
     with the number of configurations examined."""
-    claim = as_claim(claim)
     lo, hi = robot_range(claim, box, robots)
     t0 = time.monotonic()
     examined = met = 0
@@ -251,7 +246,7 @@ def _smt_once(claim: Claim, box: int, lo: int, hi: int, timeout: float | None) -
 
 
 def check_smt_minimal(
-    claim: Claim | str,
+    claim: Claim,
     box: int,
     robots: int | tuple[int, int] | None = None,
     timeout: float | None = None,
@@ -261,7 +256,6 @@ def check_smt_minimal(
     repeatedly ask for one with fewer robots than the best so far, then, at that number
     of robots, in a smaller box.  A query that ends ``unknown`` stops the shrinking and the
     result says that minimality is not proven.  ``timeout`` is per query."""
-    claim = as_claim(claim)
     lo, hi = robot_range(claim, box, robots)
     t0 = time.monotonic()
     if lo > hi:
@@ -331,8 +325,7 @@ def check_smt_minimal(
 # ---------------------------------------------------------------------------------------
 # dispatch and agreement
 # ---------------------------------------------------------------------------------------
-def enum_fits(claim: Claim | str, box: int, robots=None) -> bool:
-    claim = as_claim(claim)
+def enum_fits(claim: Claim, box: int, robots=None) -> bool:
     lo, hi = robot_range(claim, box, robots)
     return lo > hi or en.total_to_scan(box, lo, hi) <= ENUM_LIMIT
 
@@ -377,7 +370,7 @@ def _short(v: Verdict) -> dict:
 
 
 def check(
-    claim: Claim | str,
+    claim: Claim,
     box: int,
     method: str = "smt",
     robots: int | tuple[int, int] | None = None,
@@ -390,7 +383,6 @@ def check(
     Raises :class:`SMTUnavailable` if SMT is asked and verifier.smt is missing,
     :class:`EncodingBug` for an unconfirmed SMT model, :class:`MethodDisagreement` when the
     two methods decide differently."""
-    claim = as_claim(claim)
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     if not (1 <= box <= MAX_BOX):

@@ -2,15 +2,17 @@
 
 Configuration claims (about a single configuration, Sections 2-4) live in
 ``specs/configuration_claims.py``; algorithm claims (Lemmas 25-41, about executions) in
-``specs/claims_algorithm.py``.  Ids are lower case, as the paper numbers things: ``lemma 12``,
-``theorem 1``, ``corollary 2``, ``observation 3``, ``definition 10``; an item of a corollary is
-``corollary 2.1``; an alternative reading of the same text gets a suffix, ``lemma 23/b``.
+``specs/claims_algorithm.py``.  This module does not import them: a :class:`Registry` is
+handed the claims by the layer that loads them (:mod:`verifier.report.catalogue`).  Ids are
+lower case, as the paper numbers things: ``lemma 12``, ``theorem 1``, ``corollary 2``,
+``observation 3``, ``definition 10``; an item of a corollary is ``corollary 2.1``; an
+alternative reading of the same text gets a suffix, ``lemma 23/b``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
 
 from ..paper.configuration import Configuration
 
@@ -67,16 +69,18 @@ def normalize_id(text: str) -> str:
     return " ".join(text.strip().lower().split())
 
 
-def all_claims() -> dict[str, Claim]:
-    """Every registered configuration claim, by id, in paper order."""
-    from specs.configuration_claims import CLAIMS
+class Registry:
+    """The configuration claims by id, in the order they are handed over (paper order)."""
 
-    return dict(CLAIMS)
+    def __init__(self, claims: Mapping[str, Claim]):
+        self._claims = dict(claims)
 
+    def all_claims(self) -> dict[str, Claim]:
+        """Every registered configuration claim, by id, in paper order."""
+        return dict(self._claims)
 
-def get_claim(claim_id: str) -> Claim:
-    cid = normalize_id(claim_id)
-    claims = all_claims()
-    if cid not in claims:
-        raise UnknownClaim(f"unknown claim {claim_id!r}; 'verify claims' lists the registered ones")
-    return claims[cid]
+    def get_claim(self, claim_id: str) -> Claim:
+        cid = normalize_id(claim_id)
+        if cid not in self._claims:
+            raise UnknownClaim(f"unknown claim {claim_id!r}; 'verify claims' lists the registered ones")
+        return self._claims[cid]

@@ -22,9 +22,10 @@ from ..claims.dispatch import (MAX_BOX, METHODS, MethodDisagreement, SMTUnavaila
                         robot_range)
 from ..paper.configuration import Configuration
 from ..paper.definitions import gm_class, minmax_nodes
-from ..claims.registry import Claim, UnknownClaim, all_claims, get_claim
+from ..claims.registry import Claim, UnknownClaim
 from ..paper.symmetry import automorphisms
 from ..claims.verdict import EncodingBug, Verdict
+from ..report.catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim
 from .params import SCHEDULER, CheckerBug, UserError, parse_robots
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
@@ -271,12 +272,10 @@ def _claim_options(f):
 
 def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir) -> None:
     """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
-    configuration of the box in the claim's class (verifier.sweep.check_algorithm_claim)."""
-    from specs.claims_algorithm import ALGORITHM_CLAIMS
-
+    configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
     from ..modelcheck.sweep import check_algorithm_claim
 
-    claim = ALGORITHM_CLAIMS[cid]
+    claim = algorithm_claim(cid)
     box = 4 if box is None else box
     rng = parse_robots(robots)
     if rng is not None and rng[0] != rng[1]:
@@ -290,7 +289,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         load_model(model_name, {})
     except Exception as exc:  # unknown model name
         raise UserError(f"cannot load model {model_name!r}: {exc}") from None
-    res = check_algorithm_claim(cid, robots=n, box=box, scheduler=scheduler, model=model_name, workers=workers)
+    res = check_algorithm_claim(claim, robots=n, box=box, scheduler=scheduler, model=model_name, workers=workers)
     path = None
     if export_dir and res.get("trace"):
         from ..report.export import export, load_export_input
@@ -333,10 +332,8 @@ def make_claim_command(word: str) -> click.Command:
     @click.argument("number")
     @_claim_options
     def command(number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers):
-        from specs.claims_algorithm import ALGORITHM_CLAIMS
-
         cid = " ".join(f"{word} {number}".lower().split())
-        if cid in ALGORITHM_CLAIMS:
+        if is_algorithm_claim(cid):
             run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir)
             return
         box = 7 if box is None else box
@@ -557,11 +554,9 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
         click.echo(f"rewrote {n} records' explanations and {Path(out_dir) / RUNS_MD}")
         return
     if box is None:
-        from specs.claims_algorithm import ALGORITHM_CLAIMS
-
         for c in registry.values():
             click.echo(f"{c.id:32s} {c.statement}")
-        for c in ALGORITHM_CLAIMS.values():
+        for c in algorithm_claims().values():
             click.echo(f"{c.id:32s} {c.statement} [model checker]")
         return
     rng = parse_robots(robots)

@@ -8,6 +8,7 @@ import os
 import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
+from ..report.catalogue import algorithm_claims, claim_properties
 from .params import CONFIG, SCHEDULER, UserError
 from ..paper.configuration import Configuration, render_ascii
 
@@ -73,19 +74,19 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
     model, opts = _model(model_name, option_pairs)
     claims = []
     if claim_ids:
-        from specs.claims_algorithm import ALGORITHM_CLAIMS
-
+        known = algorithm_claims()
         for c in claim_ids:
             cid = " ".join(c.lower().split())
-            if cid not in ALGORITHM_CLAIMS:
-                raise UserError(f"unknown algorithm claim {c!r}; known: {', '.join(ALGORITHM_CLAIMS)}")
-            claims.append(ALGORITHM_CLAIMS[cid].as_property())
+            if cid not in known:
+                raise UserError(f"unknown algorithm claim {c!r}; known: {', '.join(known)}")
+            claims.append(known[cid].as_property())
     checker = Checker(model, scheduler, properties=_properties(properties), claims=claims, max_states=max_states,
                       options={**opts, "u_scope": u_scope})
     res = checker.run(config)
     for i, v in enumerate(res.violations):
         v.trace = build_trace(v, config, model, scheduler, opts, model_name, anchors=res.anchors,
-                              claim=v.property if v.property.startswith("lemma") else None, oracle=checker.oracle)
+                              claim=v.property if v.property.startswith("lemma") else None, oracle=checker.oracle,
+                              claim_properties={p.name: p for p in claims})
         if export_dir:
             _write_export(export_dir, f"trace-{i + 1}-{v.property.replace(' ', '')}-{v.kind}", v.trace)
     if as_json:
@@ -127,7 +128,7 @@ def replay_cmd(trace_file, as_json, quiet):
 
     try:
         trace = load_trace(trace_file)
-        res = replay(trace)
+        res = replay(trace, claim_properties=claim_properties())
     except (TraceError, ModelError) as exc:
         raise UserError(str(exc)) from None
     if as_json:

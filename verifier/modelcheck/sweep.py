@@ -37,12 +37,15 @@ def config_key(R: Configuration) -> str:
     return " ".join(f"{x},{y}" for x, y in R.robots())
 
 
-def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int, export: str | None):
+def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int, export: str | None,
+                 claims: dict | None = None):
+    """Set up a worker.  ``claims``: the algorithm claims it may be asked about, by id (handed
+    over at the fork, not pickled)."""
     from models.registry import load_model
 
     model = load_model(model_name, options)
     _WORKER.update(model=model, name=model_name, options=options, scheduler=scheduler, max_states=max_states,
-                   oracle=Oracle(model), export=export)
+                   oracle=Oracle(model), export=export, claims=dict(claims or {}))
 
 
 def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
@@ -68,7 +71,8 @@ def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
         traces = []
         for v in res.violations:
             tr = build_trace(v, R, w["model"], w["scheduler"], w["options"], w["name"], anchors=res.anchors,
-                             claim=v.property if v.property.startswith(("lemma", "theorem")) else None, oracle=w["oracle"])
+                             claim=v.property if v.property.startswith(("lemma", "theorem")) else None, oracle=w["oracle"],
+                             claim_properties={p.name: p for p in claims})
             traces.append(tr)
         line["traces"] = traces
     return line
@@ -90,11 +94,9 @@ def _work(args):
 
 def _work_claim(args):
     pairs, cid = args
-    from specs.claims_algorithm import ALGORITHM_CLAIMS
-
     from ..paper.configuration import parse_config
 
-    claim = ALGORITHM_CLAIMS[cid]
+    claim = _WORKER["claims"][cid]
     line = check_configuration(parse_config(pairs), claims=[claim.as_property()], properties=list(claim.builtin))
     line["complete"] = line.get("verdict") != "unknown"
     return line
@@ -307,11 +309,15 @@ def render_report(summary: dict) -> str:
 # ---------------------------------------------------------------------------------------
 # verify lemma 25..41
 # ---------------------------------------------------------------------------------------
-def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str = "async", model="gathering",
+def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async", model="gathering",
                           options: dict | None = None, max_states: int = 200_000, progress=None,
                           workers: int = 1) -> dict:
     """Run the model checker on every initial configuration of the box meeting the claim's
     hypothesis; verdict ``holds`` | ``counterexample`` | ``vacuous`` | ``unknown``.
+
+    ``claim`` is an algorithm claim (``specs.claims_algorithm.AlgorithmClaim``, handed over by
+    :mod:`verifier.report.catalogue`): its ``id``, ``statement``, ``reading``, ``concerns``,
+    ``hypothesis(C0)``, ``builtin`` properties, ``as_property()`` and ``violated_by(property)``.
 
     ``model`` is a name from :mod:`models.registry` or a model object.  The counterexample is
     the first failing configuration in enumeration order (fewest robots, smallest box),
@@ -320,21 +326,17 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
     enumeration order, so the verdict and the counterexample do not depend on it.
     """
     from models.registry import load_model
-    from specs.claims_algorithm import ALGORITHM_CLAIMS
 
     from .trace import replay
 
-    cid = " ".join(claim_id.lower().split())
-    if cid not in ALGORITHM_CLAIMS:
-        raise KeyError(f"unknown algorithm claim {claim_id!r}")
-    claim = ALGORITHM_CLAIMS[cid]
+    cid = claim.id
     options = dict(options or {})
     if isinstance(model, str):
         model_name, mobj = model, load_model(model, options)
     else:
         model_name, mobj = getattr(model, "name", "model"), model
     if not (workers > 1 and isinstance(model, str)):
-        res = check_algorithm_claims([cid], robots, box, scheduler, mobj if not isinstance(model, str) else model,
+        res = check_algorithm_claims([claim], robots, box, scheduler, mobj if not isinstance(model, str) else model,
                                      options, max_states, progress)[cid]
         res["seconds"] = res.pop("batch_seconds")
         return res
@@ -350,7 +352,7 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
     matched = len(matching)
     advance = progress(matched, 0) if progress else None
     with mp.get_context("fork").Pool(workers, initializer=_init_worker,
-                                     initargs=(model, options, scheduler, max_states, None)) as pool:
+                                     initargs=(model, options, scheduler, max_states, None, {cid: claim})) as pool:
         for R, line in zip(matching, pool.imap(_work_claim, [(config_key(R), cid) for R in matching])):
             if advance:
                 advance(line)
@@ -360,7 +362,7 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
                 raise RuntimeError(f"{config_key(R)}: {line.get('error')}")
             bad = [t for t in line.get("traces", []) if claim.violated_by(t["property"])]
             if bad:
-                rr = replay(bad[0], mobj)
+                rr = replay(bad[0], mobj, {cid: claim.as_property()})
                 if not rr.confirmed:
                     raise AssertionError(f"{claim.id}: the counterexample trace does not replay: {rr.reason}")
                 counterexample = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0]["message"],
@@ -399,7 +401,7 @@ def check_algorithm_claim(claim_id: str, robots: int, box: int, scheduler: str =
     }
 
 
-def check_algorithm_claims(claim_ids: Iterable[str], robots: int, box: int, scheduler: str = "async",
+def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: str = "async",
                            model="gathering", options: dict | None = None, max_states: int = 200_000,
                            progress=None) -> dict[str, dict]:
     """:func:`check_algorithm_claim` for several claims in one pass over the box.
@@ -410,15 +412,10 @@ def check_algorithm_claims(claim_ids: Iterable[str], robots: int, box: int, sche
     in enumeration order, its shortest trace replayed).
     """
     from models.registry import load_model
-    from specs.claims_algorithm import ALGORITHM_CLAIMS
 
     from .trace import build_trace, replay
 
-    cids = [" ".join(c.lower().split()) for c in claim_ids]
-    for c in cids:
-        if c not in ALGORITHM_CLAIMS:
-            raise KeyError(f"unknown algorithm claim {c!r}")
-    claims = [ALGORITHM_CLAIMS[c] for c in cids]
+    claims = list(claims)
     options = dict(options or {})
     if isinstance(model, str):
         model_name, mobj = model, load_model(model, options)
@@ -450,9 +447,10 @@ def check_algorithm_claims(claim_ids: Iterable[str], robots: int, box: int, sche
             a["seconds"] += dt
             bad = [v for v in res.violations if c.violated_by(v.property)]
             if bad:
+                props = {c.id: c.as_property()}
                 tr = build_trace(bad[0], R, mobj, scheduler, options, model_name, anchors=res.anchors, claim=c.id,
-                                 oracle=oracle)
-                rr = replay(tr, mobj)
+                                 oracle=oracle, claim_properties=props)
+                rr = replay(tr, mobj, props)
                 if not rr.confirmed:
                     raise AssertionError(f"{c.id}: the counterexample trace does not replay: {rr.reason}")
                 a["counterexample"] = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0].message,

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
+from typing import Mapping
 
 from models.base import Snapshot, to_global
 from .engine import (
@@ -35,6 +36,7 @@ from .engine import (
     MATS,
     Oracle,
     RunContext,
+    StateProperty,
     StateView,
     builtin_properties,
     canonical_with_transform,
@@ -92,8 +94,13 @@ class _Robots:
 
 
 def build_trace(violation, initial: Configuration, model, scheduler: str, options: dict,
-                model_name: str, anchors: tuple = (), claim: str | None = None, oracle: Oracle | None = None) -> dict:
-    """The trace of a checker :class:`~verifier.checker.Violation` in C(0)'s coordinates."""
+                model_name: str, anchors: tuple = (), claim: str | None = None, oracle: Oracle | None = None,
+                claim_properties: Mapping[str, StateProperty] | None = None) -> dict:
+    """The trace of a checker :class:`~verifier.modelcheck.engine.Violation` in C(0)'s coordinates.
+
+    ``claim`` names the algorithm claim the violation refutes (recorded in the trace);
+    ``claim_properties`` maps claim ids to their checker properties, to re-check a violated claim's
+    property (the caller has them: this layer does not import ``specs/``)."""
     from ..paper.definitions import radius
 
     oracle = oracle or Oracle(model)
@@ -183,7 +190,7 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
     if violation.kind == "state":
         # re-check the violating state with the plain property, in C(0)'s coordinates
         ctx = initial_context(initial, scheduler, options)
-        prop = _property(violation.property, claim)
+        prop = _property(violation.property, claim, claim_properties)
         anchor = tuple(sorted(prop.anchor(initial))) if prop.anchor else ()
         view = _plain_view(model, rob.r, ctx, scheduler, oracle)
         message = prop.check(view, anchor)
@@ -323,8 +330,10 @@ def _congruent(a, b) -> bool:
     return any(norm(a, g) == target for g in SYMMETRIES)
 
 
-def replay(trace: dict, model=None) -> ReplayResult:
-    """Re-execute ``trace`` with the model and re-check its violation."""
+def replay(trace: dict, model=None, claim_properties: Mapping[str, StateProperty] | None = None) -> ReplayResult:
+    """Re-execute ``trace`` with the model and re-check its violation.  ``claim_properties``: the
+    checker properties of the algorithm claims by claim id, for a trace of a claim
+    (:func:`verifier.report.catalogue.claim_properties`)."""
     from models.registry import load_model
 
     if model is None:
@@ -439,7 +448,7 @@ def replay(trace: dict, model=None) -> ReplayResult:
                                   "its first state up to a grid symmetry and never reaches a final configuration", n)
     # state properties: rebuild a view of the last state and run the plain check
     ctx = initial_context(initial, scheduler, trace.get("options_checker") or {})
-    prop_obj = _property(prop, trace.get("claim"))
+    prop_obj = _property(prop, trace.get("claim"), claim_properties)
     anchor = tuple(sorted(prop_obj.anchor(initial))) if prop_obj.anchor else ()
     view = _plain_view(model, robots, ctx, scheduler)
     msg = prop_obj.check(view, anchor)
@@ -448,15 +457,12 @@ def replay(trace: dict, model=None) -> ReplayResult:
     return ReplayResult(False, f"the last state does not violate {prop}", n)
 
 
-def _property(name: str, claim: str | None):
+def _property(name: str, claim: str | None, claim_properties: Mapping[str, StateProperty] | None = None):
     for p in builtin_properties():
         if p.name == name:
             return p
-    if claim:
-        from specs.claims_algorithm import ALGORITHM_CLAIMS
-
-        if claim in ALGORITHM_CLAIMS:
-            return ALGORITHM_CLAIMS[claim].as_property()
+    if claim and claim_properties and claim in claim_properties:
+        return claim_properties[claim]
     raise TraceError(f"unknown property {name!r}")
 
 

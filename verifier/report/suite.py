@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Callable, Iterable
 
 from ..paper.configuration import Configuration
+from .catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_BOUNDS = ROOT / "specs" / "bounds.toml"
@@ -79,18 +80,12 @@ class SuiteClaim:
 
 
 def configuration_entries() -> list[SuiteClaim]:
-    from ..claims.registry import all_claims
-
     return [SuiteClaim(c.id, c.section, c.statement, c.reading, "configuration") for c in all_claims().values()]
 
 
 def algorithm_entries() -> list[SuiteClaim]:
-    try:
-        from specs.claims_algorithm import ALGORITHM_CLAIMS
-    except ImportError:
-        return []
     out = []
-    for cid, entry in ALGORITHM_CLAIMS.items():
+    for cid, entry in algorithm_claims().items():
         get = entry.get if isinstance(entry, dict) else (lambda k, d=None, e=entry: getattr(e, k, d))
         out.append(
             SuiteClaim(cid, str(get("section", "5")), get("statement", ""), get("reading", get("statement", "")), "algorithm")
@@ -119,7 +114,6 @@ def select_entries(families: tuple[str, ...] = ("configuration", "algorithm"),
 def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Configuration | None, object]:
     """Check one configuration claim at its bound; returns (record fields, counterexample, detail)."""
     from ..claims.dispatch import check
-    from ..claims.registry import get_claim
 
     claim = get_claim(entry.id)
     method = bound.get("method", "smt")
@@ -161,10 +155,10 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
     if batch is not None and group:
         key = _algo_key(bound)
         if key not in batch:
-            batch[key] = check_algorithm_claims(group, robots=robots, box=box, scheduler=scheduler, model=model)
+            batch[key] = check_algorithm_claims([algorithm_claim(c) for c in group], robots=robots, box=box, scheduler=scheduler, model=model)
         res = batch[key][entry.id]
     else:
-        res = check_algorithm_claim(entry.id, robots=robots, box=box, scheduler=scheduler, model=model)
+        res = check_algorithm_claim(algorithm_claim(entry.id), robots=robots, box=box, scheduler=scheduler, model=model)
     fields = {
         "box": bound.get("box", 4),
         "robots": [bound.get("robots", 9), bound.get("robots", 9)],
