@@ -13,15 +13,13 @@ import pytest
 from click.testing import CliRunner
 
 from verifier.cli import main
+from verifier.report.results import DEFAULT_RESULTS, merge_results, write_report
 from verifier.report.suite import (
-    DEFAULT_RESULTS,
     SuiteError,
     compare,
     load_bounds,
     load_results,
-    merge_results,
     run_suite,
-    write_report,
 )
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -9,9 +9,6 @@ both verdicts: a bug of one of the checkers, never a verdict).
 from __future__ import annotations
 
 import json
-import os
-import re
-import sys
 import time
 from pathlib import Path
 
@@ -21,28 +18,14 @@ from ..paper.analysis import picture
 from ..claims.dispatch import (MAX_BOX, METHODS, MethodDisagreement, SMTUnavailable, check, mer_side,
                         robot_range)
 from ..paper.configuration import Configuration
-from ..paper.definitions import gm_class, minmax_nodes
 from ..claims.registry import Claim, UnknownClaim
-from ..paper.symmetry import automorphisms
 from ..claims.verdict import EncodingBug, Verdict
 from ..report.catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim
+from ..report.results import (LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
+                              rerender_box, run_label, write_box_counterexample, write_trace_files)
 from .params import SCHEDULER, CheckerBug, UserError, parse_robots
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
-SECTION_TITLES = {
-    "2": "Section 2 (model, views)",
-    "3": "Section 3 (min-max nodes: observations)",
-    "3.1": "Section 3.1 (characterisation of min-max nodes)",
-    "3.2": "Section 3.2 (impossibility)",
-    "4": "Section 4 (remarks used by the algorithm)",
-}
-LEGEND = "o robot, * min-max node, O robot on a min-max node"
-
-
-# `verify claims --box B` keeps one column per run (method, box, robots) in these files;
-# results/claims.json and REPORT.md belong to `verify all` (one record per claim and profile).
-RUNS_JSON = "claims-by-box.json"
-RUNS_MD = "claims-by-box.md"
 
 
 # ---------------------------------------------------------------------------------------
@@ -74,10 +57,6 @@ def validate_enum_size(claims: list[Claim], box: int, method: str, robots) -> No
                         f"or use --method smt")
 
 
-def slug(claim_id: str) -> str:
-    return re.sub(r"[^a-z0-9.]+", "-", claim_id.lower()).strip("-")
-
-
 def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bool) -> Verdict:
     """check() with its library errors turned into CLI errors."""
     try:
@@ -88,124 +67,8 @@ def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bo
         raise CheckerBug(str(exc)) from None
 
 
-# ---------------------------------------------------------------------------------------
-# pictures and files
-# ---------------------------------------------------------------------------------------
 def ascii_picture(R: Configuration) -> str:
     return picture(R)
-
-
-def svg_picture(R: Configuration, title: str) -> str:
-    """An SVG of R drawn by verifier.export (grid, robots, min-max nodes, MEDs)."""
-    from ..report.export import build_scene, svg_document
-
-    return svg_document([build_scene(R, title=title)], title)
-
-
-def write_counterexample(v: Verdict, claim: Claim, directory: Path, robots=None) -> str | None:
-    """Write the counterexample / witness of v as JSON and SVG; return the JSON path.
-    ``robots``: the requested range, when given, is part of the file name."""
-    if v.counterexample is None:
-        return None
-    directory.mkdir(parents=True, exist_ok=True)
-    base = f"{slug(claim.id)}-box{v.box}-{v.method}" + (f"-robots{robots[0]}-{robots[1]}" if robots else "")
-    R = v.counterexample
-    data = {"claim": claim.id, "statement": claim.statement, "box": v.box, "method": v.method,
-            "verdict": v.verdict, "robots": [[x, y] for x, y in R.robots()],
-            "minmax_nodes": [[x, y] for x, y in minmax_nodes(R)], "detail": v.detail}
-    jpath = directory / f"{base}.json"
-    _atomic_write(jpath, json.dumps(data, indent=1, sort_keys=True, default=str) + "\n")
-    title = f"{claim.id}: {v.verdict} ({R.n} robots, box {v.box}, {v.method})"
-    _atomic_write(directory / f"{base}.svg", svg_picture(R, title))
-    return str(jpath)
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
-
-
-def _aut_text(a) -> str:
-    d = a.describe()
-    if a.kind == "reflection":
-        return f"reflection in {d['equation']} ({a.axis} axis through {d['through']})"
-    return f"rotation by {d['angle']} about ({d['center'][0]}, {d['center'][1]}) ({'an' if a.center_kind == 'edge' else 'a'} {a.center_kind})"
-
-
-def describe(R: Configuration) -> str:
-    """A short description of R in the paper's terms (for explanations)."""
-    auts = automorphisms(R)
-    sym = "asymmetric" if not auts else "symmetries: " + "; ".join(_aut_text(a) for a in auts)
-    return f"|V_M| = {len(minmax_nodes(R))}, G_M is {gm_class(R)}, {sym}"
-
-
-def diagnose(claim: Claim, R: Configuration) -> str:
-    """What, computed from the definitions, breaks the conclusion on R (a clause, or '')."""
-    from ..paper.definitions import (BOUNDARY_NAMES, Diamond, intersection_rectangle, occupied_boundaries,
-                               radius, weber_nodes)
-    from ..paper.grid import rotated
-    from ..paper.symmetry import is_partitive
-
-    base = claim.id.split("/")[0]
-    if base.startswith("observation 4"):
-        ir = intersection_rectangle(R)
-        outside = [v for v in R.nodes if not ir.contains(v)]
-        empty = [name for name in ("u_lo", "u_hi", "w_lo", "w_hi")
-                 if not any(rotated(v)[0 if name[0] == "u" else 1] == getattr(ir, name) for v in R.nodes)]
-        parts = []
-        if outside:
-            parts.append(f"robots outside IR: {outside}")
-        if empty:
-            parts.append(f"IR = [{ir.u_lo}, {ir.u_hi}] x [{ir.w_lo}, {ir.w_hi}] in (u, w) = (x+y, x-y) has no robot "
-                         f"on its side(s) {', '.join(empty)}")
-        return "; ".join(parts)
-    if claim.conclusion is not None and getattr(claim.conclusion, "__name__", "") == "partitive":
-        auts = automorphisms(R)
-        return ("no automorphism is partitive (" + "; ".join(
-            f"{_aut_text(a)} {'is partitive' if is_partitive(a) else 'fixes a grid node'}" for a in auts) + ")")
-    if claim.id == "remark rotation-weber":
-        return f"the Weber nodes are {weber_nodes(R)}"
-    if claim.id.startswith("remark i1-"):
-        (m,) = minmax_nodes(R)
-        occ = occupied_boundaries(R, Diamond(m, radius(R)))
-        return (f"the MED centred at the min-max node {m} has robots only on the boundaries "
-                f"{', '.join(b for b in BOUNDARY_NAMES if b in occ)}")
-    return ""
-
-
-def explain(v: Verdict, claim: Claim) -> str:
-    """One sentence saying what a non-'holds' verdict means for this claim."""
-    lo, hi = v.robots or (None, None)
-    rng = f"{lo}-{hi} robots" if lo != hi else f"{lo} robots"
-    d = v.detail if isinstance(v.detail, dict) else {}
-    if v.verdict == "counterexample":
-        R = v.counterexample
-        small = "a smallest" if d.get("minimal") else "a"
-        hyp = _hyp(claim)
-        why = diagnose(claim, R)
-        return (f"{small.capitalize()} counterexample has {R.n} robots in a box of side {mer_side(R)}: "
-                + (f"it meets the hypothesis ({hyp}) and breaks the conclusion" if hyp else "it breaks the claim")
-                + f"; {describe(R)}" + (f"; {why}" if why else "") + ".")
-    if v.verdict == "vacuous":
-        return (f"No configuration with {rng} inside a {v.box}x{v.box} box meets the hypothesis "
-                f"({_hyp(claim) or claim.reading}), so the claim says nothing there.")
-    if v.verdict == "witness":
-        R = v.counterexample
-        w = d.get("witness")
-        small = "a smallest" if d.get("minimal") else "a (not proven smallest)"
-        return (f"Existential claim, shown by {small} witness with {R.n} robots in a box of side "
-                f"{mer_side(R)}; {describe(R)}" + (f"; witness: {json.dumps(w, default=str)}." if w else "."))
-    if v.verdict == "no-witness":
-        return f"No configuration with {rng} inside a {v.box}x{v.box} box is a witness."
-    reason = d.get("reason") or "; ".join(v.notes) or "the method could not decide"
-    return f"Undecided at box {v.box}: {reason}."
-
-
-def _hyp(claim: Claim) -> str:
-    """The hypothesis part of the reading ('' when the claim has none)."""
-    r = claim.reading
-    return r.split("=>")[0].strip() if "=>" in r else ""
 
 
 # ---------------------------------------------------------------------------------------
@@ -292,17 +155,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
     res = check_algorithm_claim(claim, robots=n, box=box, scheduler=scheduler, model=model_name, workers=workers)
     path = None
     if export_dir and res.get("trace"):
-        from ..report.export import export, load_export_input
-
-        d = Path(export_dir)
-        d.mkdir(parents=True, exist_ok=True)
-        base = d / slug(cid)
-        text = json.dumps(res["trace"], indent=1, sort_keys=True) + "\n"
-        base.with_suffix(".json").write_text(text)
-        inp = load_export_input(text)
-        base.with_suffix(".svg").write_text(export(inp, "svg"))
-        base.with_suffix(".tikz").write_text(export(inp, "tikz"))
-        path = str(base.with_suffix(".json"))
+        path = write_trace_files(cid, res["trace"], Path(export_dir))
     if as_json:
         out = {"claim": cid, "box": box, "method": "model-checker", "verdict": res["verdict"],
                "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name,
@@ -345,7 +198,7 @@ def make_claim_command(word: str) -> click.Command:
         validate_box(box, rng)
         validate_enum_size([claim], box, method, rng)
         v = run_check(claim, box, method, rng, timeout, progress=not as_json)
-        path = write_counterexample(v, claim, Path(export_dir)) if export_dir else None
+        path = write_box_counterexample(v, claim, Path(export_dir)) if export_dir else None
         if as_json:
             out = v.to_json()
             out["statement"] = claim.statement
@@ -370,166 +223,6 @@ CLAIM_COMMANDS = [make_claim_command(w) for w in KIND_WORDS]
 # ---------------------------------------------------------------------------------------
 # every claim
 # ---------------------------------------------------------------------------------------
-def run_label(method: str, box: int, robots) -> str:
-    return f"{method} box {box}" + (f" robots {robots[0]}-{robots[1]}" if robots else "")
-
-
-def load_records(path: Path) -> list[dict]:
-    if not path.exists():
-        return []
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError):
-        return []
-    return list(data.get("records", [])) if isinstance(data, dict) else []
-
-
-def record_of(claim: Claim, v: Verdict, run: str, requested, cx_file: str | None) -> dict:
-    d = v.detail if isinstance(v.detail, dict) else {}
-    return {
-        "claim": claim.id,
-        "section": claim.section,
-        "statement": claim.statement,
-        "reading": claim.reading,
-        "box": v.box,
-        "method": v.method,
-        "run": run,
-        "robots_requested": list(requested) if requested else None,
-        "robots": list(v.robots) if v.robots else None,
-        "verdict": v.verdict,
-        "seconds": round(v.seconds, 3),
-        "configurations": v.configurations,
-        "hypothesis_met": v.hypothesis_met,
-        "counterexample": [[x, y] for x, y in v.counterexample.robots()] if v.counterexample else None,
-        "counterexample_file": cx_file,
-        "smallest": {k: d[k] for k in ("n", "mer_side", "minimal") if k in d} or None,
-        "witness": d.get("witness"),
-        "reason": d.get("reason"),
-        "error": None,
-        "explanation": explain(v, claim) if v.verdict != "holds" else None,
-        "notes": v.notes,
-    }
-
-
-def merge_record(rec: dict, out: Path) -> None:
-    """Put one record into OUT/claims-by-box.json (replacing the same claim and run) and rewrite
-    claims.md; the file is re-read under a lock each time, so runs in parallel do not lose
-    each other's records."""
-    import fcntl
-    import hashlib
-    import tempfile
-
-    tag = hashlib.sha1(str(out.resolve()).encode()).hexdigest()[:12]
-    with open(Path(tempfile.gettempdir()) / f"minmax-claims-{tag}.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        records = [r for r in load_records(out / RUNS_JSON)
-                   if not (r["run"] == rec["run"] and r["claim"] == rec["claim"])]
-        write_results(records + [rec], out)
-
-
-def write_results(records: list[dict], out: Path) -> None:
-    order = {cid: i for i, cid in enumerate(all_claims())}
-    records.sort(key=lambda r: (order.get(r["claim"], 10**6), r["run"]))
-    _atomic_write(out / RUNS_JSON, json.dumps({"records": records}, indent=1, sort_keys=True, default=str) + "\n")
-    _atomic_write(out / RUNS_MD, render_markdown(records))
-
-
-def render_markdown(records: list[dict]) -> str:
-    claims = all_claims()
-    runs = sorted({r["run"] for r in records}, key=lambda s: (s.split()[0] != "enum", s))
-    by = {(r["claim"], r["run"]): r for r in records}
-    lines = ["# Verdicts of the paper's configuration claims", "",
-             "Generated by `verify claims --box B --method M` (one column per run). Each verdict comes from a "
-             "check that can fail: enumeration of every configuration of the box up to the grid's symmetries "
-             "(`enum`), the z3 encoding (`smt`), or both required to agree (`both`). Counterexamples are the "
-             "smallest found (fewest robots, then smallest box) and are re-checked with the Python definitions; "
-             "JSON and SVG files under `counterexamples/`. Robot counts start at each claim's `min_robots`.", ""]
-    sections: dict[str, list[Claim]] = {}
-    for c in claims.values():
-        if any((c.id, run) in by for run in runs):
-            sections.setdefault(c.section, []).append(c)
-    for sec in sorted(sections, key=lambda s: [int(p) for p in s.split(".")]):
-        lines += [f"## {SECTION_TITLES.get(sec, 'Section ' + sec)}", ""]
-        lines.append("| claim | statement | " + " | ".join(runs) + " |")
-        lines.append("|---|---|" + "---|" * len(runs))
-        for c in sections[sec]:
-            cells = []
-            for run in runs:
-                r = by.get((c.id, run))
-                if r is None:
-                    cells.append("")
-                    continue
-                cell = f"{r['verdict']} ({r['seconds']:.1f} s)"
-                if r["verdict"] not in ("holds",):
-                    cell = f"**{r['verdict']}** ({r['seconds']:.1f} s)"
-                cells.append(cell)
-            lines.append(f"| {c.id} | {c.statement.replace('|', '/')} | " + " | ".join(cells) + " |")
-        lines.append("")
-    lines += ["## Every verdict other than 'holds'", ""]
-    from ..paper.symmetry import canonical_form
-
-    for cid in claims:
-        recs = [r for r in records if r["claim"] == cid and r["verdict"] != "holds"]
-        if not recs:
-            continue
-        c = claims[cid]
-        lines += [f"### {cid}", "", f"*{c.statement}*  ", f"Reading: {c.reading}", ""]
-        drawn: dict = {}
-        recs.sort(key=lambda r: runs.index(r["run"]) if r["run"] in runs else 99)
-        for r in recs:
-            fig = ""
-            text = r.get("explanation") or ""
-            if r["counterexample"]:
-                R = Configuration([tuple(p) for p in r["counterexample"]])
-                key = canonical_form(R)
-                if key not in drawn:
-                    drawn[key] = len(drawn) + 1
-                    fig = f" (figure {cid} #{drawn[key]} below)"
-                else:
-                    fig = ""
-                    text = (f"The same {r['verdict']} as figure #{drawn[key]} (up to the grid's symmetries)"
-                            + (", a smallest one." if (r.get("smallest") or {}).get("minimal") else "."))
-            err = f" **Checker error:** {r['error']}." if r.get("error") else ""
-            lines.append(f"- **{r['run']}: {r['verdict']}**{fig}. {text}{err}")
-        lines.append("")
-        shown: set = set()
-        for r in recs:
-            if not r["counterexample"]:
-                continue
-            R = Configuration([tuple(p) for p in r["counterexample"]])
-            key = canonical_form(R)
-            if key in shown:
-                continue
-            shown.add(key)
-            lines += ["```", f"{cid} #{drawn[key]} ({r['run']}): robots {' '.join(f'{x},{y}' for x, y in R.robots())}",
-                      picture(R), f"({LEGEND})", "```"]
-            if r.get("counterexample_file"):
-                f = r["counterexample_file"]
-                lines.append(f"Files: `{os.path.relpath(f, 'results') if f.startswith('results') else f}` (and `.svg`).")
-            lines.append("")
-    return "\n".join(lines) + "\n"
-
-
-def rerender(out: Path) -> int:
-    """Recompute every record's explanation from its stored counterexample and rewrite
-    claims-by-box.json / claims-by-box.md (after a change of the wording; verdicts are not recomputed)."""
-    records = load_records(out / RUNS_JSON)
-    registry = all_claims()
-    for r in records:
-        c = registry.get(r["claim"])
-        if c is None or r["verdict"] == "holds":
-            continue
-        R = Configuration([tuple(p) for p in r["counterexample"]]) if r["counterexample"] else None
-        detail = {"minimal": (r.get("smallest") or {}).get("minimal"), "witness": r.get("witness"),
-                  "reason": r.get("reason")}
-        v = Verdict(claim=c.id, box=r["box"], method=r["method"], verdict=r["verdict"], seconds=r["seconds"],
-                    counterexample=R, detail=detail, robots=tuple(r["robots"]) if r["robots"] else None,
-                    notes=list(r.get("notes") or []))
-        r["explanation"] = explain(v, c)
-    write_results(records, out)
-    return len(records)
-
-
 @click.command(name="claims")
 @click.option("--box", type=int, default=None, help="Run every entry at this box and write the results.")
 @click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True)
@@ -550,7 +243,7 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
     OUT/counterexamples/."""
     registry = all_claims()
     if render_only:
-        n = rerender(Path(out_dir))
+        n = rerender_box(Path(out_dir))
         click.echo(f"rewrote {n} records' explanations and {Path(out_dir) / RUNS_MD}")
         return
     if box is None:
@@ -577,7 +270,7 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
     out.mkdir(parents=True, exist_ok=True)
     run = run_label(method, box, rng)
     if resume:
-        done = {r["claim"] for r in load_records(out / RUNS_JSON)
+        done = {r["claim"] for r in read_records(out / RUNS_JSON)
                 if r["run"] == run and r["verdict"] != "unknown" and not r.get("error")}
         selected = [c for c in selected if c.id not in done]
         click.echo(f"resuming {run}: {len(done)} entries already done, {len(selected)} to go")
@@ -603,10 +296,10 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
         except KeyboardInterrupt:
             click.echo(f"interrupted at {c.id}; {i - 1} entries written to {out}", err=True)
             break
-        cx = write_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
-        rec = record_of(c, v, run, rng, cx)
+        cx = write_box_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
+        rec = box_record(c, v, run, rng, cx)
         rec["error"] = err
-        merge_record(rec, out)
+        merge_box_record(rec, out)
         mark = "" if v.verdict == "holds" else "  <--"
         click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
         if isinstance(v.detail, dict) and v.detail.get("interrupted"):

@@ -7,17 +7,15 @@ from pathlib import Path
 import click
 
 from .params import UserError
+from ..report.results import DEFAULT_RESULTS, partial_path, write_profile
 from ..report.suite import (
     DEFAULT_BOUNDS,
-    DEFAULT_RESULTS,
     SuiteError,
     compare,
     load_bounds,
     load_results,
-    merge_results,
     run_suite,
     select_entries,
-    write_report,
 )
 
 
@@ -58,7 +56,7 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:
             raise UserError("interrupted: finished claims are kept in "
-                            f"{Path(results_dir) / ('.partial-' + profile + '.json')}") from None
+                            f"{partial_path(Path(results_dir), profile)}") from None
     if check_file:
         diffs = compare(committed, records, profile)
         if only:
@@ -70,9 +68,5 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
             raise SystemExit(1)
         click.echo(f"all {len(records)} verdicts of profile {profile!r} agree with {check_file}")
         return
-    data = merge_results(Path(results_dir) / "claims.json", profile, records)
-    write_report(data, Path(results_dir) / "REPORT.md")
-    partial = Path(results_dir) / f".partial-{profile}.json"
-    if partial.exists():
-        partial.unlink()
-    click.echo(f"wrote {Path(results_dir) / 'claims.json'} and {Path(results_dir) / 'REPORT.md'} ({len(records)} records)")
+    claims_json, report = write_profile(Path(results_dir), profile, records)
+    click.echo(f"wrote {claims_json} and {report} ({len(records)} records)")

@@ -3,7 +3,8 @@
 The bounds come from ``specs/bounds.toml`` (a ``quick`` and a ``full`` profile).  Every
 registered claim is checked at its bound; the records go to ``results/claims.json`` (one per
 claim, reading and profile), ``results/REPORT.md`` (the table a person reads first) and
-``results/counterexamples/`` (JSON, SVG and TikZ of each counterexample or trace).
+``results/counterexamples/`` (JSON, SVG and TikZ of each counterexample or trace), written by
+:mod:`verifier.report.results`.
 
 ``verify all --check results/claims.json`` re-runs the profile and lists every verdict that
 differs from the committed one.
@@ -22,10 +23,9 @@ from typing import Callable, Iterable
 
 from ..paper.configuration import Configuration
 from .catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim
+from .results import DEFAULT_RESULTS, ROOT, profile_record, write_partial, write_profile_counterexample
 
-ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_BOUNDS = ROOT / "specs" / "bounds.toml"
-DEFAULT_RESULTS = ROOT / "results"
 
 
 class SuiteError(ValueError):
@@ -64,8 +64,6 @@ def bound_for(prof: dict, family: str, claim_id: str) -> dict:
 # ---------------------------------------------------------------------------------------
 # running
 # ---------------------------------------------------------------------------------------
-def slug(claim_id: str) -> str:
-    return re.sub(r"[^a-z0-9]+", "-", claim_id.lower()).strip("-")
 
 
 @dataclass
@@ -176,34 +174,6 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
     return fields, res.get("trace") or (res.get("counterexample") or {}).get("trace"), detail
 
 
-def export_counterexample(entry: SuiteClaim, cex, detail, out_dir: Path, profile: str = "full") -> str | None:
-    """Write JSON, SVG and TikZ of a counterexample (a Configuration) or a trace (a dict):
-    ``counterexamples/<claim>.*`` for the full profile, ``counterexamples/<profile>/<claim>.*``
-    for any other."""
-    if cex is None:
-        return None
-    cdir = out_dir / "counterexamples" if profile == "full" else out_dir / "counterexamples" / profile
-    cdir.mkdir(parents=True, exist_ok=True)
-    base = cdir / slug(entry.id)
-    if isinstance(cex, Configuration):
-        payload = {"claim": entry.id, "statement": entry.statement, "reading": entry.reading,
-                   "robots": [[x, y] for x, y in cex.robots()], "detail": detail}
-    else:
-        payload = dict(cex)
-        payload.setdefault("claim", entry.id)
-    text = json.dumps(payload, indent=1, sort_keys=True) + "\n"
-    base.with_suffix(".json").write_text(text)
-    from .export import export, load_export_input
-
-    inp = load_export_input(text)
-    base.with_suffix(".svg").write_text(export(inp, "svg"))
-    base.with_suffix(".tikz").write_text(export(inp, "tikz"))
-    try:
-        return base.with_suffix(".json").resolve().relative_to(ROOT).as_posix()
-    except ValueError:
-        return base.with_suffix(".json").as_posix()
-
-
 def run_suite(
     profile: str = "full",
     bounds_path: str | os.PathLike = DEFAULT_BOUNDS,
@@ -240,28 +210,18 @@ def run_suite(
             fields = {"box": bound.get("box"), "method": bound.get("method", "?"), "verdict": "unknown",
                       "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
             cex, detail = None, None
-        rec = {"id": e.id, "profile": profile, "family": e.family, "section": e.section,
-               "statement": e.statement, "reading": e.reading, "counterexample": None, **fields}
-        rec["counterexample"] = None
-        if out is not None and cex is not None:
-            rec["counterexample"] = export_counterexample(e, cex, detail, out, profile)
-        if isinstance(cex, Configuration):
-            rec["counterexample_robots"] = [[x, y] for x, y in cex.robots()]
+        cex_file = write_profile_counterexample(e, cex, detail, out, profile) if out is not None else None
+        rec = profile_record(e, profile, fields, cex, cex_file)
         records.append(rec)
         if on_record:
             on_record(rec)
         if out is not None:
-            _write_partial(out, profile, records)
+            write_partial(out, profile, records)
     return records
 
 
-def _write_partial(out: Path, profile: str, records: list[dict]) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    (out / f".partial-{profile}.json").write_text(json.dumps(records, indent=1, sort_keys=True))
-
-
 # ---------------------------------------------------------------------------------------
-# results file, comparison, report
+# the committed results, comparison
 # ---------------------------------------------------------------------------------------
 def load_results(path: str | os.PathLike) -> dict:
     try:
@@ -273,22 +233,6 @@ def load_results(path: str | os.PathLike) -> dict:
         raise SuiteError(f"results file {path} is not JSON: {exc.msg}") from None
     if not isinstance(data, dict) or "records" not in data:
         raise SuiteError(f"results file {path} has no 'records' list")
-    return data
-
-
-def merge_results(path: Path, profile: str, records: list[dict]) -> dict:
-    """Replace the records of ``profile`` in the results file, keeping the other profile's."""
-    old = []
-    if path.exists():
-        try:
-            old = [r for r in load_results(path)["records"] if r.get("profile") != profile]
-        except SuiteError:
-            old = []
-    order = {"full": 0, "quick": 1}
-    merged = sorted(old + records, key=lambda r: order.get(r["profile"], 2))  # stable: run order kept
-    data = {"tool": "minmax-verify", "paper": "Min-Max Gathering on Infinite Grid", "records": merged}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     return data
 
 
@@ -318,113 +262,3 @@ def compare(committed: list[dict], fresh: list[dict], profile: str) -> list[str]
     return diffs
 
 
-SECTION_TITLES = {
-    "2": "Section 2: models and definitions",
-    "3": "Section 3: technical difficulties (observations)",
-    "3.1": "Section 3.1: characterisation of the min-max nodes",
-    "3.2": "Section 3.2: impossibility results",
-    "4": "Section 4: the algorithm (claims about configurations)",
-    "5": "Section 5: correctness of Gathering() (model checker)",
-}
-
-
-def explain(rec: dict) -> str:
-    """One sentence for a verdict that is not 'holds'."""
-    v = rec["verdict"]
-    bound = f"box {rec.get('box')}" + (f", robots {rec['robots'][0]}-{rec['robots'][1]}" if rec.get("robots") else "")
-    if v == "counterexample" and rec.get("family") == "algorithm":
-        n = len(rec.get("counterexample_robots") or [])
-        return (f"Fails: from the initial configuration below ({n} robots) some execution violates the reading "
-                f"({rec['reading']}): {rec.get('message') or 'see the trace'}. The shortest such trace is in the "
-                "JSON file; `verify replay` re-executes it.")
-    if v == "counterexample":
-        n = len(rec.get("counterexample_robots") or [])
-        who = f"a configuration of {n} robots" if n else "an execution"
-        return f"Fails: {who} meets the hypothesis but not the conclusion of the reading ({rec['reading']})."
-    if v == "vacuous":
-        return f"Vacuous at {bound}: no configuration meets the hypothesis of the reading ({rec['reading']})."
-    if v == "unknown":
-        why = rec.get("error") or "the method could not decide within its time cap"
-        return f"Unknown at {bound}: {why}."
-    if v == "no-witness":
-        return f"No configuration in {bound} shows what the claim says can happen."
-    if v == "witness":
-        return "Shown possible by the witness below."
-    return ""
-
-
-DEFAULT_FINDINGS = ROOT / "specs" / "findings.toml"
-
-
-def load_findings(path: str | os.PathLike = DEFAULT_FINDINGS) -> dict[str, str]:
-    """The hand-written explanations of specs/findings.toml (claim id -> text)."""
-    try:
-        with open(path, "rb") as fh:
-            return {k: " ".join(str(v).split()) for k, v in tomllib.load(fh).items()}
-    except FileNotFoundError:
-        return {}
-
-
-def write_report(data: dict, path: Path, findings: dict[str, str] | None = None) -> None:
-    from ..paper.analysis import picture
-
-    findings = load_findings() if findings is None else findings
-
-    lines = ["# minmax-verify: verdicts on the claims of *Min-Max Gathering on Infinite Grid*", ""]
-    lines.append("Generated by `verify all`; bounds in `specs/bounds.toml`; one record per claim, reading and "
-                 "profile in `results/claims.json`. Verdicts: holds / counterexample / vacuous / unknown "
-                 "(universal claims), witness / no-witness (existential claims). A counterexample has been "
-                 "re-checked by the plain Python definitions; \"holds\" means within the stated bound only.")
-    lines.append("")
-    lines.append("Also: the model checker's sweep of Gathering() by class with its rule coverage "
-                 "(`checker/algorithm-gathering-n9-b4-async.md`), the algorithm's rules and readings with the "
-                 "findings F1-F5 (`specs/algorithm.md`), the readings of every claim (`verify claims`, "
-                 "`specs/configuration_claims.py`), the paper's figures rebuilt (`figures/README.md`).")
-    lines.append("")
-    recs = data["records"]
-    profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
-    for profile in profiles:
-        prs = [r for r in recs if r["profile"] == profile]
-        if not prs:
-            continue
-        lines.append(f"## Profile `{profile}`")
-        lines.append("")
-        counts: dict[str, int] = {}
-        for r in prs:
-            counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
-        lines.append("Totals: " + ", ".join(f"{v} {c}" for v, c in sorted(counts.items())))
-        lines.append("")
-        sections = sorted({r["section"] for r in prs}, key=lambda s: [int(x) for x in s.split(".")])
-        for sec in sections:
-            lines.append(f"### {SECTION_TITLES.get(sec, 'Section ' + sec)}")
-            lines.append("")
-            lines.append("| claim | statement | bound | method | verdict | seconds |")
-            lines.append("|---|---|---|---|---|---|")
-            for r in [r for r in prs if r["section"] == sec]:
-                bound = f"box {r.get('box')}" + (f", n {r['robots'][0]}-{r['robots'][1]}" if r.get("robots") else "")
-                verdict = f"**{r['verdict']}**" if r["verdict"] not in ("holds", "witness") else r["verdict"]
-                method = r["method"]
-                for c in r.get("cross_checks") or []:
-                    method += f"; {c['method']} box {c['box']}: {c['verdict']}"
-                cells = [r["id"], r["statement"], bound, method, verdict, str(r["seconds"])]
-                lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
-            lines.append("")
-            for r in [r for r in prs if r["section"] == sec and r["verdict"] not in ("holds",)]:
-                lines.append(f"**{r['id']}** ({r['verdict']}). {explain(r)}")
-                if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
-                    lines.append("")
-                    lines.append(f"Why: {findings[r['id']]}")
-                if r.get("counterexample_robots"):
-                    R = Configuration([tuple(p) for p in r["counterexample_robots"]])
-                    lines.append("")
-                    lines.append("```")
-                    lines.append(picture(R))
-                    lines.append("```")
-                    lines.append(f"Robots: `{' '.join(f'{x},{y}' for x, y in R.robots())}` "
-                                 "(`o` robot, `*` min-max node, `O` robot on a min-max node).")
-                if r.get("counterexample"):
-                    svg = Path(r["counterexample"]).with_suffix(".svg").as_posix()
-                    rel = svg[len("results/"):] if svg.startswith("results/") else svg
-                    lines.append(f"Files: [{rel}]({rel}), JSON and TikZ beside it.")
-                lines.append("")
-    path.write_text("\n".join(lines) + "\n")

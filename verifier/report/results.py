@@ -1,0 +1,540 @@
+"""The results of the checks, one pipeline for ``verify all`` and ``verify claims --box B``.
+
+* records: ``verify all`` keeps one per claim, reading and profile in ``claims.json``
+  (:func:`merge_results`); ``verify claims --box B`` one per claim and run (method, box,
+  robots) in ``claims-by-box.json`` (:func:`merge_box_record`).  Both files are read by
+  :func:`read_records` and written by :func:`write_json`;
+* Markdown: ``REPORT.md`` (:func:`write_report`) and ``claims-by-box.md``
+  (:func:`render_box_markdown`), written by :func:`write_text`;
+* counterexample files: JSON and its pictures (SVG, TikZ), by
+  :func:`write_counterexample_files`, named after :func:`slug`;
+* explanations of verdicts other than "holds": :func:`explain_record` (from a record of
+  ``verify all``) and :func:`explain_verdict` (from a :class:`~verifier.claims.verdict.Verdict`
+  and its claim, with what the definitions compute on the counterexample).
+
+Every file is written atomically (a temporary file, then a rename).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import tomllib
+from pathlib import Path
+from typing import Iterable
+
+from ..claims.dispatch import mer_side
+from ..claims.registry import Claim
+from ..claims.verdict import Verdict
+from ..paper.analysis import picture
+from ..paper.configuration import Configuration
+from ..paper.definitions import gm_class, minmax_nodes
+from ..paper.symmetry import automorphisms, canonical_form
+from .catalogue import all_claims
+from .export import ExportInput, export, load_export_input
+
+ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_RESULTS = ROOT / "results"
+
+
+# ---------------------------------------------------------------------------------------
+# files, shared by both commands
+# ---------------------------------------------------------------------------------------
+def slug(claim_id: str, keep: str = "") -> str:
+    """A file name for a claim id: lower case, every run of other characters than letters,
+    digits and those of ``keep`` replaced by ``-``.  ``verify all`` keeps nothing
+    (``corollary-2-1``), the files of ``verify claims --box`` and ``verify lemma N --export``
+    keep dots (``corollary-2.1-box4-enum``)."""
+    return re.sub(rf"[^a-z0-9{re.escape(keep)}]+", "-", claim_id.lower()).strip("-")
+
+
+def write_text(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` atomically (a temporary file beside it, then a rename)."""
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def write_json(path: Path, data) -> None:
+    """``data`` as JSON (indent 1, sorted keys, a final newline), atomically."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_text(path, json.dumps(data, indent=1, sort_keys=True, default=str) + "\n")
+
+
+def read_records(path: Path) -> list[dict]:
+    """The records of a results file; none when it is missing or unreadable."""
+    if not path.exists():
+        return []
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError):
+        return []
+    return list(data.get("records", [])) if isinstance(data, dict) else []
+
+
+def write_counterexample_files(base: Path, payload: dict, formats: Iterable[str],
+                               picture_of: ExportInput | None = None) -> Path:
+    """Write ``base.json`` (``payload``) and one picture per format (``svg``, ``tikz``) beside
+    it: of ``picture_of``, or else of the JSON itself (a configuration or a trace, read as
+    ``verify export`` reads it).  Returns the path of the JSON file."""
+    base.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(payload, indent=1, sort_keys=True, default=str) + "\n"
+    jpath = base.parent / f"{base.name}.json"
+    write_text(jpath, text)
+    inp = picture_of if picture_of is not None else load_export_input(text)
+    for fmt in formats:
+        write_text(base.parent / f"{base.name}.{fmt}", export(inp, fmt))
+    return jpath
+
+
+def section_key(section: str) -> list[int]:
+    """Sections in the paper's order: "2" < "3" < "3.1" < "3.2" < "4"."""
+    return [int(x) for x in section.split(".")]
+
+
+# ---------------------------------------------------------------------------------------
+# explanations of verdicts
+# ---------------------------------------------------------------------------------------
+def _aut_text(a) -> str:
+    d = a.describe()
+    if a.kind == "reflection":
+        return f"reflection in {d['equation']} ({a.axis} axis through {d['through']})"
+    return f"rotation by {d['angle']} about ({d['center'][0]}, {d['center'][1]}) ({'an' if a.center_kind == 'edge' else 'a'} {a.center_kind})"
+
+
+def describe(R: Configuration) -> str:
+    """A short description of R in the paper's terms (for explanations)."""
+    auts = automorphisms(R)
+    sym = "asymmetric" if not auts else "symmetries: " + "; ".join(_aut_text(a) for a in auts)
+    return f"|V_M| = {len(minmax_nodes(R))}, G_M is {gm_class(R)}, {sym}"
+
+
+def diagnose(claim: Claim, R: Configuration) -> str:
+    """What, computed from the definitions, breaks the conclusion on R (a clause, or '')."""
+    from ..paper.definitions import (BOUNDARY_NAMES, Diamond, intersection_rectangle, occupied_boundaries,
+                               radius, weber_nodes)
+    from ..paper.grid import rotated
+    from ..paper.symmetry import is_partitive
+
+    base = claim.id.split("/")[0]
+    if base.startswith("observation 4"):
+        ir = intersection_rectangle(R)
+        outside = [v for v in R.nodes if not ir.contains(v)]
+        empty = [name for name in ("u_lo", "u_hi", "w_lo", "w_hi")
+                 if not any(rotated(v)[0 if name[0] == "u" else 1] == getattr(ir, name) for v in R.nodes)]
+        parts = []
+        if outside:
+            parts.append(f"robots outside IR: {outside}")
+        if empty:
+            parts.append(f"IR = [{ir.u_lo}, {ir.u_hi}] x [{ir.w_lo}, {ir.w_hi}] in (u, w) = (x+y, x-y) has no robot "
+                         f"on its side(s) {', '.join(empty)}")
+        return "; ".join(parts)
+    if claim.conclusion is not None and getattr(claim.conclusion, "__name__", "") == "partitive":
+        auts = automorphisms(R)
+        return ("no automorphism is partitive (" + "; ".join(
+            f"{_aut_text(a)} {'is partitive' if is_partitive(a) else 'fixes a grid node'}" for a in auts) + ")")
+    if claim.id == "remark rotation-weber":
+        return f"the Weber nodes are {weber_nodes(R)}"
+    if claim.id.startswith("remark i1-"):
+        (m,) = minmax_nodes(R)
+        occ = occupied_boundaries(R, Diamond(m, radius(R)))
+        return (f"the MED centred at the min-max node {m} has robots only on the boundaries "
+                f"{', '.join(b for b in BOUNDARY_NAMES if b in occ)}")
+    return ""
+
+
+def explain_verdict(v: Verdict, claim: Claim) -> str:
+    """One sentence saying what a non-'holds' verdict means for this claim (the explanation of
+    a record of ``verify claims --box B``)."""
+    lo, hi = v.robots or (None, None)
+    rng = f"{lo}-{hi} robots" if lo != hi else f"{lo} robots"
+    d = v.detail if isinstance(v.detail, dict) else {}
+    if v.verdict == "counterexample":
+        R = v.counterexample
+        small = "a smallest" if d.get("minimal") else "a"
+        hyp = _hyp(claim)
+        why = diagnose(claim, R)
+        return (f"{small.capitalize()} counterexample has {R.n} robots in a box of side {mer_side(R)}: "
+                + (f"it meets the hypothesis ({hyp}) and breaks the conclusion" if hyp else "it breaks the claim")
+                + f"; {describe(R)}" + (f"; {why}" if why else "") + ".")
+    if v.verdict == "vacuous":
+        return (f"No configuration with {rng} inside a {v.box}x{v.box} box meets the hypothesis "
+                f"({_hyp(claim) or claim.reading}), so the claim says nothing there.")
+    if v.verdict == "witness":
+        R = v.counterexample
+        w = d.get("witness")
+        small = "a smallest" if d.get("minimal") else "a (not proven smallest)"
+        return (f"Existential claim, shown by {small} witness with {R.n} robots in a box of side "
+                f"{mer_side(R)}; {describe(R)}" + (f"; witness: {json.dumps(w, default=str)}." if w else "."))
+    if v.verdict == "no-witness":
+        return f"No configuration with {rng} inside a {v.box}x{v.box} box is a witness."
+    reason = d.get("reason") or "; ".join(v.notes) or "the method could not decide"
+    return f"Undecided at box {v.box}: {reason}."
+
+
+def _hyp(claim: Claim) -> str:
+    """The hypothesis part of the reading ('' when the claim has none)."""
+    r = claim.reading
+    return r.split("=>")[0].strip() if "=>" in r else ""
+
+
+def explain_record(rec: dict) -> str:
+    """One sentence for a verdict that is not 'holds', from a record of ``verify all``."""
+    v = rec["verdict"]
+    bound = f"box {rec.get('box')}" + (f", robots {rec['robots'][0]}-{rec['robots'][1]}" if rec.get("robots") else "")
+    if v == "counterexample" and rec.get("family") == "algorithm":
+        n = len(rec.get("counterexample_robots") or [])
+        return (f"Fails: from the initial configuration below ({n} robots) some execution violates the reading "
+                f"({rec['reading']}): {rec.get('message') or 'see the trace'}. The shortest such trace is in the "
+                "JSON file; `verify replay` re-executes it.")
+    if v == "counterexample":
+        n = len(rec.get("counterexample_robots") or [])
+        who = f"a configuration of {n} robots" if n else "an execution"
+        return f"Fails: {who} meets the hypothesis but not the conclusion of the reading ({rec['reading']})."
+    if v == "vacuous":
+        return f"Vacuous at {bound}: no configuration meets the hypothesis of the reading ({rec['reading']})."
+    if v == "unknown":
+        why = rec.get("error") or "the method could not decide within its time cap"
+        return f"Unknown at {bound}: {why}."
+    if v == "no-witness":
+        return f"No configuration in {bound} shows what the claim says can happen."
+    if v == "witness":
+        return "Shown possible by the witness below."
+    return ""
+
+
+# ---------------------------------------------------------------------------------------
+# verify all: one record per claim, reading and profile (claims.json, REPORT.md)
+# ---------------------------------------------------------------------------------------
+def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str = "full") -> str | None:
+    """Write JSON, SVG and TikZ of a counterexample (a Configuration) or a trace (a dict):
+    ``counterexamples/<claim>.*`` for the full profile, ``counterexamples/<profile>/<claim>.*``
+    for any other."""
+    if cex is None:
+        return None
+    cdir = out_dir / "counterexamples" if profile == "full" else out_dir / "counterexamples" / profile
+    base = cdir / slug(entry.id)
+    if isinstance(cex, Configuration):
+        payload = {"claim": entry.id, "statement": entry.statement, "reading": entry.reading,
+                   "robots": [[x, y] for x, y in cex.robots()], "detail": detail}
+    else:
+        payload = dict(cex)
+        payload.setdefault("claim", entry.id)
+    jpath = write_counterexample_files(base, payload, ("svg", "tikz"))
+    try:
+        return jpath.resolve().relative_to(ROOT).as_posix()
+    except ValueError:
+        return jpath.as_posix()
+
+
+def profile_record(entry, profile: str, fields: dict, cex, cex_file: str | None) -> dict:
+    """The record of one claim of ``verify all``: the claim, the profile, the fields of its
+    check, the path of its counterexample files and its robots."""
+    rec = {"id": entry.id, "profile": profile, "family": entry.family, "section": entry.section,
+           "statement": entry.statement, "reading": entry.reading, "counterexample": None, **fields}
+    rec["counterexample"] = cex_file
+    if isinstance(cex, Configuration):
+        rec["counterexample_robots"] = [[x, y] for x, y in cex.robots()]
+    return rec
+
+
+def partial_path(out: Path, profile: str) -> Path:
+    """Where an unfinished ``verify all`` keeps the records computed so far."""
+    return out / f".partial-{profile}.json"
+
+
+def write_partial(out: Path, profile: str, records: list[dict]) -> None:
+    write_json(partial_path(out, profile), records)
+
+
+def merge_results(path: Path, profile: str, records: list[dict]) -> dict:
+    """Replace the records of ``profile`` in the results file, keeping the other profile's."""
+    old = [r for r in read_records(path) if r.get("profile") != profile]
+    order = {"full": 0, "quick": 1}
+    merged = sorted(old + records, key=lambda r: order.get(r["profile"], 2))  # stable: run order kept
+    data = {"tool": "minmax-verify", "paper": "Min-Max Gathering on Infinite Grid", "records": merged}
+    write_json(path, data)
+    return data
+
+
+PROFILE_SECTION_TITLES = {
+    "2": "Section 2: models and definitions",
+    "3": "Section 3: technical difficulties (observations)",
+    "3.1": "Section 3.1: characterisation of the min-max nodes",
+    "3.2": "Section 3.2: impossibility results",
+    "4": "Section 4: the algorithm (claims about configurations)",
+    "5": "Section 5: correctness of Gathering() (model checker)",
+}
+
+DEFAULT_FINDINGS = ROOT / "specs" / "findings.toml"
+
+
+def load_findings(path: str | os.PathLike = DEFAULT_FINDINGS) -> dict[str, str]:
+    """The hand-written explanations of specs/findings.toml (claim id -> text)."""
+    try:
+        with open(path, "rb") as fh:
+            return {k: " ".join(str(v).split()) for k, v in tomllib.load(fh).items()}
+    except FileNotFoundError:
+        return {}
+
+
+def write_report(data: dict, path: Path, findings: dict[str, str] | None = None) -> None:
+    findings = load_findings() if findings is None else findings
+
+    lines = ["# minmax-verify: verdicts on the claims of *Min-Max Gathering on Infinite Grid*", ""]
+    lines.append("Generated by `verify all`; bounds in `specs/bounds.toml`; one record per claim, reading and "
+                 "profile in `results/claims.json`. Verdicts: holds / counterexample / vacuous / unknown "
+                 "(universal claims), witness / no-witness (existential claims). A counterexample has been "
+                 "re-checked by the plain Python definitions; \"holds\" means within the stated bound only.")
+    lines.append("")
+    lines.append("Also: the model checker's sweep of Gathering() by class with its rule coverage "
+                 "(`checker/algorithm-gathering-n9-b4-async.md`), the algorithm's rules and readings with the "
+                 "findings F1-F5 (`specs/algorithm.md`), the readings of every claim (`verify claims`, "
+                 "`specs/configuration_claims.py`), the paper's figures rebuilt (`figures/README.md`).")
+    lines.append("")
+    recs = data["records"]
+    profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
+    for profile in profiles:
+        prs = [r for r in recs if r["profile"] == profile]
+        if not prs:
+            continue
+        lines.append(f"## Profile `{profile}`")
+        lines.append("")
+        counts: dict[str, int] = {}
+        for r in prs:
+            counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
+        lines.append("Totals: " + ", ".join(f"{v} {c}" for v, c in sorted(counts.items())))
+        lines.append("")
+        sections = sorted({r["section"] for r in prs}, key=section_key)
+        for sec in sections:
+            lines.append(f"### {PROFILE_SECTION_TITLES.get(sec, 'Section ' + sec)}")
+            lines.append("")
+            lines.append("| claim | statement | bound | method | verdict | seconds |")
+            lines.append("|---|---|---|---|---|---|")
+            for r in [r for r in prs if r["section"] == sec]:
+                bound = f"box {r.get('box')}" + (f", n {r['robots'][0]}-{r['robots'][1]}" if r.get("robots") else "")
+                verdict = f"**{r['verdict']}**" if r["verdict"] not in ("holds", "witness") else r["verdict"]
+                method = r["method"]
+                for c in r.get("cross_checks") or []:
+                    method += f"; {c['method']} box {c['box']}: {c['verdict']}"
+                cells = [r["id"], r["statement"], bound, method, verdict, str(r["seconds"])]
+                lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+            lines.append("")
+            for r in [r for r in prs if r["section"] == sec and r["verdict"] not in ("holds",)]:
+                lines.append(f"**{r['id']}** ({r['verdict']}). {explain_record(r)}")
+                if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
+                    lines.append("")
+                    lines.append(f"Why: {findings[r['id']]}")
+                if r.get("counterexample_robots"):
+                    R = Configuration([tuple(p) for p in r["counterexample_robots"]])
+                    lines.append("")
+                    lines.append("```")
+                    lines.append(picture(R))
+                    lines.append("```")
+                    lines.append(f"Robots: `{' '.join(f'{x},{y}' for x, y in R.robots())}` "
+                                 "(`o` robot, `*` min-max node, `O` robot on a min-max node).")
+                if r.get("counterexample"):
+                    svg = Path(r["counterexample"]).with_suffix(".svg").as_posix()
+                    rel = svg[len("results/"):] if svg.startswith("results/") else svg
+                    lines.append(f"Files: [{rel}]({rel}), JSON and TikZ beside it.")
+                lines.append("")
+    write_text(path, "\n".join(lines) + "\n")
+
+
+def write_profile(results_dir: Path, profile: str, records: list[dict]) -> tuple[Path, Path]:
+    """Merge the records of a finished ``verify all`` into ``claims.json``, rewrite
+    ``REPORT.md`` and drop the partial file; returns the paths of the two files."""
+    claims_json, report = results_dir / "claims.json", results_dir / "REPORT.md"
+    data = merge_results(claims_json, profile, records)
+    write_report(data, report)
+    partial = partial_path(results_dir, profile)
+    if partial.exists():
+        partial.unlink()
+    return claims_json, report
+
+
+# ---------------------------------------------------------------------------------------
+# verify claims --box B: one record per claim and run (claims-by-box.json, claims-by-box.md)
+# ---------------------------------------------------------------------------------------
+BOX_SECTION_TITLES = {
+    "2": "Section 2 (model, views)",
+    "3": "Section 3 (min-max nodes: observations)",
+    "3.1": "Section 3.1 (characterisation of min-max nodes)",
+    "3.2": "Section 3.2 (impossibility)",
+    "4": "Section 4 (remarks used by the algorithm)",
+}
+LEGEND = "o robot, * min-max node, O robot on a min-max node"
+
+# `verify claims --box B` keeps one column per run (method, box, robots) in these files;
+# results/claims.json and REPORT.md belong to `verify all` (one record per claim and profile).
+RUNS_JSON = "claims-by-box.json"
+RUNS_MD = "claims-by-box.md"
+
+
+def run_label(method: str, box: int, robots) -> str:
+    return f"{method} box {box}" + (f" robots {robots[0]}-{robots[1]}" if robots else "")
+
+
+def write_box_counterexample(v: Verdict, claim: Claim, directory: Path, robots=None) -> str | None:
+    """Write the counterexample / witness of v as JSON and SVG; return the JSON path.
+    ``robots``: the requested range, when given, is part of the file name."""
+    if v.counterexample is None:
+        return None
+    base = f"{slug(claim.id, keep='.')}-box{v.box}-{v.method}" + (f"-robots{robots[0]}-{robots[1]}" if robots else "")
+    R = v.counterexample
+    data = {"claim": claim.id, "statement": claim.statement, "box": v.box, "method": v.method,
+            "verdict": v.verdict, "robots": [[x, y] for x, y in R.robots()],
+            "minmax_nodes": [[x, y] for x, y in minmax_nodes(R)], "detail": v.detail}
+    title = f"{claim.id}: {v.verdict} ({R.n} robots, box {v.box}, {v.method})"
+    return str(write_counterexample_files(directory / base, data, ("svg",), ExportInput(config=R, title=title)))
+
+
+def box_record(claim: Claim, v: Verdict, run: str, requested, cx_file: str | None) -> dict:
+    d = v.detail if isinstance(v.detail, dict) else {}
+    return {
+        "claim": claim.id,
+        "section": claim.section,
+        "statement": claim.statement,
+        "reading": claim.reading,
+        "box": v.box,
+        "method": v.method,
+        "run": run,
+        "robots_requested": list(requested) if requested else None,
+        "robots": list(v.robots) if v.robots else None,
+        "verdict": v.verdict,
+        "seconds": round(v.seconds, 3),
+        "configurations": v.configurations,
+        "hypothesis_met": v.hypothesis_met,
+        "counterexample": [[x, y] for x, y in v.counterexample.robots()] if v.counterexample else None,
+        "counterexample_file": cx_file,
+        "smallest": {k: d[k] for k in ("n", "mer_side", "minimal") if k in d} or None,
+        "witness": d.get("witness"),
+        "reason": d.get("reason"),
+        "error": None,
+        "explanation": explain_verdict(v, claim) if v.verdict != "holds" else None,
+        "notes": v.notes,
+    }
+
+
+def merge_box_record(rec: dict, out: Path) -> None:
+    """Put one record into OUT/claims-by-box.json (replacing the same claim and run) and rewrite
+    claims-by-box.md; the file is re-read under a lock each time, so runs in parallel do not lose
+    each other's records."""
+    import fcntl
+    import hashlib
+    import tempfile
+
+    tag = hashlib.sha1(str(out.resolve()).encode()).hexdigest()[:12]
+    with open(Path(tempfile.gettempdir()) / f"minmax-claims-{tag}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        records = [r for r in read_records(out / RUNS_JSON)
+                   if not (r["run"] == rec["run"] and r["claim"] == rec["claim"])]
+        write_box_results(records + [rec], out)
+
+
+def write_box_results(records: list[dict], out: Path) -> None:
+    order = {cid: i for i, cid in enumerate(all_claims())}
+    records.sort(key=lambda r: (order.get(r["claim"], 10**6), r["run"]))
+    write_json(out / RUNS_JSON, {"records": records})
+    write_text(out / RUNS_MD, render_box_markdown(records))
+
+
+def render_box_markdown(records: list[dict]) -> str:
+    claims = all_claims()
+    runs = sorted({r["run"] for r in records}, key=lambda s: (s.split()[0] != "enum", s))
+    by = {(r["claim"], r["run"]): r for r in records}
+    lines = ["# Verdicts of the paper's configuration claims", "",
+             "Generated by `verify claims --box B --method M` (one column per run). Each verdict comes from a "
+             "check that can fail: enumeration of every configuration of the box up to the grid's symmetries "
+             "(`enum`), the z3 encoding (`smt`), or both required to agree (`both`). Counterexamples are the "
+             "smallest found (fewest robots, then smallest box) and are re-checked with the Python definitions; "
+             "JSON and SVG files under `counterexamples/`. Robot counts start at each claim's `min_robots`.", ""]
+    sections: dict[str, list[Claim]] = {}
+    for c in claims.values():
+        if any((c.id, run) in by for run in runs):
+            sections.setdefault(c.section, []).append(c)
+    for sec in sorted(sections, key=section_key):
+        lines += [f"## {BOX_SECTION_TITLES.get(sec, 'Section ' + sec)}", ""]
+        lines.append("| claim | statement | " + " | ".join(runs) + " |")
+        lines.append("|---|---|" + "---|" * len(runs))
+        for c in sections[sec]:
+            cells = []
+            for run in runs:
+                r = by.get((c.id, run))
+                if r is None:
+                    cells.append("")
+                    continue
+                cell = f"{r['verdict']} ({r['seconds']:.1f} s)"
+                if r["verdict"] not in ("holds",):
+                    cell = f"**{r['verdict']}** ({r['seconds']:.1f} s)"
+                cells.append(cell)
+            lines.append(f"| {c.id} | {c.statement.replace('|', '/')} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines += ["## Every verdict other than 'holds'", ""]
+    for cid in claims:
+        recs = [r for r in records if r["claim"] == cid and r["verdict"] != "holds"]
+        if not recs:
+            continue
+        c = claims[cid]
+        lines += [f"### {cid}", "", f"*{c.statement}*  ", f"Reading: {c.reading}", ""]
+        drawn: dict = {}
+        recs.sort(key=lambda r: runs.index(r["run"]) if r["run"] in runs else 99)
+        for r in recs:
+            fig = ""
+            text = r.get("explanation") or ""
+            if r["counterexample"]:
+                R = Configuration([tuple(p) for p in r["counterexample"]])
+                key = canonical_form(R)
+                if key not in drawn:
+                    drawn[key] = len(drawn) + 1
+                    fig = f" (figure {cid} #{drawn[key]} below)"
+                else:
+                    fig = ""
+                    text = (f"The same {r['verdict']} as figure #{drawn[key]} (up to the grid's symmetries)"
+                            + (", a smallest one." if (r.get("smallest") or {}).get("minimal") else "."))
+            err = f" **Checker error:** {r['error']}." if r.get("error") else ""
+            lines.append(f"- **{r['run']}: {r['verdict']}**{fig}. {text}{err}")
+        lines.append("")
+        shown: set = set()
+        for r in recs:
+            if not r["counterexample"]:
+                continue
+            R = Configuration([tuple(p) for p in r["counterexample"]])
+            key = canonical_form(R)
+            if key in shown:
+                continue
+            shown.add(key)
+            lines += ["```", f"{cid} #{drawn[key]} ({r['run']}): robots {' '.join(f'{x},{y}' for x, y in R.robots())}",
+                      picture(R), f"({LEGEND})", "```"]
+            if r.get("counterexample_file"):
+                f = r["counterexample_file"]
+                lines.append(f"Files: `{os.path.relpath(f, 'results') if f.startswith('results') else f}` (and `.svg`).")
+            lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def rerender_box(out: Path) -> int:
+    """Recompute every record's explanation from its stored counterexample and rewrite
+    claims-by-box.json / claims-by-box.md (after a change of the wording; verdicts are not recomputed)."""
+    records = read_records(out / RUNS_JSON)
+    registry = all_claims()
+    for r in records:
+        c = registry.get(r["claim"])
+        if c is None or r["verdict"] == "holds":
+            continue
+        R = Configuration([tuple(p) for p in r["counterexample"]]) if r["counterexample"] else None
+        detail = {"minimal": (r.get("smallest") or {}).get("minimal"), "witness": r.get("witness"),
+                  "reason": r.get("reason")}
+        v = Verdict(claim=c.id, box=r["box"], method=r["method"], verdict=r["verdict"], seconds=r["seconds"],
+                    counterexample=R, detail=detail, robots=tuple(r["robots"]) if r["robots"] else None,
+                    notes=list(r.get("notes") or []))
+        r["explanation"] = explain_verdict(v, c)
+    write_box_results(records, out)
+    return len(records)
+
+
+def write_trace_files(claim_id: str, trace: dict, directory: Path) -> str:
+    """``verify lemma N --export DIR``: the counterexample trace of an algorithm claim as JSON,
+    SVG and TikZ; returns the path of the JSON file."""
+    return str(write_counterexample_files(directory / slug(claim_id, keep="."), trace, ("svg", "tikz")))
