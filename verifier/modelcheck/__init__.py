@@ -1,1 +1,12 @@
-"""verifier.modelcheck (see verifier/__init__.py)."""
+"""The executions of a robot algorithm, explored exhaustively: the Look-Compute-Move model of
+Section 2 under ASYNC, SSYNC and FSYNC, the algorithm Gathering() of Section 4 (from
+``models``), and its correctness claims of Section 5 (Lemmas 25-41, Theorem 3).
+
+* :mod:`.engine`: the explicit-state model checker, its semantics and its properties;
+* :mod:`.trace`: counterexample traces (format, rendering) and their replay;
+* :mod:`.sweep`: every initial configuration of a box, and the algorithm claims over it;
+* :mod:`.simulate`: random fair schedules, for sizes beyond exhaustive search.
+
+Imports :mod:`verifier.paper` and ``models``.  The algorithm claims (``specs/``) are handed
+over as parameters by :mod:`verifier.report.catalogue`.
+"""

@@ -1,9 +1,11 @@
-"""The z3 (SMT) checker of the claims registry (issue 5).
+"""The z3 (SMT) checker of the configuration claims (issue 5).
 
 * :mod:`.encoding` -- the literal encoding of the definitions over a B x B box;
-* :mod:`.fast` -- a faster encoding of the radius and V_M (rotated coordinates);
-* :mod:`.claims` -- ``ENCODERS``: every registry entry as z3 formulas;
+* :mod:`.rotated` -- a faster encoding of the radius and V_M (rotated coordinates);
+* :mod:`.encoders` -- ``ENCODERS``: every registry entry as z3 formulas;
 * :mod:`.solve` -- :func:`check_smt`, building, solving, decoding and re-checking.
+
+Part of :mod:`verifier.claims`: imports :mod:`verifier.paper` and :mod:`verifier.claims`.
 """
 
 from .solve import check_smt  # noqa: F401
