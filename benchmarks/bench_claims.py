@@ -10,7 +10,7 @@ run keeps what it measured; --resume skips the measurements already in the JSON.
 * enum: the full bound (every robot count from the entry's min_robots); it is not started
   when it would look at more than 10^9 subsets (recorded as ``not run`` with that number),
   and is stopped at the cap (``unknown``, recorded as capped).
-* smt: verifier.smt.check_smt with ``timeout = cap`` (its time budget covers all its
+* smt: verifier.claims.smt.check_smt with ``timeout = cap`` (its time budget covers all its
   queries, the shrinking of a counterexample included).
 
 The aim of issue 5 is every entry at box 9 by smt within 60 s on this 2-core machine.
@@ -47,7 +47,7 @@ def measure(claim, box: int, method: str, cap: float) -> dict:
                        reason=f"would look at {scan:.2e} subsets")
             return rec
     if method == "smt" and not smt_available():
-        rec.update(verdict="not run", seconds=None, capped=False, reason="verifier.smt not available")
+        rec.update(verdict="not run", seconds=None, capped=False, reason="verifier.claims.smt not available")
         return rec
     t0 = time.monotonic()
     try:

@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/bench_smt.py --boxes 4 5 7 9 --cap 60 --out results/smt_bench.json
 
-Each (entry, box) is one call of :func:`verifier.smt.check_smt` with ``timeout=cap`` (solver
+Each (entry, box) is one call of :func:`verifier.claims.smt.check_smt` with ``timeout=cap`` (solver
 time; building the encoding is extra and included in the seconds reported).  Results are
 written after every entry, and a rerun skips the pairs already in the output file, so the
 run can be interrupted (Ctrl-C) without losing work.  The 1-minute load average is recorded

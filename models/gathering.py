@@ -4,7 +4,7 @@
 the robot's local frame, the robot at the origin.  Everything is decided from that snapshot:
 
 1. the snapshot is moved to a canonical position (translation + one of the 8 symmetries,
-   :func:`canonical_cells`, as :func:`verifier.symmetry.canonical_transform`), a *plan* for the whole configuration is
+   :func:`canonical_cells`, as :func:`verifier.paper.symmetry.canonical_transform`), a *plan* for the whole configuration is
    computed there (which robots move and their ranked steps; :func:`plan_configuration`), and
    the robot reads its own entry and maps it back to its frame.  Every choice in the plan
    uses frame-independent quantities (distances, min-max nodes, views of the key corner), so
@@ -641,7 +641,7 @@ class GatheringModel:
 
 def canonical_cells(cells) -> tuple:
     """(g, t, key): the canonical position of a snapshot's cells under the 8 symmetries and
-    translations (the same choice as :func:`verifier.symmetry.canonical_transform`: the
+    translations (the same choice as :func:`verifier.paper.symmetry.canonical_transform`: the
     lexicographically least sorted tuple of (x, y, lambda), first g in SYMMETRIES order), on
     plain tuples for speed.  v -> g(v) + t maps the snapshot onto ``key``."""
     best = None

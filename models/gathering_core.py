@@ -9,7 +9,7 @@ counts: a node's label is lambda (1 single robot, 2 multiplicity).
 * :func:`select` is the paper's universal selection: "the robot closest to ..., the one with
   the minimum view in case of ties".  Its key always ends with the view, so in an asymmetric
   configuration it returns one robot and in a symmetric one an orbit of equivalent robots
-  (equivalent nodes have equal views, :func:`verifier.symmetry.view`).
+  (equivalent nodes have equal views, :func:`verifier.paper.symmetry.view`).
 * :func:`is_movable` implements the three definitions of a movable robot (Section 4, the
   definition after the co-boundary) as *guard sets*: sets of robots that must never become
   empty, each guarded by its member(s) of maximum view.
@@ -111,7 +111,7 @@ class Ctx:
 
     # -- views -----------------------------------------------------------------------------
     def view(self, v: Node) -> tuple:
-        """The configuration view of node v (Section 2, :func:`verifier.symmetry.view`);
+        """The configuration view of node v (Section 2, :func:`verifier.paper.symmetry.view`);
         smaller = "minimum view".  Nodes outside the MER (only sideways symmetry-breaking
         destinations can be) get a view after every node of the MER."""
         out = self._views.get(v)

@@ -150,7 +150,7 @@ class MinViewStepModel:
     """Every robot not on it steps towards the min-max node of minimum view (known to fail).
 
     Compute: V_M of the snapshot, the node of minimum configuration view among them
-    (:func:`verifier.symmetry.min_view`, ties broken in the robot's local coordinates, so by the
+    (:func:`verifier.paper.symmetry.min_view`, ties broken in the robot's local coordinates, so by the
     adversary in a symmetric configuration), and one step towards it along a shortest path
     (x first, in local coordinates: again the adversary's choice).  A robot on that node stays.
 

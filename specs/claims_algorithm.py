@@ -5,7 +5,7 @@ configurations of one class (``hypothesis(C0)``) and states an invariant over th
 states.  The invariant refers to nodes of C(0) (``anchor(C0)``: the target the paper selects,
 or the set the target must stay in); the checker carries them through its symmetry reduction.
 ``verify lemma 28 --robots 9 --box 5`` (the claims CLI) calls
-:func:`verifier.sweep.check_algorithm_claim`, which runs the checker on every initial
+:func:`verifier.modelcheck.sweep.check_algorithm_claim`, which runs the checker on every initial
 configuration of the box meeting the hypothesis.
 
 Readings shared by every entry
@@ -68,7 +68,7 @@ class AlgorithmClaim:
     kind: str = "algorithm"
     section: str = "5"
     tags: tuple = field(default=())
-    builtin: tuple = ()  # checker properties (verifier.checker.PROPERTY_NAMES) that make up the claim
+    builtin: tuple = ()  # checker properties (verifier.modelcheck.engine.PROPERTY_NAMES) that make up the claim
 
     def violated_by(self, prop: str) -> bool:
         """Does a violation of checker property ``prop`` refute this claim?"""
@@ -289,7 +289,7 @@ _CLAIMS = [
        "every reachable final configuration is on the centre of rotation of C0"),
     _c("lemma 41", "From a configuration outside U the execution never reaches a configuration in U.",
        "I \\ U", not_in_U, _no_anchor, never_in_U,
-       "no reachable configuration (t > 0) is in U, literal reading; see verifier.checker (u_scope)"),
+       "no reachable configuration (t > 0) is in U, literal reading; see verifier.modelcheck.engine (u_scope)"),
 ]
 
 def _never(view: StateView, anchor) -> str | None:

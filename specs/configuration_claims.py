@@ -1,7 +1,7 @@
 """The paper's claims about configurations (Sections 2-4), each with its formal reading.
 
-Every entry is a :class:`verifier.registry.Claim`.  The predicates below are written with
-the plain definitions of :mod:`verifier.definitions` / :mod:`verifier.symmetry`; they are the
+Every entry is a :class:`verifier.claims.registry.Claim`.  The predicates below are written with
+the plain definitions of :mod:`verifier.paper.definitions` / :mod:`verifier.paper.symmetry`; they are the
 reference against which every checker (enumeration, SMT) is judged, and every counterexample
 is re-checked with them before it is reported.
 
@@ -865,7 +865,7 @@ _ENTRIES = [
         alternatives=("lemma 23/b", "lemma 23/c"),
         notes=(
             "Fixed lines: the two sides of IR of length (k - 1/2) sqrt 2 that do not change with |V_M| (Lemma 23's proof); "
-            "see verifier.classes.ir_fixed_sides.",
+            "see verifier.paper.classes.ir_fixed_sides.",
             "Reading (a), default: 'passing through the fixed line' = the axis crosses a fixed side.",
         ),
     ),

@@ -4,8 +4,8 @@ definitions that several test files compare the library against.
 
 Import with ``from strategies import ...`` (pytest puts ``tests/`` on ``sys.path``).
 
-The brute-force readings here deliberately do not call :mod:`verifier.definitions` or
-:mod:`verifier.symmetry`: they work on plain sets of integer pairs, straight from the text.
+The brute-force readings here deliberately do not call :mod:`verifier.paper.definitions` or
+:mod:`verifier.paper.symmetry`: they work on plain sets of integer pairs, straight from the text.
 """
 
 from __future__ import annotations
@@ -121,7 +121,7 @@ def random_configuration(
 # Independent brute-force readings shared by several test files
 # ------------------------------------------------------------------------------------------
 def d1(p, q) -> int:
-    """|x_p - x_q| + |y_p - y_q|, written out again so that nothing here uses verifier.grid."""
+    """|x_p - x_q| + |y_p - y_q|, written out again so that nothing here uses verifier.paper.grid."""
     return abs(p[0] - q[0]) + abs(p[1] - q[1])
 
 
@@ -158,7 +158,7 @@ ORTHOGONAL_MATRICES = [
     for a, b, c, d in product((-1, 0, 1), repeat=4)
     if a * a + c * c == 1 and b * b + d * d == 1 and a * b + c * d == 0
 ]
-"""The 8 integer orthogonal 2x2 matrices, found by search (not taken from verifier.grid)."""
+"""The 8 integer orthogonal 2x2 matrices, found by search (not taken from verifier.paper.grid)."""
 assert len(ORTHOGONAL_MATRICES) == 8
 
 

@@ -1,4 +1,4 @@
-"""The engine (verifier.checkers) on hand-made claims with known answers, against a naive
+"""The engine (verifier.claims.dispatch) on hand-made claims with known answers, against a naive
 brute force over every subset of the box, and on every registry entry at box 3."""
 
 from __future__ import annotations
@@ -215,7 +215,7 @@ def test_bad_method_and_box():
         check(ROW_CLAIM, 0, method="enum")
 
 
-@pytest.mark.skipif(not dispatch.smt_available(), reason="verifier.smt not available")
+@pytest.mark.skipif(not dispatch.smt_available(), reason="verifier.claims.smt not available")
 @pytest.mark.parametrize("cid", list(all_claims()))
 def test_registry_entry_box3_both_agree(cid):
     claim = all_claims()[cid]

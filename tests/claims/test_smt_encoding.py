@@ -2,8 +2,8 @@
 
 Each test fixes the cell Booleans to a configuration, solves (the definitional constraints must
 be satisfiable and pin every derived quantity), reads k, V_M, MEDs, boundaries, G_M's shape,
-automorphisms, classes, ... from the model and compares them with verifier.definitions /
-verifier.symmetry / verifier.classes.  Both the literal and the fast encoding are checked.
+automorphisms, classes, ... from the model and compares them with verifier.paper.definitions /
+verifier.paper.symmetry / verifier.paper.classes.  Both the literal and the fast encoding are checked.
 """
 
 from __future__ import annotations

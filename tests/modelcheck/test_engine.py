@@ -1,4 +1,4 @@
-"""The explicit-state model checker (verifier/checker.py) and its traces (verifier/trace.py).
+"""The explicit-state model checker (verifier/modelcheck/engine.py) and its traces (verifier/modelcheck/trace.py).
 
 State counts are compared with hand counts; the failing reference yields its known
 counterexample; Theorem 2's impossibility shows up whatever the algorithm; every trace the

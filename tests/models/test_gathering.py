@@ -4,7 +4,7 @@ Each hand-built configuration is drawn in its test (top row first, ``o`` a robot
 empty min-max node, ``O`` an occupied one) and the expected moves are derived from the
 paper's text in the comment.  Where the paper says "the one with minimum view", the test
 computes the candidates from the plain definitions (boundaries, co-boundary sides,
-:func:`verifier.symmetry.view`) rather than from the model.
+:func:`verifier.paper.symmetry.view`) rather than from the model.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Tests of verifier.classes (I1-I4 and U of Section 4 / Corollaries 2-4), and the property
+"""Tests of verifier.paper.classes (I1-I4 and U of Section 4 / Corollaries 2-4), and the property
 tests: every notion of the foundations commutes with translations and the 8 grid symmetries."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Tests of verifier.config: configurations as multisets, lambda, input forms, rendering."""
+"""Tests of verifier.paper.configuration: configurations as multisets, lambda, input forms, rendering."""
 
 from __future__ import annotations
 

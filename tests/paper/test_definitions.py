@@ -1,4 +1,4 @@
-"""Tests of verifier.definitions against independent brute-force readings of the paper's text
+"""Tests of verifier.paper.definitions against independent brute-force readings of the paper's text
 (Definitions 4-17, the centrality of Section 3 and the conditions of Lemma 8).
 
 Every ``bf_*`` function below is written from the definition, on plain sets of pairs, and

@@ -1,4 +1,4 @@
-"""The enumeration of configurations up to symmetry (verifier.enumerate) against two
+"""The enumeration of configurations up to symmetry (verifier.paper.enumeration) against two
 independent counts: a naive one (every subset of the box, deduplicated by a canonical form
 computed here from scratch) and Burnside's lemma."""
 

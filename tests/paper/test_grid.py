@@ -1,4 +1,4 @@
-"""Tests of verifier.grid: the grid graph P x P, its point symmetries, and Definitions 1-3."""
+"""Tests of verifier.paper.grid: the grid graph P x P, its point symmetries, and Definitions 1-3."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Tests of verifier.symmetry: automorphisms, partitivity (Definition 14), equivalent robots,
+"""Tests of verifier.paper.symmetry: automorphisms, partitivity (Definition 14), equivalent robots,
 the configuration view of Section 2 and canonical forms, against brute-force readings."""
 
 from __future__ import annotations

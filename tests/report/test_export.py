@@ -1,4 +1,4 @@
-"""Tests of verifier/export.py and `verify export`: round trips, well-formed SVG with one
+"""Tests of verifier/report/export.py and `verify export`: round trips, well-formed SVG with one
 circle per occupied node at the right place, balanced TikZ that compiles (when pdflatex is
 installed), traces, and one-line errors."""
 
@@ -306,7 +306,7 @@ def test_cli_export_inline_configuration():
 
 
 def test_model_checker_trace_format():
-    """The verifier.trace format: robots named by number, look events, rounds with
+    """The verifier.modelcheck.trace format: robots named by number, look events, rounds with
     activations, the configuration after every event."""
     data = {"format": "minmax-verify-trace/1", "initial": [[0, 0], [2, 0], [1, 3]], "loop_start": 1,
             "events": [

@@ -1,4 +1,4 @@
-"""Tests of verifier/figures.py and `verify figures`: every figure's search finds a
+"""Tests of verifier/report/figures.py and `verify figures`: every figure's search finds a
 configuration whose check passes, the checks are re-derived here from brute-force
 definitions, the checks reject configurations that do not show the caption, and the written
 files are well formed (and compile, when pdflatex is installed)."""

@@ -4,21 +4,21 @@ The bound: every set of robots on distinct nodes whose minimum enclosing rectang
 a ``box x box`` box, with a number of robots in a range (``--robots``; never fewer than the
 claim's ``min_robots``).
 
-* :func:`check_enum` walks the configurations of :mod:`verifier.enumerate` (each once up to
+* :func:`check_enum` walks the configurations of :mod:`verifier.paper.enumeration` (each once up to
   the grid's automorphisms) in the order "fewest robots, then smallest box", so the first
   counterexample (or witness) it meets is a smallest one.
-* :func:`check_smt_minimal` asks :func:`verifier.smt.check_smt` (another module; used when it
+* :func:`check_smt_minimal` asks :func:`verifier.claims.smt.check_smt` (another module; used when it
   can be imported).  check_smt shrinks its counterexample itself (``Verdict.minimality``
   says so); for a solver that does not, this module shrinks it: first fewer robots, then a
   smaller box.
 * :func:`check` dispatches (``method`` = ``enum``, ``smt`` or ``both``).  With ``both`` the
   two verdicts must agree; a disagreement raises :class:`MethodDisagreement` naming both.
 
-Rules that every verdict obeys (see :mod:`verifier.verdict`):
+Rules that every verdict obeys (see :mod:`verifier.claims.verdict`):
 
 * every counterexample or witness, whichever method found it, is re-checked with the
   claim's own Python predicates (:func:`recheck`); an SMT model that fails the re-check
-  raises :class:`verifier.verdict.EncodingBug`;
+  raises :class:`verifier.claims.verdict.EncodingBug`;
 * a universal claim whose hypothesis no configuration of the bound meets is ``vacuous``;
 * a timeout, a solver ``unknown`` or Ctrl-C gives ``unknown``, never ``holds``.
 
@@ -55,7 +55,7 @@ class MethodDisagreement(AssertionError):
 
 
 class SMTUnavailable(RuntimeError):
-    """verifier.smt cannot be imported."""
+    """verifier.claims.smt cannot be imported."""
 
 
 # ---------------------------------------------------------------------------------------
@@ -224,7 +224,7 @@ def _smt():
     try:
         from .smt import check_smt  # type: ignore[attr-defined]
     except ImportError as exc:
-        raise SMTUnavailable(f"the SMT checker (verifier.smt) is not available: {exc}") from None
+        raise SMTUnavailable(f"the SMT checker (verifier.claims.smt) is not available: {exc}") from None
     return check_smt
 
 
@@ -380,7 +380,7 @@ def check(
 ) -> Verdict:
     """Check ``claim`` in a ``box x box`` box with ``method`` (``smt``, ``enum`` or ``both``).
 
-    Raises :class:`SMTUnavailable` if SMT is asked and verifier.smt is missing,
+    Raises :class:`SMTUnavailable` if SMT is asked and verifier.claims.smt is missing,
     :class:`EncodingBug` for an unconfirmed SMT model, :class:`MethodDisagreement` when the
     two methods decide differently."""
     if method not in METHODS:

@@ -265,7 +265,7 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
         from ..claims.dispatch import smt_available
 
         if not smt_available():
-            raise UserError("the SMT checker (verifier.smt) is not available; use --method enum")
+            raise UserError("the SMT checker (verifier.claims.smt) is not available; use --method enum")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     run = run_label(method, box, rng)

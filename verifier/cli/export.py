@@ -87,7 +87,7 @@ def figure_record(spec, result, captions: dict[str, str]) -> dict:
         "section": spec.section,
         "caption": spec.caption,
         "check": spec.check_text,
-        "check_function": f"verifier.figures.{spec.check.__name__}",
+        "check_function": f"verifier.report.figures.{spec.check.__name__}",
         "status": result.status,
         "search": result.search,
         "findings": result.findings,
@@ -175,7 +175,7 @@ def figures_index(records: list[dict]) -> str:
     lines = [
         "# The paper's figures, regenerated",
         "",
-        "Written by `verify figures DIR` (verifier/figures.py).  Every figure of the paper has an empty",
+        "Written by `verify figures DIR` (verifier/report/figures.py).  Every figure of the paper has an empty",
         "`\\includegraphics`; for each caption a deterministic search found a configuration, and the",
         "figure's check (stated in code, re-run when the files are written) confirms it shows what the",
         "caption says.  Each figure has a JSON record (caption, check, configuration, facts), an SVG and",

@@ -41,7 +41,7 @@ Properties, each reported on its own
    "g is a min-max node of C(0) and every robot walks a shortest path to g"; it also forbids
    detours that stay within the budget k.  We check the paper's wording (the counter).
 3. ``never-U`` (Lemma 41): no reachable configuration at t > 0 is in U
-   (:func:`verifier.classes.in_U_literal`), checked only when C(0) is not in U (the lemma's
+   (:func:`verifier.paper.classes.in_U_literal`), checked only when C(0) is not in U (the lemma's
    hypothesis).  Reading (``u_scope``): ``all`` (default) applies it to every reachable
    configuration, multiplicities included (automorphisms respect lambda, Section 2), whether or
    not robots hold pending moves, since Lemma 41 speaks of C(t) at every time t.  Alternatives:
@@ -57,7 +57,7 @@ Properties, each reported on its own
 Traces
 ------
 Breadth-first search with parent pointers, so the first violating state of each property is
-at minimum depth; the trace is rebuilt in the coordinates of C(0) (:mod:`verifier.trace`).
+at minimum depth; the trace is rebuilt in the coordinates of C(0) (:mod:`verifier.modelcheck.trace`).
 """
 
 from __future__ import annotations
@@ -335,7 +335,7 @@ _U_MEMO: dict = {}
 
 
 def in_U_cached(config: Configuration, counts: dict | None = None) -> bool:
-    """:func:`verifier.classes.in_U_literal` of the weak configuration, memoised per
+    """:func:`verifier.paper.classes.in_U_literal` of the weak configuration, memoised per
     canonical form (U is invariant under grid automorphisms)."""
     from ..paper.classes import in_U_literal
 

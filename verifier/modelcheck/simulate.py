@@ -17,7 +17,7 @@ moves).  Between two round ends every robot has completed a cycle, so the loop i
 cycle and repeating it is an infinite fair execution; since it avoids final states (the run
 would have stopped), gathering fails.  A run that reaches ``--max-steps`` without any of
 these is ``undecided``, never a pass.  Violations come with traces in the format of
-:mod:`verifier.trace`, which replay.
+:mod:`verifier.modelcheck.trace`, which replay.
 """
 
 from __future__ import annotations

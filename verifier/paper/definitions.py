@@ -1,6 +1,6 @@
 """The definitions of Sections 2-4 of the paper, one function each.
 
-Notation: ``R`` is a :class:`~verifier.config.Configuration` (the robot positions, a
+Notation: ``R`` is a :class:`~verifier.paper.configuration.Configuration` (the robot positions, a
 multiset); only the set of occupied nodes matters for distances, so multiplicities never
 change a min-max node, a diamond or the intersection rectangle.  ``k`` is the size parameter
 of a diamond (its side is k*sqrt(2)).

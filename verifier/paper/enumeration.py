@@ -2,7 +2,7 @@
 
 A configuration here is a set of robots on distinct nodes (the paper's initial
 configurations).  Two sets are the same configuration when a grid automorphism (one of the 8
-point symmetries of :data:`verifier.grid.SYMMETRIES` followed by a translation) maps one onto
+point symmetries of :data:`verifier.paper.grid.SYMMETRIES` followed by a translation) maps one onto
 the other.  "Inside a B x B box" means: its minimum enclosing rectangle (MER) has at most B
 columns and at most B rows.
 
@@ -26,7 +26,7 @@ property is therefore one with the fewest robots and, among those, the smallest 
 Independent check: :func:`burnside_counts` counts the same classes by Burnside's lemma
 (orbits = average number of fixed sets), with inclusion-exclusion over the sides that a set
 avoids; tests compare both with a naive count (every subset of the box, deduplicated by
-:func:`verifier.symmetry.canonical_form`).
+:func:`verifier.paper.symmetry.canonical_form`).
 """
 
 from __future__ import annotations

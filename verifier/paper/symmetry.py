@@ -2,7 +2,7 @@
 
 Section 2 ("Symmetry"): an automorphism of a configuration C = (G, lambda) is a grid
 automorphism phi with lambda(phi(v)) = lambda(v) for every node v.  Every grid automorphism
-is v -> g(v) + t with g one of the 8 point symmetries of :mod:`verifier.grid` and t a
+is v -> g(v) + t with g one of the 8 point symmetries of :mod:`verifier.paper.grid` and t a
 translation; a finite configuration has no non-trivial translation, so each g admits at most
 one t.
 

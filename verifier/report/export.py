@@ -1,7 +1,7 @@
 """Pictures of configurations and traces for the authors: SVG, TikZ and ASCII (issue 4).
 
 A picture is first described by a :class:`Scene` (what to draw, in grid coordinates), built
-from the definitions of :mod:`verifier.definitions`; the three renderers only translate a
+from the definitions of :mod:`verifier.paper.definitions`; the three renderers only translate a
 scene.  A scene shows
 
 * the grid lines over a window around everything drawn;
@@ -248,7 +248,7 @@ def is_trace_data(data) -> bool:
 
 def _event_move(ev: dict, i: int) -> tuple[Node | None, Node | None]:
     """(source, destination) of a look/move event; the robot may be named by a number
-    (verifier.trace) or by its node."""
+    (verifier.modelcheck.trace) or by its node."""
     src = next((ev[k] for k in ("from", "node", "source") if k in ev), None)
     if src is None and isinstance(ev.get("robot"), (list, dict)):
         src = ev["robot"]
@@ -259,7 +259,7 @@ def _event_move(ev: dict, i: int) -> tuple[Node | None, Node | None]:
 
 
 def trace_from_data(data: dict) -> Trace:
-    """Read a trace: the model checker's format (verifier.trace, ``minmax-verify-trace/1``)
+    """Read a trace: the model checker's format (verifier.modelcheck.trace, ``minmax-verify-trace/1``)
     or a simpler one.
 
     ``{"initial": [[x, y], ...], "events": [...], "target": [x, y]?, "loop_start": i?}``.
@@ -389,7 +389,7 @@ def load_export_input(text: str) -> ExportInput:
 
     A JSON object may carry ``target`` ([x, y]), ``annotations`` (see
     :class:`Annotations`) and ``title``; a trace is recognised by ``events``, a figure file
-    by ``panels``.  Any other text is read by :func:`verifier.config.parse_config_text`."""
+    by ``panels``.  Any other text is read by :func:`verifier.paper.configuration.parse_config_text`."""
     s = text.strip()
     if not s:
         raise ConfigError("the file is empty")
@@ -667,7 +667,7 @@ ASCII_LEGEND = "o robot, digit multiplicity, * min-max node (O: robot on one), T
 
 
 def ascii_picture(scene: Scene, margin: int = 1) -> str:
-    """verifier.config.render_ascii with the min-max nodes marked ``*`` and the target ``T``."""
+    """verifier.paper.configuration.render_ascii with the min-max nodes marked ``*`` and the target ``T``."""
     marks = {v: "*" for v in scene.minmax}
     if scene.target is not None:
         marks[scene.target] = "T"
@@ -737,7 +737,7 @@ def export(inp: ExportInput, fmt: str, single: bool = False, meds: str = "auto")
 
 def config_json(R: Configuration, **extra) -> str:
     """A configuration as JSON (``{"robots": [[x, y], ...], ...}``), readable back by
-    :func:`verifier.config.parse_config` and by :func:`load_export_input`."""
+    :func:`verifier.paper.configuration.parse_config` and by :func:`load_export_input`."""
     d = {"robots": to_json_list(R)}
     d.update(extra)
     return json.dumps(d, indent=1, sort_keys=True)

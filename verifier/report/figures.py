@@ -4,7 +4,7 @@ checked by the definitions (issue 4, ``verify figures``).
 Every ``\\includegraphics`` of the paper is empty.  For each figure this module holds a
 :class:`FigureSpec`: the caption in our own words, a *check* (a function stating in code
 what a configuration must satisfy to show what the caption says, using only
-:mod:`verifier.definitions`, :mod:`verifier.symmetry` and :mod:`verifier.classes`) and a
+:mod:`verifier.paper.definitions`, :mod:`verifier.paper.symmetry` and :mod:`verifier.paper.classes`) and a
 *search* that finds the first configuration passing the check:
 
 * ``enumerate``: configurations of n distinct robots in increasing n (from 3), then
@@ -229,7 +229,7 @@ def check_figure1(panels: list[Panel]) -> tuple[bool, dict]:
 
 def search_figure1() -> FigureResult:
     """Reconstruction rather than search: the string fixes the picture.  Frames scan the
-    MER column by column from the lower-left corner (verifier.symmetry.Frame), so node
+    MER column by column from the lower-left corner (verifier.paper.symmetry.Frame), so node
     (x, y) of the frame is character x*(h+1) + y of the string; h + 1 = 5 nodes per line
     (the shorter side CB) and 7 lines."""
     s = FIGURE1_STRING

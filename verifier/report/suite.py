@@ -145,7 +145,7 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
                         group: list[str] | None = None) -> tuple[dict, dict | None, object]:
     """Model-check one algorithm claim.  With ``batch`` (a cache) and ``group`` (the ids of
     every algorithm claim with the same bound), all of the group is checked in one pass over
-    the initial configurations (:func:`verifier.sweep.check_algorithm_claims`)."""
+    the initial configurations (:func:`verifier.modelcheck.sweep.check_algorithm_claims`)."""
     from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims
 
     t0 = time.time()

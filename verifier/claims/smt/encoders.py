@@ -1,4 +1,4 @@
-"""Every registry entry as z3 formulas over an :class:`~verifier.smt.encoding.Encoding`.
+"""Every registry entry as z3 formulas over an :class:`~verifier.claims.smt.encoding.Encoding`.
 
 ``ENCODERS[claim_id](enc)`` returns ``(hypothesis, conclusion)`` for a universal claim and one
 witness formula for an existential claim.  Each encoder follows the Python predicate of the

@@ -9,12 +9,12 @@ so a derived quantity may be used under negation in a conclusion.
 
 Everything is built lazily and memoised: a claim only pays for what it mentions.
 
-Window argument (:func:`verifier.definitions.candidate_window`): min-max nodes, MED centres and
+Window argument (:func:`verifier.paper.definitions.candidate_window`): min-max nodes, MED centres and
 Weber nodes lie in the MER, hence in the box; so quantifying over the box's nodes is exact, and a
 node outside the box is never a min-max node.
 
 Each function cites the definition it encodes; the plain Python definitions in
-:mod:`verifier.definitions`, :mod:`verifier.symmetry` and :mod:`verifier.classes` are the
+:mod:`verifier.paper.definitions`, :mod:`verifier.paper.symmetry` and :mod:`verifier.paper.classes` are the
 reference (the tests compare the two on fixed configurations).
 """
 
@@ -308,7 +308,7 @@ class Encoding:
     @_memo
     def robot_within_one(self, c: Node, name: str):
         """Some robot at distance <= 1 from the set B_name of M_c (Lemma 8, C2/C3;
-        :func:`verifier.definitions.within_distance_one_of`)."""
+        :func:`verifier.paper.definitions.within_distance_one_of`)."""
         kmax = 2 * (self.B - 1)
         terms = []
         for u in self.nodes:
@@ -341,7 +341,7 @@ class Encoding:
 
     @_memo
     def conditions_any(self):
-        """Some M in MED satisfies C1, C2 or C3 (:func:`verifier.definitions.conditions`)."""
+        """Some M in MED satisfies C1, C2 or C3 (:func:`verifier.paper.definitions.conditions`)."""
         return z3.Or([z3.And(self.mm(c), z3.Or(self.condition_c1(c), self.condition_c2(c), self.condition_c3(c)))
                       for c in self.nodes])
 
@@ -377,13 +377,13 @@ class Encoding:
                       self.ir_bound("w_lo") <= w, w <= self.ir_bound("w_hi"))
 
     def centers_box_width(self, coord: str) -> z3.ArithRef:
-        """Width in ``coord`` of :func:`verifier.definitions.centers_box`: 2k - (robot extent)."""
+        """Width in ``coord`` of :func:`verifier.paper.definitions.centers_box`: 2k - (robot extent)."""
         return 2 * self.radius() - (self.robot_extent(coord, "hi") - self.robot_extent(coord, "lo"))
 
     @_memo
     def ir_fixed(self, coord: str):
         """The sides of IR on which ``coord`` is constant are fixed lines
-        (:func:`verifier.classes.ir_fixed_sides`, given G_M a step-graph): the centres box is
+        (:func:`verifier.paper.classes.ir_fixed_sides`, given G_M a step-graph): the centres box is
         at least as long in ``coord`` as in the other coordinate."""
         other = "w" if coord == "u" else "u"
         return self.centers_box_width(coord) >= self.centers_box_width(other)
@@ -392,7 +392,7 @@ class Encoding:
     def diagonal_axis_relation(self, g_name: str, c: int, relation: str):
         """Whether the axis of a diagonal reflection (x - y = c for ``diag``, x + y = c for
         ``anti``) has ``relation`` (crosses / parallel / contains) to a fixed side of IR
-        (:func:`verifier.classes.diagonal_axis_relation`; needs G_M a step-graph)."""
+        (:func:`verifier.paper.classes.diagonal_axis_relation`; needs G_M a step-graph)."""
         axis = "w" if g_name == "diag" else "u"
         other = "u" if axis == "w" else "w"
         lo, hi = self.ir_bound(axis + "_lo"), self.ir_bound(axis + "_hi")
@@ -580,7 +580,7 @@ class Encoding:
 
     @_memo
     def gm_class(self, kind: str):
-        """:func:`verifier.definitions.gm_class` == kind."""
+        """:func:`verifier.paper.definitions.gm_class` == kind."""
         single = self.n_minmax() == 1
         step = z3.And(z3.Not(single), self.is_step_graph())
         dstep = z3.And(z3.Not(single), z3.Not(self.is_step_graph()), self.is_disconnected_step_graph())
@@ -684,13 +684,13 @@ class Encoding:
 
     @_memo
     def partitive(self):
-        """Some automorphism is partitive (Definition 14; :func:`verifier.symmetry.is_partitive`
+        """Some automorphism is partitive (Definition 14; :func:`verifier.paper.symmetry.is_partitive`
         decides it from (g, t) alone: it fixes no grid node)."""
         return z3.Or([a for _, a in self.auts_where(is_partitive)])
 
     # -- Section 4: classes I1-I4 -----------------------------------------------------------------------
     def algorithm_class(self, cls: str):
-        """:func:`verifier.classes.algorithm_class` == cls."""
+        """:func:`verifier.paper.classes.algorithm_class` == cls."""
         one = self.n_minmax() == 1
         if cls == "I1":
             return one
@@ -703,7 +703,7 @@ class Encoding:
         raise ValueError(cls)
 
     def corollary2_applies(self):
-        """:func:`verifier.classes.corollary2_applies` (literal reading)."""
+        """:func:`verifier.paper.classes.corollary2_applies` (literal reading)."""
         return z3.And(self.gm_class("four-cycle"), z3.Or(self.has_hv_reflection(), self.has_node_rotation()))
 
     def corollary3_applies(self):
@@ -719,7 +719,7 @@ class Encoding:
         return z3.Or(opts) if opts else z3.BoolVal(False)
 
     def corollary4_applies(self, fixed_line_reading: str = "crosses"):
-        """:func:`verifier.classes.corollary4_applies` (single_is_step False, rotation about a node)."""
+        """:func:`verifier.paper.classes.corollary4_applies` (single_is_step False, rotation about a node)."""
         return z3.And(self.gm_class("step"), z3.Or(
             z3.And(self.n_minmax() > 2, self.has_hv_reflection()),
             self.diagonal_reflection_with(fixed_line_reading),
@@ -739,7 +739,7 @@ class Encoding:
     # -- Section 2: frame strings, key frames, views (anchored) ---------------------------------------------
     def _frames(self, W: int, H: int):
         """The admissible frames of an MER [0, W] x [0, H]: (g, order) where order lists the
-        MER's nodes by their index in the frame's string (see :class:`verifier.symmetry.Frame`)."""
+        MER's nodes by their index in the frame's string (see :class:`verifier.paper.symmetry.Frame`)."""
         out = []
         mer_nodes = [(x, y) for x in range(W + 1) for y in range(H + 1)]
         for g in SYMMETRIES:
@@ -822,7 +822,7 @@ class Encoding:
         return True
 
     def view_index(self, W: int, H: int, v: Node) -> z3.ArithRef:
-        """The view's first component of v (:func:`verifier.symmetry.view`): the least index of
+        """The view's first component of v (:func:`verifier.paper.symmetry.view`): the least index of
         v over the key frames (given MER = [0,W]x[0,H])."""
         frames, _ = self._frame_strings(W, H)
         sel = {j: self.key_frame(W, H, j) for j in range(len(frames))}

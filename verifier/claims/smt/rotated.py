@@ -10,7 +10,7 @@ least k for which that box holds a grid node (a pair of equal parity):
          a node), else k = k0.
 
 (When one side of the box is at least 1 long it holds both parities in that coordinate.)
-This is :func:`verifier.definitions.radius` / :func:`centers_box`; the literal encoding uses
+This is :func:`verifier.paper.definitions.radius` / :func:`centers_box`; the literal encoding uses
 eccentricities over all cell pairs instead (O(B^4) atoms against O(B^2) here).  Everything else
 (boundaries, G_M, symmetry, ...) is inherited unchanged.  tests/test_smt_encoding.py checks
 that both give the same k and V_M on fixed configurations and equisatisfiable claim queries.
