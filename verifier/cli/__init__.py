@@ -14,6 +14,8 @@ import sys
 
 import click
 
+from . import analyze, claims, export, run, suite
+
 
 class OneLineErrors(click.Group):
     """A click group whose usage errors (missing argument, bad option value, unknown
@@ -45,21 +47,11 @@ def main() -> None:
 
 
 # Each command lives in its own module of this package; register it here.
-from . import analyze as _analyze  # noqa: E402
-
-main.add_command(_analyze.analyze)
-from . import suite as _suite  # noqa: E402
-
-main.add_command(_suite.run_all)
-from . import export as _export  # noqa: E402
-
-main.add_command(_export.export_cmd)
-main.add_command(_export.figures_cmd)
-from . import claims as _claims  # noqa: E402
-
-for _cmd in _claims.CLAIM_COMMANDS + [_claims.claims]:
+main.add_command(analyze.analyze)
+main.add_command(suite.run_all)
+main.add_command(export.export_cmd)
+main.add_command(export.figures_cmd)
+for _cmd in claims.CLAIM_COMMANDS + [claims.claims]:
     main.add_command(_cmd)
-from . import run as _run  # noqa: E402
-
-for _cmd in (_run.run_cmd, _run.replay_cmd, _run.algorithm_cmd, _run.simulate_cmd):
+for _cmd in (run.run_cmd, run.replay_cmd, run.algorithm_cmd, run.simulate_cmd):
     main.add_command(_cmd)
