@@ -68,10 +68,23 @@ OPTIONS: dict[str, tuple] = {
                  "C3: one guard per co-boundary side (default) or one for both sides together (literal)"),
     "stop_distance": (1, [1, 0],
                       "a unique interior robot approaches the target up to this distance before a boundary robot enters"),
+    "stop_distance_i3": ("same", ["same", 1, 0],
+                         "I3 Case 2: the distance at which the unique interior robot stops "
+                         "(same = stop_distance; the I3 text only says it moves towards the target)"),
     "i1_sym_online": ("inside", ["inside", "literal"],
                       "I1 single line: a robot on l may step off l only if movable and staying in the MED (inside) or always (literal)"),
-    "i1_sym_rank": ("line", ["line", "target"],
-                    "I1 single line: robots chosen by distance to the line l (text) or to the target m (Lemmas 26-27)"),
+    "i1_sym_rank": ("line", ["line", "target", "line-literal"],
+                    "I1 single line: robots chosen by distance to l, robots on l after every pair (line), by distance "
+                    "to the target m (target, Lemmas 26-27) or by distance to l with robots on l first (line-literal)"),
+    "i1_line_interior": ("step-off", ["step-off", "along-unique", "along"],
+                         "I1 horizontal/vertical l: an interior robot on l steps off l (preamble), or moves along l "
+                         "towards m when it is the only interior robot (along-unique, Case 1 text) or always (along)"),
+    "i3_sym_break": ("none", ["none", "no-target"],
+                     "I3: no symmetry-breaking step (text), or a movable robot on l steps off l inside IR when no "
+                     "target can be chosen (no-target, the step Section 3 and the I1 rules use)"),
+    "weber_set": ("candidates", ["candidates", "vm"],
+                  "target tie-break 'unique Weber min-max node': minimum centrality among the candidates (default) "
+                  "or over all of V_M (Definition 15)"),
     "fourcycle_min_interior": (2, [2, 3],
                                "I2 four-cycle Case 1 needs at least this many interior robots (text: 'more than two')"),
     "final_i2": ("interior-first", ["interior-first", "closest"],
@@ -82,8 +95,9 @@ OPTIONS: dict[str, tuple] = {
                   "which reading of U (Corollaries 2-4) makes the robots stay"),
     "closest_robot": ("any", ["any", "off-node"],
                       "target tie-break 'distance to its closest robot': a robot on the node counts (any) or not"),
-    "multi_target": ("weber", ["weber", "stay"],
-                     "several multiplicities: go to the unique Weber node if it is one of them (I4 text), or stay"),
+    "multi_target": ("weber", ["weber", "stay", "class-target"],
+                     "several multiplicities: go to the unique Weber node if it is one of them (I4 text), or stay, "
+                     "or as weber and else to the current class's target if it holds one (class-target, I3 text)"),
 }
 
 RULES: list[str] = [
@@ -105,7 +119,7 @@ RULES: list[str] = [
     "I3-ds-case1", "I3-ds-case2", "I3-ds-case3",
     "I3-step-case1", "I3-step-case2", "I3-step-case3",
     "I3-fc-case1", "I3-fc-case2", "I3-fc-case3",
-    "I3-no-target",
+    "I3-no-target", "I3-sym-robot-on-line",
     # I4
     "I4-create", "I4-no-centre",
     # finalisation
@@ -117,22 +131,46 @@ RULES: list[str] = [
 _SHAPE = {"disconnected-step": "ds", "step": "step", "four-cycle": "fc"}
 
 
-def resolve_options(options: dict | None) -> dict:
+class RecordingOptions(dict):
+    """The resolved options of one model; remembers the name of every option read.
+
+    Groundwork for the readings iteration (issue 11): the Compute step reads an option only on
+    the code path that needs it (``ctx.opts[name]``), so the names read while exploring the
+    executions from a configuration are the options that can matter for it.  Only reads
+    through ``[]`` and ``get`` are recorded; never copy the mapping inside the model (a copy
+    would read without recording)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.consulted: set[str] = set()
+
+    def __getitem__(self, name):
+        self.consulted.add(name)
+        return super().__getitem__(name)
+
+    def get(self, name, default=None):
+        self.consulted.add(name)
+        return super().get(name, default)
+
+
+def resolve_options(options: dict | None) -> RecordingOptions:
     """Defaults of :data:`OPTIONS` overridden by ``options`` (values may be strings, as from a
-    command line).  Unknown names or values raise ValueError with a one-line message."""
-    out = {name: spec[0] for name, spec in OPTIONS.items()}
+    command line: "0" becomes 0 where the option takes integers).  Unknown names or values
+    raise ValueError with a one-line message."""
+    out = RecordingOptions({name: spec[0] for name, spec in OPTIONS.items()})
     for name, value in (options or {}).items():
         if name not in OPTIONS:
             raise ValueError(f"unknown option {name!r} of model gathering (known: {', '.join(OPTIONS)})")
-        default, allowed, _ = OPTIONS[name]
-        if isinstance(default, int) and not isinstance(value, int):
+        _, allowed, _ = OPTIONS[name]
+        if isinstance(value, str) and value not in allowed and any(type(a) is int for a in allowed):
             try:
                 value = int(value)
-            except (TypeError, ValueError):
-                raise ValueError(f"option {name} takes one of {allowed}, not {value!r}") from None
-        if value not in allowed:
+            except ValueError:
+                pass
+        if isinstance(value, bool) or value not in allowed:
             raise ValueError(f"option {name} takes one of {allowed}, not {value!r}")
         out[name] = value
+    out.consulted.clear()
     return out
 
 
@@ -146,18 +184,27 @@ def _d(a: Node, b: Node) -> int:
 def tie_break_targets(ctx: Ctx, cands: list[Node]) -> tuple[Node | None, str]:
     """The common tie-break of I2 (two central nodes, four-cycle) and I3 (two nodes on l):
 
-    1. the unique Weber min-max node among ``cands`` (Definition 15, weak centrality: the
-       robots only see lambda, so a multiplicity counts once, as Section 3 says);
+    1. the unique Weber min-max node among ``cands`` (weak centrality: the robots only see
+       lambda, so a multiplicity counts once, as Section 3 says);
     2. else, among the Weber ones, the unique node of minimum distance to its closest robot;
     3. else the node of minimum view.  If the remaining nodes are equivalent (equal views), no
        snapshot quantity distinguishes them: returns (None, "equivalent").
+
+    Which nodes are "Weber min-max nodes" (option ``weber_set``): ``candidates`` (default)
+    minimises the centrality among ``cands`` only (the text compares "between m1 and m2");
+    ``vm`` is Definition 15 as written, the min-max nodes of minimum centrality over all of
+    V_M (:func:`weber_set_def15`).  The two differ when the Weber min-max node of V_M is not a
+    candidate (an end of the path, a node of a four-cycle off l).
     """
     cands = sorted(set(cands))
     if not cands:
         return None, "none"
     if len(cands) == 1:
         return cands[0], "unique"
-    w = weber_minmax_nodes(ctx.R, among=cands)
+    if ctx.opts["weber_set"] == "vm":
+        w = weber_set_def15(ctx, cands)
+    else:
+        w = weber_minmax_nodes(ctx.R, among=cands)
     if len(w) == 1:
         return w[0], "weber"
     dist = {c: closest_robot_distance(ctx, c) for c in w}
@@ -169,6 +216,16 @@ def tie_break_targets(ctx: Ctx, cands: list[Node]) -> tuple[Node | None, str]:
     if ctx.view(cs[0]) == ctx.view(cs[1]):
         return None, "equivalent"
     return cs[0], "view"
+
+
+def weber_set_def15(ctx: Ctx, cands: list[Node]) -> list[Node]:
+    """Step 1 of :func:`tie_break_targets` under Definition 15 (``weber_set=vm``): the
+    candidates that are Weber min-max nodes of the whole V_M (minimum weak centrality over
+    V_M).  If none is (the Weber min-max node lies elsewhere on V_M), the text's "otherwise"
+    branch applies to all candidates: returns ``cands`` (reading; the alternative, no target,
+    would make the robots stay)."""
+    W = set(weber_minmax_nodes(ctx.R))
+    return [c for c in cands if c in W] or list(cands)
 
 
 def i1_target_selection(ctx: Ctx) -> Node:
@@ -348,25 +405,67 @@ def i1_asymmetric(ctx: Ctx, m: Node, M: Diamond) -> Plan:
                 extra={"stage": stage, "condition": cond})
 
 
+def i1_line_rank(ctx: Ctx, m: Node):
+    """The ranking of "the movable robots closest to l ... minimum views" (I1 Case 1 and 2
+    of the symmetric cases), by option ``i1_sym_rank``:
+
+    * ``line`` (default): distance to l, but robots *on* l after every off-axis pair (the text
+      speaks of pairs, "exactly two such robots"; a robot left on l is one that could not
+      step off);
+    * ``line-literal``: distance to l as written, so a robot on l (distance 0) comes first;
+    * ``target``: distance to m (the wording of Lemmas 26-27).
+    Every key ends with the view."""
+    mode = ctx.opts["i1_sym_rank"]
+    if mode == "line":
+        return lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), ctx.view(v))
+    if mode == "line-literal":
+        return lambda v: (ctx.dist_to_axis(v), ctx.view(v))
+    return lambda v: (_d(v, m), ctx.view(v))
+
+
+def i1_keeps_line_robot(ctx: Ctx, v: Node, m: Node, interior: list[Node]) -> bool:
+    """Whether robot v on l is exempt from the symmetry-breaking step because I1 Case 1 makes
+    it move *along* l towards m (option ``i1_line_interior``).
+
+    The preamble of the symmetric cases sends a movable robot on l off l; Case 1 (l horizontal
+    or vertical) says that a unique interior robot lies on l and moves along l towards m.
+    ``step-off`` (default): the preamble always wins.  ``along-unique``: v is exempt when it is
+    the only interior robot (the sentence of Case 1).  ``along``: every interior robot on a
+    horizontal or vertical l is exempt (it has no mirror image, so moving along l keeps the
+    symmetry).  A diagonal l has no step along it: never exempt."""
+    if ctx.axis.axis not in ("vertical", "horizontal") or v not in interior:
+        return False
+    mode = ctx.opts["i1_line_interior"]
+    if mode == "along":
+        return True
+    if mode == "along-unique":
+        return len(interior) == 1
+    return False
+
+
 def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     """I1, a single line of symmetry l (Section 4, "Symmetric cases").
 
     1. If a robot on l is movable -- it has an empty neighbour off l (``i1_sym_online=literal``;
        ``inside`` also asks that the robot be movable in the sense of the I1 definition and the
        neighbour stay in the MED) -- the one of minimum view steps off l (the two mirror-image
-       neighbours are equivalent: the robot's frame picks one).
-    2. Otherwise m is on l; Case 1 (l horizontal/vertical) and Case 2 (l diagonal): the robots
-       are chosen as in :func:`i1_staged` with rank (distance to l, view) (``i1_sym_rank=line``)
-       or (distance to m, view); the chosen robot and its image move together.
+       neighbours are equivalent: the robot's frame picks one).  Interior robots that Case 1
+       moves along l instead are skipped (:func:`i1_keeps_line_robot`).
+    2. Otherwise (m is on l) Case 1 (l horizontal/vertical) and Case 2 (l diagonal): the robots
+       are chosen as in :func:`i1_staged` with the rank of :func:`i1_line_rank`; the chosen
+       robot and its image move together.
     """
     phi = ctx.axis
     gs = i1_guard_sets(ctx, M)
     literal = ctx.opts["i1_sym_online"] == "literal"
+    interior = [v for v in ctx.nodes if _d(v, m) < ctx.k]
     cand = {}
     for v in ctx.nodes:
         if phi(v) != v:
             continue
         if not literal and not is_movable(ctx, v, gs):
+            continue
+        if i1_keeps_line_robot(ctx, v, m, interior):
             continue
         dests = [w for w in neighbours(v) if w not in ctx.occupied and phi(w) != w]
         if not literal:
@@ -381,13 +480,7 @@ def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
             groups = group_by(cand[v], lambda w: (_d(w, m), ctx.view(w)))
         return Plan("I1", "symmetry-breaking", "I1-sym-robot-on-line", m, {v: groups},
                     extra={"axis": phi.axis})
-    if ctx.opts["i1_sym_rank"] == "line":
-        # "closest to l": the text speaks of pairs off l ("exactly two such robots"), so a
-        # robot on l (left there because it could not step off) comes after every pair.
-        rank = lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), ctx.view(v))  # noqa: E731
-    else:
-        rank = lambda v: (_d(v, m), ctx.view(v))  # noqa: E731
-    sel, stage = i1_staged(ctx, m, M, rank)
+    sel, stage = i1_staged(ctx, m, M, i1_line_rank(ctx, m))
     rule = "I1-sym-HV" if phi.axis in ("vertical", "horizontal") else "I1-sym-diagonal"
     return Plan("I1", "creating-multiplicity", rule, m, move_towards(ctx, sel, m, "ir"),
                 extra={"stage": stage, "axis": phi.axis})
@@ -416,7 +509,20 @@ def i1_creating_multiplicity(ctx: Ctx) -> Plan:
 # =============================================================================================
 # I2 and I3: creating multiplicity (cases by the number of robots inside IR)
 # =============================================================================================
-def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool) -> tuple[list[Node], str, int]:
+def stop_distance(ctx: Ctx, cls: str) -> int:
+    """How close a unique interior robot approaches the target before a boundary robot enters
+    (option ``stop_distance``; for I3 ``stop_distance_i3`` overrides it unless ``same``: the
+    I1 and I2 texts say it stops one move away, I3 Case 2 only that it moves towards the
+    target)."""
+    if cls == "I3":
+        own = ctx.opts["stop_distance_i3"]
+        if own != "same":
+            return own
+    return ctx.opts["stop_distance"]
+
+
+def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
+              cls: str = "I2") -> tuple[list[Node], str, int]:
     """The snapshot form of the I2/I3 cases.  Interior = strictly inside IR(R); a boundary
     robot of IR is movable unless it guards a side of IR (the robots of a side that must keep
     one robot; same ``guard``/``corner`` options as I1).  Returns (selected, stage, case).
@@ -424,8 +530,8 @@ def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool) -
     * Case 1 (at least ``min_interior`` interior robots): the interior robot(s) not on t
       closest to t (minimum view) move towards t;
     * Case 2 (fewer, at least one): with ``interior_approaches`` (disconnected step-graph,
-      step-graph, all of I3) a unique interior robot farther than ``stop_distance`` moves
-      towards t; otherwise a movable boundary robot of minimum view enters;
+      step-graph, all of I3) a unique interior robot farther than :func:`stop_distance`
+      moves towards t; otherwise a movable boundary robot of minimum view enters;
     * Case 3 (none): a movable boundary robot of minimum view enters.
     In a symmetric configuration each selection is an orbit (robot and image).
     """
@@ -439,7 +545,7 @@ def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool) -
     if interior:
         if interior_approaches and len(interior) == 1:
             r = interior[0]
-            if r != t and _d(r, t) > ctx.opts["stop_distance"]:
+            if r != t and _d(r, t) > stop_distance(ctx, cls):
                 return [r], "approach", 2
         return select(movable_boundary, rank_v), "enter", 2
     return select(movable_boundary, rank_v), "enter", 3
@@ -462,18 +568,58 @@ def i2_creating_multiplicity(ctx: Ctx) -> Plan:
                 extra={"stage": stage, "target_by": how, "shape": shape})
 
 
+def i3_symmetry_breaking(ctx: Ctx) -> Plan | None:
+    """The I3 symmetry-breaking step the text does not have (option ``i3_sym_break``).
+
+    Section 3 (before Lemma 16) says a configuration with a single line of symmetry and a
+    robot on it can be made asymmetric by moving that robot off the line, and the I1 rules
+    do so; the I3 rules have no such step.  This is that step transposed to I3: a robot on l
+    that is movable (the guard sets of the sides of IR, as in :func:`ir_staged`) and has a
+    free neighbour off l inside the closed IR; the one of minimum view steps to the free
+    neighbour of minimum view (no target is known; the two mirror-image neighbours have equal
+    views, so they stay tied and the robot's frame picks).  None if no robot on l can."""
+    phi = ctx.axis
+    gs = ctx.ir_side_sets()
+    cand = {}
+    for v in ctx.nodes:
+        if phi(v) != v or not is_movable(ctx, v, gs):
+            continue
+        dests = [w for w in neighbours(v) if w not in ctx.occupied and phi(w) != w and ctx.ir.contains(w)]
+        if dests:
+            cand[v] = dests
+    if not cand:
+        return None
+    v = min(cand, key=ctx.view)
+    if ctx.opts["step"] == "frame":
+        groups = [cand[v]]
+    else:
+        groups = group_by(cand[v], ctx.view)
+    return Plan("I3", "symmetry-breaking", "I3-sym-robot-on-line", None, {v: groups},
+                extra={"axis": phi.axis})
+
+
 def i3_creating_multiplicity(ctx: Ctx) -> Plan:
     """I3, Creating Multiplicity Phase: for every shape the disconnected-step Cases 1-3 (the
     text sends the four-cycle's Cases 2-3 and the step-graph there; four-cycle Case 1 is the
-    same rule), with the robot and its symmetric image moving together."""
+    same rule), with the robot and its symmetric image moving together.  Option
+    ``i3_sym_break=no-target`` adds :func:`i3_symmetry_breaking` where the text has no move
+    (no target can be chosen); the text has no such step (``none``).  Reading: the step is
+    not taken before the target selection as the I1 preamble does, because then a robot
+    standing on the target of a symmetric configuration steps off it again (on finding F1's
+    9-robot example this cycles like finding F3)."""
     shape = gm_class(ctx.R)
     if shape not in _SHAPE:
         return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=f"G_M is {shape}")
     t, how = i3_target_selection(ctx, shape)
     if t is None:
+        if ctx.opts["i3_sym_break"] == "no-target":
+            plan = i3_symmetry_breaking(ctx)
+            if plan is not None:
+                plan.extra.update(target_by=how, shape=shape)
+                return plan
         return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=how,
                     extra={"shape": shape})
-    sel, stage, case = ir_staged(ctx, t, 2, True)
+    sel, stage, case = ir_staged(ctx, t, 2, True, "I3")
     rule = f"I3-{_SHAPE[shape]}-case{case}"
     return Plan("I3", "creating-multiplicity", rule, t, move_towards(ctx, sel, t, "ir"),
                 extra={"stage": stage, "target_by": how, "shape": shape})
@@ -494,17 +640,45 @@ def i4_creating_multiplicity(ctx: Ctx) -> Plan:
 # =============================================================================================
 # Finalisation
 # =============================================================================================
+def class_target(ctx: Ctx) -> tuple[Node | None, str]:
+    """The target that the target-selection phase of the current configuration's class picks
+    (I1: the unique min-max node; I2, I3: :func:`i2_target_selection`, :func:`i3_target_selection`;
+    I4: the centre), recomputed on the current snapshot (lambda labels)."""
+    cls = algorithm_class(ctx.R)
+    if cls == "I1":
+        return i1_target_selection(ctx), "I1"
+    shape = gm_class(ctx.R)
+    if cls == "I2":
+        return i2_target_selection(ctx, shape)
+    if cls == "I3":
+        return i3_target_selection(ctx, shape)
+    return i4_target_selection(ctx), "centre"
+
+
 def finalisation_target(ctx: Ctx) -> tuple[Node | None, str]:
     """The node the robots gather at once a multiplicity exists: the unique multiplicity node
-    (global-weak multiplicity detection).  With several (the I4 text allows it): the unique
-    Weber node if it holds a multiplicity (``multi_target=weber``), else none."""
+    (global-weak multiplicity detection).  With several, by option ``multi_target``:
+
+    * ``weber`` (default): the unique Weber node (weak centrality, a multiplicity counts once)
+      if it holds a multiplicity (the I4 finalisation and Lemma 27: "m is the unique Weber
+      node"), else none;
+    * ``class-target``: as ``weber``; else the target the current class selects
+      (:func:`class_target`) if it holds a multiplicity (the I3 finalisation's "a multiplicity
+      at the target");
+    * ``stay``: none.
+    With no target the robots stay (``final-no-target``)."""
     mults = [v for v in ctx.nodes if ctx.R.lam(v) == 2]
     if len(mults) == 1:
         return mults[0], "unique-multiplicity"
-    if ctx.opts["multi_target"] == "weber":
+    mode = ctx.opts["multi_target"]
+    if mode in ("weber", "class-target"):
         w = weber_nodes(ctx.R)
         if len(w) == 1 and w[0] in mults:
             return w[0], "weber"
+    if mode == "class-target":
+        t, _ = class_target(ctx)
+        if t in mults:
+            return t, "class-target"
     return None, "several multiplicities"
 
 
@@ -514,8 +688,9 @@ def finalisation(ctx: Ctx) -> Plan:
     * asymmetric I1: the robot not on m closest to m (minimum view) moves, one at a time;
     * asymmetric I2: the interior robots of IR first, closest first, then the others
       (``final_i2=interior-first``), or simply the closest (``closest``);
-    * single line, I1: the robots closest to l (``i1_sym_rank=line``) or to m, with their
-      images; single line, I3: interior robots of IR first, closest to m; both aligned first
+    * single line, I1: the robots closest to l (``i1_sym_rank=line``: robots on l last;
+      ``line-literal``: robots on l first) or to m (``target``), with their images; the
+      distance to m breaks ties before the view; single line, I3: interior robots of IR first, closest to m; both aligned first
       on a grid line through m (the step rule of :func:`alignment_penalty`);
     * rotation, I4: every robot not on m moves (``i4_final=all``) or the closest orbit;
       rotation, I1: the closest orbit.
@@ -536,8 +711,11 @@ def finalisation(ctx: Ctx) -> Plan:
             sel, rule = select(others, rank_d), "final-I1-asym"
     elif sym == "reflection":
         if cls == "I1":
-            if ctx.opts["i1_sym_rank"] == "line":
+            mode = ctx.opts["i1_sym_rank"]
+            if mode == "line":
                 rank = lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), _d(v, t), ctx.view(v))  # noqa: E731
+            elif mode == "line-literal":
+                rank = lambda v: (ctx.dist_to_axis(v), _d(v, t), ctx.view(v))  # noqa: E731
             else:
                 rank = rank_d
             sel, rule = select(others, rank), "final-I1-sym-line"
@@ -586,6 +764,12 @@ class GatheringModel:
         self.options = resolve_options(options)
         self._plans: dict[tuple, Plan] = {}
         self._decisions: dict = {}
+
+    def consulted_options(self) -> set[str]:
+        """The names of the options that the Compute step (or :meth:`plan`) has read since
+        this model was created: an option never read cannot have changed any decision
+        taken so far (see :class:`RecordingOptions`)."""
+        return set(self.options.consulted)
 
     def plan(self, R: Configuration) -> Plan:
         """The plan of configuration R in R's own coordinates (no canonicalisation)."""
