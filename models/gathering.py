@@ -443,6 +443,27 @@ def i1_keeps_line_robot(ctx: Ctx, v: Node, m: Node, interior: list[Node]) -> boo
     return False
 
 
+def step_off_line(ctx: Ctx, may_move, may_land, dest_key) -> dict | None:
+    """The symmetry-breaking step of a single line of symmetry l (Section 3 before Lemma 16;
+    used by I1 and, as an option, by I3): among the robots v on l with ``may_move(v)`` that
+    have a free neighbour w off l with ``may_land(w)``, the one of minimum view moves to such a
+    neighbour, ranked by ``dest_key`` (the two mirror-image neighbours always tie: the robot's
+    frame picks; ``step=frame`` drops the ranking).  Returns the plan's movers, or None."""
+    phi = ctx.axis
+    cand = {}
+    for v in ctx.nodes:
+        if phi(v) != v or not may_move(v):
+            continue
+        dests = [w for w in neighbours(v) if w not in ctx.occupied and phi(w) != w and may_land(w)]
+        if dests:
+            cand[v] = dests
+    if not cand:
+        return None
+    v = min(cand, key=ctx.view)
+    groups = [cand[v]] if ctx.opts["step"] == "frame" else group_by(cand[v], dest_key)
+    return {v: groups}
+
+
 def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     """I1, a single line of symmetry l (Section 4, "Symmetric cases").
 
@@ -459,26 +480,14 @@ def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     gs = i1_guard_sets(ctx, M)
     literal = ctx.opts["i1_sym_online"] == "literal"
     interior = [v for v in ctx.nodes if _d(v, m) < ctx.k]
-    cand = {}
-    for v in ctx.nodes:
-        if phi(v) != v:
-            continue
-        if not literal and not is_movable(ctx, v, gs):
-            continue
-        if i1_keeps_line_robot(ctx, v, m, interior):
-            continue
-        dests = [w for w in neighbours(v) if w not in ctx.occupied and phi(w) != w]
-        if not literal:
-            dests = [w for w in dests if _d(w, m) <= ctx.k]
-        if dests:
-            cand[v] = dests
-    if cand:
-        v = min(cand, key=ctx.view)
-        if ctx.opts["step"] == "frame":
-            groups = [cand[v]]
-        else:
-            groups = group_by(cand[v], lambda w: (_d(w, m), ctx.view(w)))
-        return Plan("I1", "symmetry-breaking", "I1-sym-robot-on-line", m, {v: groups},
+    movers = step_off_line(
+        ctx,
+        lambda v: (literal or is_movable(ctx, v, gs)) and not i1_keeps_line_robot(ctx, v, m, interior),
+        lambda w: literal or _d(w, m) <= ctx.k,
+        lambda w: (_d(w, m), ctx.view(w)),
+    )
+    if movers:
+        return Plan("I1", "symmetry-breaking", "I1-sym-robot-on-line", m, movers,
                     extra={"axis": phi.axis})
     sel, stage = i1_staged(ctx, m, M, i1_line_rank(ctx, m))
     rule = "I1-sym-HV" if phi.axis in ("vertical", "horizontal") else "I1-sym-diagonal"
@@ -578,24 +587,12 @@ def i3_symmetry_breaking(ctx: Ctx) -> Plan | None:
     free neighbour off l inside the closed IR; the one of minimum view steps to the free
     neighbour of minimum view (no target is known; the two mirror-image neighbours have equal
     views, so they stay tied and the robot's frame picks).  None if no robot on l can."""
-    phi = ctx.axis
     gs = ctx.ir_side_sets()
-    cand = {}
-    for v in ctx.nodes:
-        if phi(v) != v or not is_movable(ctx, v, gs):
-            continue
-        dests = [w for w in neighbours(v) if w not in ctx.occupied and phi(w) != w and ctx.ir.contains(w)]
-        if dests:
-            cand[v] = dests
-    if not cand:
+    movers = step_off_line(ctx, lambda v: is_movable(ctx, v, gs), ctx.ir.contains, ctx.view)
+    if movers is None:
         return None
-    v = min(cand, key=ctx.view)
-    if ctx.opts["step"] == "frame":
-        groups = [cand[v]]
-    else:
-        groups = group_by(cand[v], ctx.view)
-    return Plan("I3", "symmetry-breaking", "I3-sym-robot-on-line", None, {v: groups},
-                extra={"axis": phi.axis})
+    return Plan("I3", "symmetry-breaking", "I3-sym-robot-on-line", None, movers,
+                extra={"axis": ctx.axis.axis})
 
 
 def i3_creating_multiplicity(ctx: Ctx) -> Plan:

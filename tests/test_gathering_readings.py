@@ -118,10 +118,10 @@ def test_multi_target_class_target_goes_to_the_current_class_target():
     """Default (multi_target=weber): two multiplicities and two Weber nodes (previous test):
     no target, nobody moves (final-no-target).
 
-    class-target: the current configuration's class picks a target.  V_M: every node is at
-    distance >= 2 from (0,0) or (0,2) or (2,1) except ... (0,1) (max 2) and (1,1) (max 2);
-    e.g. (1,0) is 3 from (0,2), (1,2) is 3 from (0,0), (2,1) is 3 from (0,0).  So V_M = {(0,1),
-    (1,1)}, a two-node step-graph; the only symmetry is the reflection in y = 1 (it swaps (0,0)
+    class-target: the current configuration's class picks a target.  V_M: the only node within
+    1 of both (0,0) and (0,2) is (0,1), which is 2 from (2,1), so the radius is 2; the nodes
+    within 2 of all four occupied nodes are (0,1) and (1,1) (e.g. (1,0) is 3 from (0,2), (1,2)
+    is 3 from (0,0), (2,1) is 3 from (0,0)).  So V_M = {(0,1), (1,1)}, a two-node step-graph; the only symmetry is the reflection in y = 1 (it swaps (0,0)
     and (0,2) and fixes the two multiplicities): class I3.  Both min-max nodes are on l; their
     weak centralities tie (5 = 5); distance to the closest robot: 0 for (1,1), 1 for (0,1), so
     the target is (1,1), which holds a multiplicity: the finalisation goes there (final-I3).
@@ -134,8 +134,7 @@ def test_multi_target_class_target_goes_to_the_current_class_target():
     assert (ir.u_lo, ir.u_hi, ir.w_lo, ir.w_hi) == (0, 3, -2, 1)
     default = GatheringModel()
     assert decision(S2, default).rule == "final-no-target" and moves(S2, default) == {}
-    for mode in ("stay",):
-        assert moves(S2, GatheringModel({"multi_target": mode})) == {}
+    assert moves(S2, GatheringModel({"multi_target": "stay"})) == {}
     ct = GatheringModel({"multi_target": "class-target"})
     d = decision(S2, ct)
     assert d.rule == "final-I3" and d.extra["target_by"] == "class-target"
