@@ -3,7 +3,7 @@
 For every new option of the ``gathering`` model there is a configuration where its values give
 different decisions; the expected decisions are derived by hand in each docstring (distances,
 centralities, IR) and the intermediate numbers are re-checked with the plain definitions of
-``verifier.definitions``.  Drawings: top row first, ``o`` a robot, ``2`` a multiplicity.
+``verifier.paper.definitions``.  Drawings: top row first, ``o`` a robot, ``2`` a multiplicity.
 """
 
 from __future__ import annotations
@@ -15,11 +15,11 @@ from click.testing import CliRunner
 
 from models.base import Snapshot, to_global
 from models.gathering import OPTIONS, GatheringModel, resolve_options
-from verifier.checker import Checker
-from verifier.classes import algorithm_class
+from verifier.modelcheck.engine import Checker
+from verifier.paper.classes import algorithm_class
 from verifier.cli import main
-from verifier.config import Configuration, parse_config
-from verifier.definitions import (
+from verifier.paper.configuration import Configuration, parse_config
+from verifier.paper.definitions import (
     centrality,
     central_nodes,
     gm_class,
@@ -30,8 +30,8 @@ from verifier.definitions import (
     radius,
     weber_nodes,
 )
-from verifier.grid import IDENTITY, SYMMETRIES, manhattan
-from verifier.symmetry import automorphisms, is_asymmetric, is_partitive, view
+from verifier.paper.grid import IDENTITY, SYMMETRIES, manhattan
+from verifier.paper.symmetry import automorphisms, is_asymmetric, is_partitive, view
 
 NEW_OPTIONS = {
     "multi_target": ["weber", "stay", "class-target"],
