@@ -7,10 +7,17 @@ Format (``"format": "minmax-verify-trace/1"``)::
      "k": radius of C(0),
      "events": [{"step", "kind": "look" | "move" | "round",
                  "robot", "node", "frame", "destination",      # look / move
-                 "activations": [{"robot", "node", "frame", "destination"}, ...],  # round
+                 "rule", "class", "phase", "target",           # look: what the model reported
+                 "activations": [{"robot", "node", "frame", "destination",
+                                  "rule", "class", "phase", "target"}, ...],  # round
                  "configuration": [[x, y], ...],               # after the event
                  "pending": [{"robot", "node", "destination"}, ...]}, ...],
      "loop_start": int | null}          # fair cycle: events[loop_start:] is the loop
+
+``rule``, ``class``, ``phase`` and ``target`` are what the model's Compute step reported
+(:class:`models.base.Decision`; ``target`` in C(0)'s coordinates, null when the model names
+none).  Traces written before ``class``, ``phase`` and ``target`` were recorded lack them;
+:func:`replay` does not read them, so it replays old and new traces alike.
 
 ``kind`` is ``state`` (the state after the last event breaks a safety property),
 ``dead-end`` (nothing can move after the last event, and it is not final) or ``fair-cycle``
@@ -146,7 +153,7 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
             else:
                 rob.r[rid][2], rob.r[rid][3] = dest[0] - x, dest[1] - y
             entry = {"kind": "look", "robot": rid, "node": [x, y], "frame": FRAME_NAMES[fr], "destination": list(dest),
-                     "rule": dec.rule}
+                     **_reported(dec, (x, y), fr)}
         elif ev[0] == "move":
             rid = robot_of(ev[1])
             r = rob.r[rid]
@@ -167,7 +174,7 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
                 dest = to_global((x, y), SYMMETRIES[fr], dec.move)
                 plan.append((rid, dest))
                 acts.append({"robot": rid, "node": [x, y], "frame": FRAME_NAMES[fr], "destination": list(dest),
-                             "rule": dec.rule})
+                             **_reported(dec, (x, y), fr)})
             for rid, dest in plan:
                 r = rob.r[rid]
                 if dest != (r[0], r[1]):
@@ -210,6 +217,15 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
         "events": events,
         "loop_start": violation.loop_start,
     }
+
+
+def _reported(dec, node: Node, frame: int) -> dict:
+    """What the model reported at a Look (its :class:`models.base.Decision`): the rule that
+    fired, the class and phase it believes in, and its target in C(0)'s coordinates (the
+    decision gives it in the robot's local frame); None where the model reports nothing."""
+    target = to_global(node, SYMMETRIES[frame], dec.target) if dec.target is not None else None
+    return {"rule": dec.rule, "class": dec.cls, "phase": dec.phase,
+            "target": list(target) if target is not None else None}
 
 
 def _concrete_anchor(anchors: tuple) -> tuple:
