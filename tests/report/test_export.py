@@ -57,9 +57,14 @@ def assert_balanced_tikz(text: str) -> None:
             depth -= 1
             assert depth >= 0, "closing brace without an opening one"
     assert depth == 0
-    begins = re.findall(r"\\begin\{(\w+)\}", text)
-    ends = re.findall(r"\\end\{(\w+)\}", text)
-    assert begins == ends and begins, (begins, ends)
+    stack: list[str] = []
+    envs = re.findall(r"\\(begin|end)\{(\w+)\}", text)
+    for kind, name in envs:  # properly nested: each \end closes the innermost open environment
+        if kind == "begin":
+            stack.append(name)
+        else:
+            assert stack and stack.pop() == name, (name, stack)
+    assert envs and not stack, stack
     assert "usetikzlibrary" not in text
     assert text.count("[") == text.count("]")
 
@@ -200,10 +205,13 @@ def test_tikz_trace_one_picture_per_step():
     inp = load_export_input(json.dumps(data))
     text = export(inp, "tikz")
     assert_balanced_tikz(text)
-    assert text.count("\\begin{tikzpicture}") == 4
+    # one picture, one frame (scope) per step, the step number under each
+    assert text.count("\\begin{tikzpicture}") == 1 and text.count("\\begin{scope}") == 4
+    assert re.findall(r"anchor=north, inner sep=1pt\] at \([^)]*\) \{([^}]*)\}", text) == [
+        "C(0)", "step 1", "step 2", "step 3"]
     one = export(inp, "tikz", single=True)
     assert one.count("\\begin{tikzpicture}") == 1 and one.count("->, very thick") == 3
-    assert sorted(tikz_robot_coords(text.split("\\end{tikzpicture}")[3])) == [(1, 0), (2, 0)]
+    assert sorted(tikz_robot_coords(text.split("\\end{scope}")[3])) == [(1, 0), (2, 0)]
 
 
 def test_tex_labels():
@@ -328,7 +336,7 @@ def test_model_checker_trace_format():
     inp = load_export_input(json.dumps(data))
     text = export(inp, "tikz")
     assert_balanced_tikz(text)
-    assert text.count("\\begin{tikzpicture}") == 3
+    assert text.count("\\begin{scope}") == 3 and "step 2 (loop)" in text and "step 3}" in text
     assert export(inp, "tikz", single=True).count("->, very thick") == 3
     root = svg_root(export(inp, "svg"))
     assert len(robot_circles(root)) == 3 + 3 + 2

@@ -13,7 +13,12 @@ scene.  A scene shows
   six) together with their intersection IR(R) (Definition 10) dashed;
 * the target (when given) framed by a blue double square;
 * optional annotations (labels at nodes, points such as a centre of rotation, lines such as
-  an axis of symmetry) and arrows for moves.
+  an axis of symmetry), arrows for moves (solid), pending moves (dashed arrows: a robot that
+  has looked and not yet moved) and rings around the robots that act in a trace's event.
+
+A trace in TikZ is one picture per page of frames laid out in rows, the step number under
+each frame (:func:`tikz_trace`), sized so that a frame keeps at least ``TIKZ_MIN_UNIT_MM``
+per grid unit and a page of frames fits ``TIKZ_PAGE_MM`` (a 12-event trace on one page).
 
 Reading chosen for "the minimal enclosing diamond(s)" when no target is given: draw all of
 them and their intersection.  Alternative (``meds="ir"``): only IR; (``meds="none"``): none.
@@ -104,6 +109,8 @@ class Scene:
     arrows: list[tuple[Node, Node]] = field(default_factory=list)
     title: str = ""
     window: tuple[int, int, int, int] | None = None  # fixed extent (shared by a figure's panels)
+    pending: list[tuple[Node, Node]] = field(default_factory=list)  # pending moves (dashed arrows)
+    highlight: list[Node] = field(default_factory=list)  # robots acting in the event (ringed)
 
     def extent(self, margin: int = 1) -> tuple[int, int, int, int]:
         """Integer window (xmin, ymin, xmax, ymax) holding everything drawn, plus margin
@@ -119,7 +126,7 @@ class Scene:
             pts += [a, b]
         for outline, _, _ in self.annotations.polygons:
             pts += outline
-        for a, b in self.arrows:
+        for a, b in self.arrows + self.pending:
             pts += [a, b]
         if self.target is not None:
             pts.append(self.target)
@@ -168,6 +175,8 @@ def build_scene(
     arrows: Iterable[tuple[Node, Node]] = (),
     title: str = "",
     label_minmax: bool = True,
+    pending: Iterable[tuple[Node, Node]] = (),
+    highlight: Iterable[Node] = (),
 ) -> Scene:
     """The scene of configuration R.
 
@@ -199,6 +208,8 @@ def build_scene(
         annotations=annotations,
         arrows=list(arrows),
         title=title,
+        pending=list(pending),
+        highlight=list(highlight),
     )
 
 
@@ -213,6 +224,8 @@ class TraceStep:
     config: Configuration
     moves: list[tuple[Node, Node]] = field(default_factory=list)
     note: str = ""
+    step: int = 0  # the trace's number of the event (its "step"), 0 for the initial configuration
+    pending: list[tuple[Node, Node]] = field(default_factory=list)  # pending moves after the event
 
 
 @dataclass
@@ -313,12 +326,27 @@ def trace_from_data(data: dict) -> Trace:
         t = ev.get("target")
         if t is not None and target is None:
             target = _node(t, f"event {i} target")
-        note = f"event {ev.get('step', i + 1)}"
+        number = ev.get("step", i + 1)
+        note = f"event {number}"
         if loop_start is not None and i >= loop_start and not any("loop" in st.note for st in steps):
             note += " (the loop starts at or before this event)" if i > loop_start else " (the loop starts here)"
-        steps.append(TraceStep(nxt, moves, note))
+        steps.append(TraceStep(nxt, moves, note, number if isinstance(number, int) else i + 1,
+                               _pending(ev.get("pending"), i)))
         cur = nxt
     return Trace(initial, steps, target)
+
+
+def _pending(items, i: int) -> list[tuple[Node, Node]]:
+    """The pending moves listed by an event (``[{"node", "destination"}, ...]``), if any."""
+    if not isinstance(items, list):
+        return []
+    out = []
+    for p in items:
+        if isinstance(p, dict) and "node" in p and "destination" in p:
+            a, b = _node(p["node"], f"event {i} pending node"), _node(p["destination"], f"event {i} pending destination")
+            if a != b:
+                out.append((a, b))
+    return out
 
 
 def _diff_move(a: Configuration, b: Configuration) -> tuple[Node, Node] | None:
@@ -471,57 +499,133 @@ _TIKZ_DIAMOND_STYLE = {
 
 def tikz_picture(scene: Scene, unit_mm: float = 5.0, comment: str = "") -> str:
     """One ``tikzpicture`` environment for the scene (plain TikZ only)."""
-    xmin, ymin, xmax, ymax = scene.extent()
     L: list[str] = []
     if comment:
         L += [f"% {line}" for line in comment.splitlines()]
     L.append(f"\\begin{{tikzpicture}}[x={_f(unit_mm)}mm, y={_f(unit_mm)}mm]")
-    L.append(f"  \\draw[help lines, gray!40] ({xmin},{ymin}) grid ({xmax},{ymax});")
+    L += ["  " + line for line in _tikz_body(scene, unit_mm)]
+    L.append("\\end{tikzpicture}")
+    return "\n".join(L) + "\n"
+
+
+def _tikz_body(scene: Scene, unit_mm: float = 5.0) -> list[str]:
+    """The drawing commands of one scene, in grid coordinates (robot discs and rings keep
+    their size relative to a grid unit of ``unit_mm``)."""
+    xmin, ymin, xmax, ymax = scene.extent()
+    size = unit_mm / 5.0  # discs of 1.1 mm (1.6 mm for a multiplicity) at 5 mm per unit
+    L: list[str] = []
+    L.append(f"\\draw[help lines, gray!40] ({xmin},{ymin}) grid ({xmax},{ymax});")
     for outline, style in scene.diamonds:
         pts = " -- ".join(f"({_f(x)},{_f(y)})" for x, y in outline)
-        L.append(f"  \\draw[{_TIKZ_DIAMOND_STYLE[style]}] {pts} -- cycle;")
+        L.append(f"\\draw[{_TIKZ_DIAMOND_STYLE[style]}] {pts} -- cycle;")
     for pts, style, text in scene.annotations.polygons:
         path = " -- ".join(f"({_f(x)},{_f(y)})" for x, y in pts)
-        L.append(f"  \\draw[{_TIKZ_LINE_STYLE.get(style, _TIKZ_LINE_STYLE['solid'])}] {path} -- cycle;")
+        L.append(f"\\draw[{_TIKZ_LINE_STYLE.get(style, _TIKZ_LINE_STYLE['solid'])}] {path} -- cycle;")
         if text:
             x, y = pts[0]
-            L.append(f"  \\node[font=\\scriptsize, anchor=west] at ({_f(x)},{_f(y)}) {{{tex_label(text)}}};")
+            L.append(f"\\node[font=\\scriptsize, anchor=west] at ({_f(x)},{_f(y)}) {{{tex_label(text)}}};")
     for a, b, style, text in scene.annotations.lines:
         L.append(
-            f"  \\draw[{_TIKZ_LINE_STYLE.get(style, _TIKZ_LINE_STYLE['solid'])}] ({_f(a[0])},{_f(a[1])}) -- "
+            f"\\draw[{_TIKZ_LINE_STYLE.get(style, _TIKZ_LINE_STYLE['solid'])}] ({_f(a[0])},{_f(a[1])}) -- "
             f"({_f(b[0])},{_f(b[1])})"
             + (f" node[pos=1, anchor=south, font=\\scriptsize] {{{tex_label(text)}}}" if text else "")
             + ";"
         )
+    gap = _f(1.3 * size) + "mm"
     for a, b in scene.arrows:
-        L.append(
-            f"  \\draw[->, very thick, orange!90!black, shorten <=1.3mm, shorten >=1.3mm] "
-            f"({a[0]},{a[1]}) -- ({b[0]},{b[1]});"
-        )
+        L.append(f"\\draw[->, very thick, orange!90!black, shorten <={gap}, shorten >={gap}] "
+                 f"({a[0]},{a[1]}) -- ({b[0]},{b[1]});")
+    for a, b in scene.pending:
+        L.append(f"\\draw[->, thick, dashed, orange!90!black, shorten <={gap}, shorten >={gap}] "
+                 f"({a[0]},{a[1]}) -- ({b[0]},{b[1]});")
     for v, c in scene.config.items():
-        r = "1.1mm" if c == 1 else "1.6mm"
-        L.append(f"  \\fill ({v[0]},{v[1]}) circle ({r});")
+        r = _f((1.1 if c == 1 else 1.6) * size) + "mm"
+        L.append(f"\\fill ({v[0]},{v[1]}) circle ({r});")
         if c > 1:
-            L.append(f"  \\node[white, font=\\tiny\\bfseries, inner sep=0pt] at ({v[0]},{v[1]}) {{{c}}};")
+            L.append(f"\\node[white, font=\\tiny\\bfseries, inner sep=0pt] at ({v[0]},{v[1]}) {{{c}}};")
+    for v in scene.highlight:
+        L.append(f"\\draw[orange!90!black, thick] ({v[0]},{v[1]}) circle ({_f(2.2 * size)}mm);")
     for v in scene.minmax:
-        L.append(f"  \\draw[red, thick] ({_f(v[0] - 0.32)},{_f(v[1] - 0.32)}) rectangle "
+        L.append(f"\\draw[red, thick] ({_f(v[0] - 0.32)},{_f(v[1] - 0.32)}) rectangle "
                  f"({_f(v[0] + 0.32)},{_f(v[1] + 0.32)});")
     if scene.target is not None:
         tx, ty = scene.target
         for d in (0.42, 0.52):
-            L.append(f"  \\draw[blue, thick] ({_f(tx - d)},{_f(ty - d)}) rectangle ({_f(tx + d)},{_f(ty + d)});")
+            L.append(f"\\draw[blue, thick] ({_f(tx - d)},{_f(ty - d)}) rectangle ({_f(tx + d)},{_f(ty + d)});")
     labels = dict(scene.minmax_labels)
     labels.update(scene.annotations.labels)
     for v, text in sorted(labels.items()):
-        L.append(f"  \\node[font=\\scriptsize, anchor=south west, inner sep=1pt] at "
+        L.append(f"\\node[font=\\scriptsize, anchor=south west, inner sep=1pt] at "
                  f"({_f(v[0] + 0.22)},{_f(v[1] + 0.22)}) {{{tex_label(text)}}};")
     for x, y, text in scene.annotations.points:
-        L.append(f"  \\fill[orange!80!black] ({_f(x)},{_f(y)}) circle (0.6mm);")
+        L.append(f"\\fill[orange!80!black] ({_f(x)},{_f(y)}) circle (0.6mm);")
         if text:
-            L.append(f"  \\node[font=\\scriptsize, anchor=north west, inner sep=1pt] at ({_f(x)},{_f(y)}) "
+            L.append(f"\\node[font=\\scriptsize, anchor=north west, inner sep=1pt] at ({_f(x)},{_f(y)}) "
                      f"{{{tex_label(text)}}};")
-    L.append("\\end{tikzpicture}")
-    return "\n".join(L) + "\n"
+    return L
+
+
+TIKZ_PAGE_MM = (120.0, 180.0)
+"""Width and height (mm) that one picture of trace frames may take: inside the text block of
+the ``article`` class (about 122 x 190 mm at 10pt) and of ``elsarticle``."""
+TIKZ_MAX_UNIT_MM = 5.0
+TIKZ_MIN_UNIT_MM = 3.0
+_TIKZ_GAP_MM = 3.0  # between two frames of a row
+_TIKZ_CAPTION_MM = 4.5  # the step number under a frame (\scriptsize, with its gap)
+
+
+def trace_layout(frames: int, width: int, height: int, page: tuple[float, float] = TIKZ_PAGE_MM) -> tuple[int, int, float]:
+    """(columns, rows per picture, mm per grid unit) for ``frames`` frames of ``width`` x
+    ``height`` grid units: the largest unit (at most ``TIKZ_MAX_UNIT_MM``) at which all frames
+    fit one page; when even ``TIKZ_MIN_UNIT_MM`` does not, that unit (smaller only if one frame
+    is wider or taller than the page) and as many frames per page as fit."""
+    import math
+
+    W, H = page
+    w, h = max(width, 1), max(height, 1)
+
+    def unit_for(cols: int, rows: int) -> float:
+        return min(TIKZ_MAX_UNIT_MM, (W - (cols - 1) * _TIKZ_GAP_MM) / (cols * w),
+                   (H - rows * _TIKZ_CAPTION_MM - (rows - 1) * _TIKZ_GAP_MM) / (rows * h))
+
+    best = max(((unit_for(c, math.ceil(frames / c)), c) for c in range(1, frames + 1)), default=(TIKZ_MAX_UNIT_MM, 1))
+    if best[0] >= TIKZ_MIN_UNIT_MM:
+        cols = best[1]
+        return cols, math.ceil(frames / cols), best[0]
+    u = min(TIKZ_MIN_UNIT_MM, W / w, (H - _TIKZ_CAPTION_MM) / h)
+    cols = max(1, int((W + _TIKZ_GAP_MM) // (w * u + _TIKZ_GAP_MM)))
+    rows = max(1, int((H + _TIKZ_GAP_MM) // (h * u + _TIKZ_CAPTION_MM + _TIKZ_GAP_MM)))
+    return cols, rows, u
+
+
+def tikz_trace(scenes: Sequence[Scene], captions: Sequence[str], comment: str = "",
+               page: tuple[float, float] = TIKZ_PAGE_MM) -> str:
+    """The frames of a trace in rows, ``captions[i]`` (the step number) under frame i: one
+    ``tikzpicture`` per page of frames (:func:`trace_layout`), separated by blank lines so
+    that LaTeX may break the page between them.  The scenes share one window
+    (:func:`share_extent`)."""
+    scenes = share_extent(list(scenes))
+    xmin, ymin, xmax, ymax = scenes[0].extent()
+    cols, rows, u = trace_layout(len(scenes), xmax - xmin, ymax - ymin, page)
+    pitch_x = (xmax - xmin) + _TIKZ_GAP_MM / u
+    pitch_y = (ymax - ymin) + (_TIKZ_CAPTION_MM + _TIKZ_GAP_MM) / u
+    per_page = cols * rows
+    pictures = []
+    for first in range(0, len(scenes), per_page):
+        L = [f"% {line}" for line in comment.splitlines()] if comment and not first else []
+        L.append(f"\\begin{{tikzpicture}}[x={_f(u)}mm, y={_f(u)}mm]")
+        for j, sc in enumerate(scenes[first:first + per_page]):
+            r, c = divmod(j, cols)
+            ox, oy = c * pitch_x, -r * pitch_y
+            L.append(f"  % {sc.title or captions[first + j]}")
+            L.append(f"  \\begin{{scope}}[shift={{({_f(ox)},{_f(oy)})}}]")
+            L += ["    " + line for line in _tikz_body(sc, u)]
+            L.append(f"    \\node[font=\\scriptsize, anchor=north, inner sep=1pt] at ({_f((xmin + xmax) / 2)},{ymin}) "
+                     f"{{{tex_label(captions[first + j])}}};")
+            L.append("  \\end{scope}")
+        L.append("\\end{tikzpicture}")
+        pictures.append("\n".join(L) + "\n")
+    return "\n".join(pictures)
 
 
 def tikz_document(pictures: Sequence[str], documentclass: str = "elsarticle") -> str:
@@ -598,6 +702,10 @@ def _svg_panel(scene: Scene, S: int = _SVG_SCALE) -> tuple[list[str], int, int]:
         (x1, y1), (x2, y2) = P(*a), P(*b)
         E.append(f'<line class="move" x1="{x1}" y1="{y1}" x2="{x2}" y2="{y2}" stroke="#e07000" '
                  f'stroke-width="3" marker-end="url(#arrow)"/>')
+    for a, b in scene.pending:
+        (x1, y1), (x2, y2) = P(*a), P(*b)
+        E.append(f'<line class="pending" x1="{x1}" y1="{y1}" x2="{x2}" y2="{y2}" stroke="#e07000" '
+                 f'stroke-width="2" stroke-dasharray="5 3" marker-end="url(#arrow)"/>')
     for v, c in scene.config.items():
         x, y = P(*v)
         r = 6 if c == 1 else 9
@@ -605,6 +713,9 @@ def _svg_panel(scene: Scene, S: int = _SVG_SCALE) -> tuple[list[str], int, int]:
         if c > 1:
             E.append(f'<text class="multiplicity" x="{x}" y="{_f(float(y) + 4)}" font-size="11" '
                      f'font-family="sans-serif" font-weight="bold" fill="white" text-anchor="middle">{c}</text>')
+    for v in scene.highlight:
+        x, y = P(*v)
+        E.append(f'<circle class="active" cx="{x}" cy="{y}" r="12" fill="none" stroke="#e07000" stroke-width="2.5"/>')
     q = 0.32 * S
     for v in scene.minmax:
         x, y = P(*v)
@@ -635,8 +746,16 @@ def _svg_text(x: str, y: str, text: str, colour: str) -> str:
             f'fill="{colour}">{_xml_escape(svg_label(text))}</text>')
 
 
-def svg_document(scenes: Sequence[Scene], title: str = "") -> str:
-    """One standalone SVG file showing the scenes stacked vertically."""
+SVG_DEFS = ('<defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="5" markerHeight="5" '
+            'orient="auto"><path d="M 0 0 L 10 5 L 0 10 z" fill="#e07000"/></marker></defs>')
+"""The arrow head every move refers to (``url(#arrow)``): once per SVG file, or once per page
+holding several inline SVGs (:mod:`verifier.report.html`)."""
+
+
+def svg_document(scenes: Sequence[Scene], title: str = "", standalone: bool = True) -> str:
+    """One SVG showing the scenes stacked vertically: a standalone file, or (``standalone``
+    False) an ``<svg>`` element to put inside an HTML page, without the XML declaration and
+    without :data:`SVG_DEFS` (the page holds them once)."""
     blocks, widths, y = [], [], 0
     for sc in scenes:
         E, w, h = _svg_panel(sc)
@@ -644,16 +763,16 @@ def svg_document(scenes: Sequence[Scene], title: str = "") -> str:
         widths.append(w)
         y += h
     W, H = max(widths), y
-    out = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
+    out = ['<?xml version="1.0" encoding="UTF-8"?>'] if standalone else []
+    out += [
         f'<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="{W}" height="{H}" viewBox="0 0 {W} {H}">',
         f"<title>{_xml_escape(title or 'configuration')}</title>",
-        '<defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="5" markerHeight="5" '
-        'orient="auto"><path d="M 0 0 L 10 5 L 0 10 z" fill="#e07000"/></marker></defs>',
-        f'<rect x="0" y="0" width="{W}" height="{H}" fill="white"/>',
     ]
+    out += [SVG_DEFS] if standalone else []
+    out.append(f'<rect x="0" y="0" width="{W}" height="{H}" fill="white"/>')
     for i, (oy, E) in enumerate(blocks):
-        out.append(f'<g class="panel" id="panel{i}" transform="translate(0,{oy})">')
+        ident = f' id="panel{i}"' if standalone else ""  # ids are unique within a page
+        out.append(f'<g class="panel"{ident} transform="translate(0,{oy})">')
         out += E
         out.append("</g>")
     out.append("</svg>")
@@ -705,13 +824,20 @@ def scenes_for(inp: ExportInput, single: bool = False, meds: str = "auto") -> li
                             title=inp.title or "trace")]
     out = []
     for i, s in enumerate(tr.steps):
-        arrows = list(s.moves)
-        head = "initial configuration" if i == 0 else f"step {i} ({s.note})"
+        head = "initial configuration" if i == 0 else step_caption(s)
         if s.moves:
             head += ": " + ", ".join(f"({a[0]},{a[1]}) -> ({b[0]},{b[1]})" for a, b in s.moves)
         ann = inp.annotations if i == 0 else Annotations()
-        out.append(build_scene(s.config, tr.target, meds, ann, arrows=arrows, title=head))
+        out.append(build_scene(s.config, tr.target, meds, ann, arrows=list(s.moves), title=head, pending=s.pending))
     return share_extent(out)
+
+
+def step_caption(s: TraceStep) -> str:
+    """``step N`` (the trace's number of the event after which the frame is drawn; ``C(0)``
+    for the initial configuration), with ``(loop)`` where a fair cycle's loop starts."""
+    if s.step == 0:
+        return "C(0)"
+    return f"step {s.step}" + (" (loop)" if "loop" in s.note else "")
 
 
 def export(inp: ExportInput, fmt: str, single: bool = False, meds: str = "auto") -> str:
@@ -721,6 +847,10 @@ def export(inp: ExportInput, fmt: str, single: bool = False, meds: str = "auto")
     scenes = scenes_for(inp, single, meds)
     if fmt == "svg":
         return svg_document(scenes, inp.title or (scenes[0].title if scenes else ""))
+    if fmt == "tikz" and inp.trace is not None and not single:
+        return tikz_trace(scenes, [step_caption(s) for s in inp.trace.steps],
+                          comment=f"{inp.title or 'trace'}: {len(scenes)} frames, the step number under each; "
+                                  "generated by verify export")
     if fmt == "tikz":
         parts = []
         for sc in scenes:
