@@ -19,22 +19,25 @@ from ..report.export import (
     svg_document,
     tikz_picture,
 )
+from ..report.html import page_from_text
 
 
 @click.command("export")
 @click.argument("file")
-@click.option("--format", "fmt", type=click.Choice(FORMATS), required=True, help="Output format.")
+@click.option("--format", "fmt", type=click.Choice(FORMATS + ("html",)), required=True,
+              help="Output format (html: one self-contained page to step through in a browser).")
 @click.option("--output", "-o", "output", type=click.Path(dir_okay=False, writable=True),
               help="Write to this file instead of standard output.")
 @click.option("--single", is_flag=True, help="Trace: one picture of the start with every move as an arrow.")
 @click.option("--meds", type=click.Choice(["auto", "all", "ir", "none"]), default="auto", show_default=True,
               help="Which minimal enclosing diamonds to draw when no target is given.")
 def export_cmd(file: str, fmt: str, output: str | None, single: bool, meds: str) -> None:
-    """Draw the configuration or trace in FILE as SVG, TikZ or ASCII.
+    """Draw the configuration or trace in FILE as SVG, TikZ, ASCII or an HTML page.
 
     FILE holds a configuration (a JSON list of [x, y], an object with "robots", pairs or an
     ASCII grid), a figure file of `verify figures`, or a model-checker trace (an object with
-    "initial" and "events").  TikZ output needs only \\usepackage{tikz}.
+    "initial" and "events").  TikZ output needs only \\usepackage{tikz}.  HTML is one page with
+    no external resources: the frames, a slider, the events and what the model reported.
     """
     if os.path.isdir(file):
         raise UserError(f"{file} is a directory, not a configuration or trace file")
@@ -48,8 +51,10 @@ def export_cmd(file: str, fmt: str, output: str | None, single: bool, meds: str)
     else:
         text, where = file, ""  # not a file: an inline configuration, as CONFIG arguments
     try:
-        inp = load_export_input(text)
-        out = export_text(inp, fmt, single=single, meds=meds)
+        if fmt == "html":
+            out = page_from_text(text)
+        else:
+            out = export_text(inp=load_export_input(text), fmt=fmt, single=single, meds=meds)
     except ConfigError as exc:
         raise UserError(f"{where}{exc}") from None
     if output:

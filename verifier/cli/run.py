@@ -34,7 +34,9 @@ def _properties(text: str | None):
 
 
 def _write_export(directory: str, stem: str, trace: dict) -> str:
+    """Write the trace as DIR/STEM.json, its ASCII frames (.txt) and its page (.html)."""
     from ..modelcheck.trace import render_trace
+    from ..report.html import trace_page
 
     os.makedirs(directory, exist_ok=True)
     path = os.path.join(directory, f"{stem}.json")
@@ -43,6 +45,8 @@ def _write_export(directory: str, stem: str, trace: dict) -> str:
         fh.write("\n")
     with open(os.path.join(directory, f"{stem}.txt"), "w", encoding="utf-8") as fh:
         fh.write(render_trace(trace) + "\n")
+    with open(os.path.join(directory, f"{stem}.html"), "w", encoding="utf-8") as fh:
+        fh.write(trace_page(trace))
     return path
 
 
@@ -62,7 +66,8 @@ def _check_distinct(config: Configuration):
 @click.option("--u-scope", type=click.Choice(["all", "distinct", "quiescent"]), default="all", show_default=True,
               help="Which reachable configurations the never-U property applies to.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-@click.option("--export", "export_dir", default=None, metavar="DIR", help="Write each violation's trace (JSON + ASCII).")
+@click.option("--export", "export_dir", default=None, metavar="DIR",
+              help="Write each violation's trace (JSON, ASCII, and an HTML page to step through).")
 @click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
 def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
             export_dir, show_trace):
