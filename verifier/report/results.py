@@ -33,6 +33,7 @@ from ..paper.definitions import gm_class, minmax_nodes
 from ..paper.symmetry import automorphisms, canonical_form
 from .catalogue import all_claims
 from .export import ExportInput, export, load_export_input
+from .html import page, reading_parts
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_RESULTS = ROOT / "results"
@@ -77,14 +78,15 @@ def write_counterexample_files(base: Path, payload: dict, formats: Iterable[str]
                                picture_of: ExportInput | None = None) -> Path:
     """Write ``base.json`` (``payload``) and one picture per format (``svg``, ``tikz``) beside
     it: of ``picture_of``, or else of the JSON itself (a configuration or a trace, read as
-    ``verify export`` reads it).  Returns the path of the JSON file."""
+    ``verify export`` reads it); format ``html`` is the page of the payload
+    (:func:`verifier.report.html.page`).  Returns the path of the JSON file."""
     base.parent.mkdir(parents=True, exist_ok=True)
     text = json.dumps(payload, indent=1, sort_keys=True, default=str) + "\n"
     jpath = base.parent / f"{base.name}.json"
     write_text(jpath, text)
     inp = picture_of if picture_of is not None else load_export_input(text)
     for fmt in formats:
-        write_text(base.parent / f"{base.name}.{fmt}", export(inp, fmt))
+        write_text(base.parent / f"{base.name}.{fmt}", page(payload) if fmt == "html" else export(inp, fmt))
     return jpath
 
 
@@ -175,8 +177,7 @@ def explain_verdict(v: Verdict, claim: Claim) -> str:
 
 def _hyp(claim: Claim) -> str:
     """The hypothesis part of the reading ('' when the claim has none)."""
-    r = claim.reading
-    return r.split("=>")[0].strip() if "=>" in r else ""
+    return reading_parts(claim.reading)[0]
 
 
 def explain_record(rec: dict) -> str:
@@ -208,7 +209,7 @@ def explain_record(rec: dict) -> str:
 # verify all: one record per claim, reading and profile (claims.json, REPORT.md)
 # ---------------------------------------------------------------------------------------
 def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str = "full") -> str | None:
-    """Write JSON, SVG and TikZ of a counterexample (a Configuration) or a trace (a dict):
+    """Write JSON, SVG, TikZ and the HTML page of a counterexample (a Configuration) or a trace (a dict):
     ``counterexamples/<claim>.*`` for the full profile, ``counterexamples/<profile>/<claim>.*``
     for any other."""
     if cex is None:
@@ -221,7 +222,7 @@ def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str
     else:
         payload = dict(cex)
         payload.setdefault("claim", entry.id)
-    jpath = write_counterexample_files(base, payload, ("svg", "tikz"))
+    jpath = write_counterexample_files(base, payload, ("svg", "tikz", "html"))
     try:
         return jpath.resolve().relative_to(ROOT).as_posix()
     except ValueError:
@@ -337,7 +338,10 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
                 if r.get("counterexample"):
                     svg = Path(r["counterexample"]).with_suffix(".svg").as_posix()
                     rel = svg[len("results/"):] if svg.startswith("results/") else svg
-                    lines.append(f"Files: [{rel}]({rel}), JSON and TikZ beside it.")
+                    page_rel = Path(rel).with_suffix(".html").as_posix()
+                    step = (f"[{page_rel}]({page_rel}) (open it in a browser to step through it), "
+                            if (path.parent / page_rel).exists() else "")
+                    lines.append(f"Files: {step}[{rel}]({rel}), JSON and TikZ beside it.")
                 lines.append("")
     write_text(path, "\n".join(lines) + "\n")
 
@@ -536,5 +540,5 @@ def rerender_box(out: Path) -> int:
 
 def write_trace_files(claim_id: str, trace: dict, directory: Path) -> str:
     """``verify lemma N --export DIR``: the counterexample trace of an algorithm claim as JSON,
-    SVG and TikZ; returns the path of the JSON file."""
-    return str(write_counterexample_files(directory / slug(claim_id, keep="."), trace, ("svg", "tikz")))
+    SVG, TikZ and its HTML page; returns the path of the JSON file."""
+    return str(write_counterexample_files(directory / slug(claim_id, keep="."), trace, ("svg", "tikz", "html")))
