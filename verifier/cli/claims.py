@@ -177,7 +177,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         click.echo(f"violation: {res['counterexample']['message']} "
                    f"({len(res['trace']['events'])} events; confirmed by replay)")
     if path:
-        click.echo(f"exported:  {path} (and .svg, .tikz; verify replay {path})")
+        click.echo(f"exported:  {path} (and .svg, .tikz, .html; verify replay {path})")
 
 
 def make_claim_command(word: str) -> click.Command:
