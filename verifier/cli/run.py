@@ -9,6 +9,7 @@ import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claims, claim_properties
+from .output import ProgressBar
 from .params import CONFIG, SCHEDULER, UserError
 from ..paper.configuration import Configuration, render_ascii
 
@@ -165,7 +166,7 @@ def replay_cmd(trace_file, as_json, quiet):
 def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
                   export_dir, export_all, as_json):
     """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from ..modelcheck.sweep import render_report, render_table, sweep
 
@@ -175,9 +176,9 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     from models.registry import parse_options
 
     opts = parse_options(option_pairs)
-    prog = Progress(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
-                    transient=False, disable=as_json)
+    prog = ProgressBar(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                       TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
+                       transient=False, enabled=not as_json)
     state = {"viol": 0, "states": 0}
 
     def progress(total, done_before):
@@ -225,8 +226,6 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
 @click.option("--export", "export_dir", default=None, metavar="DIR")
 def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_pairs, max_steps, as_json, export_dir):
     """Random fair schedules from CONFIG (or random configurations: --robots N --box B)."""
-    from rich.progress import Progress
-
     from ..modelcheck.simulate import simulate
 
     if config is None and (robots is None or box is None):
@@ -236,7 +235,7 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
     if config is None and robots > box * box:
         raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
     model, opts = _model(model_name, option_pairs)
-    with Progress(disable=as_json, transient=True) as prog:
+    with ProgressBar(enabled=not as_json, transient=True) as prog:
         task = prog.add_task("runs", total=runs)
         outs = simulate(model, scheduler, runs, seed, config, robots, box, max_steps, model_name, opts,
                         progress=lambda: prog.update(task, advance=1))

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import click
 
+from .output import ProgressBar
 from .params import UserError
 from ..report.results import DEFAULT_RESULTS, partial_path, write_profile
 from ..report.suite import (
@@ -31,7 +32,7 @@ from ..report.suite import (
 def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
     """Run the paper's claims as a regression suite and write results/ (claims.json,
     REPORT.md, counterexamples/)."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
 
     profile = profile or ("quick" if quick else "full")
     families = ("configuration", "algorithm") if family == "all" else (family,)
@@ -42,13 +43,13 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
     except SuiteError as exc:
         raise UserError(str(exc)) from None
     out_dir = None if check_file else Path(results_dir)
-    with Progress(TextColumn("[bold]verify all[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
-                  TimeElapsedColumn(), transient=True) as progress:
+    with ProgressBar(TextColumn("[bold]verify all[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
+                     TimeElapsedColumn(), transient=True) as progress:
         task = progress.add_task(profile, total=len(entries))
 
         def on_record(rec):
             progress.advance(task)
-            progress.console.print(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}")
+            progress.line(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}")
 
         try:
             records = run_suite(profile, bounds_file, out_dir, only=only or None, families=families, on_record=on_record)
