@@ -8,6 +8,7 @@
   (records, merges, ``claims.json``, ``claims-by-box.json``, ``REPORT.md``,
   ``claims-by-box.md``, counterexample files, explanations of verdicts);
 * :mod:`.export`: SVG, TikZ and ASCII pictures of configurations and traces;
+* :mod:`.html`: one self-contained HTML page per counterexample, to step through a trace;
 * :mod:`.figures`: the paper's missing figures, from configurations that meet their captions.
 
 Not a formalisation of the paper itself.  Imports :mod:`verifier.paper`,
