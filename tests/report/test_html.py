@@ -270,6 +270,8 @@ def test_other_inputs_become_frames():
     ('{"format": "minmax-verify-trace/1", "initial": [[0, 0]], "events": [{"kind": "move"}], "property": "p", '
      '"kind": "state"}', "malformed trace"),
     ('{"claim": "lemma 16", "robots": [[0, "a"]]}', "the record's 'robots' entry 0 is [0, \"a\"]"),
+    ('{"format": "minmax-verify-trace/1", "initial": [[0, 0]], "events": [7], "property": "p", "kind": "state"}',
+     "malformed trace"),
 ])
 def test_bad_input_is_a_config_error(bad, says):
     with pytest.raises(ConfigError, match=re.escape(says)):

@@ -338,7 +338,7 @@ def page(data: dict, title: str = "") -> str:
             return trace_page(data, title)
         if "robots" in data and "claim" in data:
             return configuration_page(data, title)
-    except (KeyError, TypeError, IndexError) as exc:
+    except (KeyError, TypeError, IndexError, AttributeError) as exc:
         raise ConfigError(f"malformed {'trace' if 'events' in data else 'record'}: missing or bad {exc}") from None
     return export_input_page(load_export_input(json.dumps(data)), title)
 
@@ -473,8 +473,9 @@ def render_page(title: str, head_rows: list[tuple[str, str]], frames: list[Frame
         parts.append("</figure>")
     parts.append('</div><div id="side">')
     for i, f in enumerate(frames):
+        heading = f"Step {f.step}" if n else "The configuration"
         parts.append(f'<div class="details" id="details-{i}" data-step="{f.step}">'
-                     f"<h2>Step {f.step}</h2>{_table([('step', f'{f.step} of {frames[-1].step}')] + f.facts)}</div>")
+                     f"<h2>{heading}</h2>{_table(([('step', f'{f.step} of {frames[-1].step}')] if n else []) + f.facts)}</div>")
     parts.append("<h2>Events</h2>" if n else "")
     parts.append('<ol id="events" start="0">')
     for i, f in enumerate(frames):
