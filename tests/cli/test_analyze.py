@@ -160,3 +160,51 @@ def test_missing_argument_is_a_usage_error():
     r = run()
     assert r.exit_code != 0 and "Traceback" not in r.output
     assert "Missing argument" in r.stderr
+
+
+# ------------------------------------------------------------------------------------------
+# issue 18, item 12: what the human output says
+# ------------------------------------------------------------------------------------------
+def test_centres_are_numbers_in_text_and_json():
+    # two robots 3 apart: the half-turn is about the midpoint of an edge, (1.5, 0)
+    info = run_json("0,0 3,0")
+    (rot,) = [s for s in info["symmetries"] if s["kind"] == "rotation"]
+    assert rot["center"] == [1.5, 0] and all(isinstance(c, (int, float)) for c in rot["center"])
+    out = run("0,0 3,0").output
+    assert "rotation by 180 about (1.5, 0) (edge), partitive" in out
+    assert "'3/2'" not in out
+    # a rotation about the centre of a unit square: both coordinates halves
+    info = run_json("0,0 1,0 0,1 1,1")
+    assert {tuple(s["center"]) for s in info["symmetries"] if s["kind"] == "rotation"} == {(0.5, 0.5)}
+
+
+def test_the_three_readings_of_U_are_explained_in_one_line():
+    lines = [ln for ln in run("0,0 3,0").output.splitlines() if ln.startswith("in U:")]
+    assert len(lines) == 1
+    (line,) = lines
+    # the partitive reading says yes (the vertical axis x = 3/2 crosses edges), the others no
+    assert line.startswith("in U: literal no, partitive yes, literal-parallel no")
+    for word in ("literal:", "partitive:", "literal-parallel:", "Corollaries 2-4", "Theorem 2"):
+        assert word in line
+
+
+def test_minmax_marker_kept_on_a_multiplicity():
+    # a plus of four robots around a double robot: the centre (1, 1) is the only min-max node
+    r = run("o.o/.2./o.o")
+    assert r.exit_code == 0, r.output
+    lines = r.output.splitlines()
+    assert lines[:5] == [".....", ".o.o.", "..@..", ".o.o.", "....."]
+    assert "multiplicities: 2 robots on (1, 1) (a min-max node)" in lines
+    # a multiplicity on a node that is not min-max keeps its digit
+    r = run("3..o")
+    assert r.output.splitlines()[:3] == ["......", ".3**o.", "......"]
+    assert "multiplicities: 3 robots on (0, 0)" in r.output.splitlines()
+
+
+@pytest.mark.parametrize("text", ["o o/.o", "o.o\n.o .", "o..\n  .o", "..o/o .o"])
+def test_ascii_row_with_a_space_is_an_error(text):
+    r = run(text)
+    assert r.exit_code == 2 and r.stdout == ""
+    err = r.stderr.strip()
+    assert err.startswith("Error: bad configuration: ASCII grid row") and "space" in err
+    assert len(err.splitlines()) == 1

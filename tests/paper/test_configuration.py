@@ -204,3 +204,23 @@ def test_ascii_round_trip(R):
 def test_json_and_pairs_round_trip(R):
     assert parse_config(json.dumps(to_json_list(R))) == R
     assert parse_config(to_pairs_string(R)) == R
+
+
+def test_ascii_rows_keep_their_columns():
+    """A space inside a row is an error, never dropped (issue 18, item 12): dropping it would
+    move every node after it one column to the left."""
+    for text in ("o o", "o.\n o", ".o/o .", "o.\n.o .\n"):
+        with pytest.raises(ConfigError, match="space at column"):
+            parse_config(text)
+    # indentation shared by every line, spaces around '/' and at line ends are not in a row
+    want = parse_config("o.\n.o")
+    assert parse_config("    o.\n    .o\n") == want
+    assert parse_config("o.  \n.o") == want
+    assert parse_config(" o. / .o ") == want
+
+
+def test_render_marked_multiplicity():
+    R = Configuration({(0, 0): 3, (1, 0): 2, (2, 0): 1})
+    marks = {(0, 0): "*", (2, 0): "*"}
+    assert render_ascii(R, marks) == "32O"
+    assert render_ascii(R, marks, marked_multiplicity="@") == "@2O"

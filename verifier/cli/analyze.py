@@ -10,6 +10,11 @@ from ..paper.analysis import analyze as analyze_config, picture
 from ..paper.configuration import Configuration
 from .params import CONFIG
 
+U_READINGS = ("literal: Corollaries 2-4 as stated; partitive: some automorphism fixes no grid node "
+              "(Theorem 2's hypothesis); literal-parallel: as literal, with Corollary 4's 'fixed line' read as "
+              "an axis parallel to the fixed sides of IR")
+"""The three readings of U (verifier.paper.classes.in_U), in one line."""
+
 
 # ignore_unknown_options: a CONFIG starting with a negative number ("-1,0 2,3") is an
 # argument, not an unknown option.
@@ -29,8 +34,14 @@ def analyze(config: Configuration, as_json: bool) -> None:
         return
     click.echo(picture(config))
     click.echo("")
-    click.echo("  o robot, digit multiplicity, * min-max node (O: robot on a min-max node)")
+    click.echo("  o robot, digit multiplicity, * min-max node (O: a robot on a min-max node, "
+               "@: a multiplicity on a min-max node)")
     click.echo(f"robots: {info['n']} on {len(config)} nodes")
+    vm = {tuple(v) for v in info["minmax_nodes"]}
+    mult = [(v, c) for v, c in config.items() if c > 1]
+    if mult:
+        click.echo("multiplicities: " + ", ".join(
+            f"{c} robots on {v}" + (" (a min-max node)" if v in vm else "") for v, c in mult))
     click.echo(f"radius k: {info['radius']}")
     click.echo(f"|V_M|: {info['num_minmax']}  V_M = {[tuple(v) for v in info['minmax_nodes']]}")
     click.echo(f"G_M: {info['gm_class']}")
@@ -39,13 +50,16 @@ def analyze(config: Configuration, as_json: bool) -> None:
             if s["kind"] == "reflection":
                 desc = f"reflection, {s['axis']} axis {s['equation']} through {s['through']}"
             else:
-                desc = f"rotation by {s['angle']} about {tuple(s['center'])} ({s['center_kind']})"
+                cx, cy = s["center"]
+                desc = f"rotation by {s['angle']} about ({cx}, {cy}) ({s['center_kind']})"
             click.echo(f"symmetry: {desc}{', partitive' if s['partitive'] else ''}")
     else:
         click.echo("symmetry: none (asymmetric)")
     u = info["in_U"]
-    click.echo(f"class: {info['class']}  (I-class {info['algorithm_class']}; in U: literal={u['literal']}, "
-               f"partitive={u['partitive']}, literal-parallel={u['literal-parallel']})")
+    yes = {True: "yes", False: "no"}
+    click.echo(f"class: {info['class']}  (I-class {info['algorithm_class']}; 'U' when in U by the literal reading)")
+    click.echo(f"in U: literal {yes[u['literal']]}, partitive {yes[u['partitive']]}, "
+               f"literal-parallel {yes[u['literal-parallel']]}  ({U_READINGS})")
     conds = [c for c, v in info["conditions"].items() if v]
     click.echo(f"Lemma 8 conditions: {', '.join(conds) if conds else 'none of C1, C2, C3'}")
     click.echo(f"Weber min-max nodes: {[tuple(v) for v in info['weber_minmax_nodes']]}")

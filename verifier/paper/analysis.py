@@ -45,6 +45,12 @@ def analyze(R: Configuration) -> dict:
     }
 
 
+MARKED_MULTIPLICITY = "@"
+"""What :func:`picture` draws on a min-max node that holds a multiplicity (its digit would hide
+the mark)."""
+
+
 def picture(R: Configuration, margin: int = 1) -> str:
-    """ASCII picture with min-max nodes marked ``*`` (``O`` for an occupied min-max node)."""
-    return render_ascii(R, {v: "*" for v in minmax_nodes(R)}, margin=margin)
+    """ASCII picture with min-max nodes marked ``*`` (``O`` for a robot on a min-max node,
+    ``@`` for a multiplicity on one; a multiplicity elsewhere keeps its digit)."""
+    return render_ascii(R, {v: "*" for v in minmax_nodes(R)}, margin=margin, marked_multiplicity=MARKED_MULTIPLICITY)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import textwrap
 from collections import Counter
 from typing import Iterable, Mapping
 
@@ -148,7 +149,7 @@ def parse_config(text: str) -> Configuration:
             return parse_config_text(content)
         except ConfigError as exc:
             raise ConfigError(f"{stripped}: {exc}") from None
-    return parse_config_text(stripped)
+    return parse_config_text(text)
 
 
 def parse_config_text(text: str) -> Configuration:
@@ -161,7 +162,7 @@ def parse_config_text(text: str) -> Configuration:
     # with a stray character (reported by the grid parser), or something else.
     visible = [ch for ch in s if not ch.isspace()]
     if sum(ch in ".o23456789/" for ch in visible) * 2 >= len(visible):
-        return _parse_ascii(s)
+        return _parse_ascii(text)
     raise ConfigError(
         f"unrecognised configuration {s if len(s) <= 40 else s[:37] + '...'!r}: not an existing file, "
         "pairs 'x,y x,y', a JSON list of [x, y], or an ASCII grid"
@@ -218,13 +219,36 @@ def _parse_json(s: str) -> Configuration:
     return Configuration(nodes)
 
 
-def _parse_ascii(s: str) -> Configuration:
-    rows = [r.strip() for r in re.split(r"[\n/]", s) if r.strip()]
+def ascii_rows(text: str) -> list[str]:
+    """The rows of an ASCII grid, top row first.
+
+    Rows are separated by newlines or ``/``.  Indentation common to every line is removed
+    (a grid pasted indented from a file), as are spaces around a ``/`` and at the end of a
+    line; blank rows are skipped.  Any other space is inside a row and is an error: dropping
+    it would shift the nodes after it by one column.
+    """
+    rows: list[str] = []
+    for line in textwrap.dedent(text.expandtabs()).split("\n"):
+        line = line.rstrip()
+        pieces = [p.strip() for p in line.split("/")] if "/" in line else [line]
+        rows.extend(p for p in pieces if p)
+    for i, row in enumerate(rows):
+        for x, ch in enumerate(row):
+            if ch.isspace():
+                raise ConfigError(
+                    f"ASCII grid row {i + 1} has a space at column {x + 1}: a row is a run of '.', 'o' and "
+                    "digits 2-9 without spaces (use '.' for an empty node)"
+                )
+    return rows
+
+
+def _parse_ascii(text: str) -> Configuration:
+    rows = ascii_rows(text)
     mult: dict[Node, int] = {}
     height = len(rows)
     for i, row in enumerate(rows):
         y = height - 1 - i
-        for x, ch in enumerate(row.replace(" ", "")):
+        for x, ch in enumerate(row):
             if ch == ".":
                 continue
             if ch == "o":
@@ -254,13 +278,15 @@ def render_ascii(
     marks: Mapping[Node, str] | None = None,
     margin: int = 0,
     extent: tuple[int, int, int, int] | None = None,
+    marked_multiplicity: str | None = None,
 ) -> str:
     """An ASCII picture, top row first, in the input format (``.``, ``o``, digits).
 
     ``marks`` maps nodes to a one-character mark drawn where the node is empty (for example
     ``*`` for a min-max node); an occupied marked node is drawn in upper case (``O``) or, for
-    a multiplicity, keeps its digit.  The picture covers the MER of the robots and the marks,
-    grown by ``margin``, or ``extent`` = (xmin, ymin, xmax, ymax) when given.
+    a multiplicity, keeps its digit unless ``marked_multiplicity`` gives the character to draw
+    there instead (so that the mark is not lost).  The picture covers the MER of the robots
+    and the marks, grown by ``margin``, or ``extent`` = (xmin, ymin, xmax, ymax) when given.
     """
     marks = dict(marks or {})
     pts = list(config.nodes) + list(marks)
@@ -277,7 +303,10 @@ def render_ascii(
         for x in range(xmin, xmax + 1):
             c = config.multiplicity((x, y))
             if c >= 2:
-                row.append(str(c) if c <= 9 else "#")
+                if marked_multiplicity is not None and (x, y) in marks:
+                    row.append(marked_multiplicity)
+                else:
+                    row.append(str(c) if c <= 9 else "#")
             elif c == 1:
                 row.append("O" if (x, y) in marks else "o")
             else:

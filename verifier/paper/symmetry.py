@@ -122,13 +122,18 @@ class Automorphism:
             d.update(axis=self.axis, equation=self.axis_equation, through=self.through)
         elif self.kind == "rotation":
             cx, cy = self.center
-            d.update(angle=self.angle, center=[_fmt(cx), _fmt(cy)], center_kind=self.center_kind)
+            d.update(angle=self.angle, center=[_number(cx), _number(cy)], center_kind=self.center_kind)
         d["partitive"] = is_partitive(self)
         return d
 
 
 def _fmt(q: Fraction) -> str | int:
     return int(q) if q.denominator == 1 else str(q)
+
+
+def _number(q: Fraction) -> int | float:
+    """A centre coordinate as a JSON number: an integer, or a half (exact as a float: 1.5)."""
+    return int(q) if q.denominator == 1 else float(q)
 
 
 def automorphisms(R: Configuration, include_identity: bool = False) -> list[Automorphism]:
