@@ -208,3 +208,33 @@ def test_ascii_row_with_a_space_is_an_error(text):
     err = r.stderr.strip()
     assert err.startswith("Error: bad configuration: ASCII grid row") and "space" in err
     assert len(err.splitlines()) == 1
+
+
+# ------------------------------------------------------------------------------------------
+# issue 18, item 4: coordinates far beyond any box that could be scanned
+# ------------------------------------------------------------------------------------------
+def test_far_apart_robots_are_analysed_from_their_extremes():
+    N = 99_999_999_999
+    info = run_json(f"{N},0 0,0")
+    assert info["radius"] == (N + 1) // 2
+    assert info["minmax_nodes"] == [[(N - 1) // 2, 0], [(N + 1) // 2, 0]] and info["gm_class"] == "step"
+    assert info["weber_nodes"] is None  # 10^11 of them: described, not listed
+    assert info["weber_rectangle"] == {"x": [0, N], "y": [0, 0], "count": N + 1}
+    assert info["weber_minmax_nodes"] == info["minmax_nodes"]
+    assert info["class"] == "I4" and info["in_U"]["partitive"]
+    assert any("picture" in w for w in info["omitted"]) and any("Weber nodes" in w for w in info["omitted"])
+    out = run(f"{N},0 0,0").output
+    assert out.startswith("robots: 2 on 2 nodes")  # no picture
+    assert f"radius k: {(N + 1) // 2}" in out
+    assert "omitted: the picture (the MER is 100000000000 x 1 nodes" in out
+
+
+def test_a_huge_set_of_minmax_nodes_is_described():
+    N = 10**7
+    info = run_json(f"0,0 {N},{N}")
+    assert info["num_minmax"] == N + 1 and info["minmax_nodes"] is None
+    assert info["minmax_box"]["u"] == [N, N] and info["minmax_box"]["w"] == [-N, N]
+    assert info["weber_minmax_segments"] == [{"from": [0, N], "to": [N, 0], "step": [1, -1], "count": N + 1}]
+    out = run(f"0,0 {N},{N}").output
+    assert f"|V_M|: {N + 1}  V_M = the nodes with u = x + y in [{N}, {N}] and w = x - y in [-{N}, {N}]" in out
+    assert f"Weber min-max nodes: {N + 1} nodes from (0, {N}) to ({N}, 0) in steps of (1, -1)" in out

@@ -6,7 +6,7 @@ import json
 
 import click
 
-from ..paper.analysis import analyze as analyze_config, picture
+from ..paper.analysis import analyze as analyze_config, drawable, picture
 from ..paper.configuration import Configuration
 from .params import CONFIG
 
@@ -32,18 +32,28 @@ def analyze(config: Configuration, as_json: bool) -> None:
     if as_json:
         click.echo(json.dumps(info, sort_keys=True))
         return
-    click.echo(picture(config))
-    click.echo("")
-    click.echo("  o robot, digit multiplicity, * min-max node (O: a robot on a min-max node, "
-               "@: a multiplicity on a min-max node)")
+    if drawable(config):
+        click.echo(picture(config))
+        click.echo("")
+        click.echo("  o robot, digit multiplicity, * min-max node (O: a robot on a min-max node, "
+                   "@: a multiplicity on a min-max node)")
+    box = info["minmax_box"]
+
+    def is_minmax(v) -> bool:
+        u, w = v[0] + v[1], v[0] - v[1]
+        return box["u"][0] <= u <= box["u"][1] and box["w"][0] <= w <= box["w"][1]
+
     click.echo(f"robots: {info['n']} on {len(config)} nodes")
-    vm = {tuple(v) for v in info["minmax_nodes"]}
     mult = [(v, c) for v, c in config.items() if c > 1]
     if mult:
         click.echo("multiplicities: " + ", ".join(
-            f"{c} robots on {v}" + (" (a min-max node)" if v in vm else "") for v, c in mult))
+            f"{c} robots on {v}" + (" (a min-max node)" if is_minmax(v) else "") for v, c in mult))
     click.echo(f"radius k: {info['radius']}")
-    click.echo(f"|V_M|: {info['num_minmax']}  V_M = {[tuple(v) for v in info['minmax_nodes']]}")
+    if info["minmax_nodes"] is not None:
+        click.echo(f"|V_M|: {info['num_minmax']}  V_M = {[tuple(v) for v in info['minmax_nodes']]}")
+    else:
+        click.echo(f"|V_M|: {info['num_minmax']}  V_M = the nodes with u = x + y in [{box['u'][0]}, {box['u'][1]}] "
+                   f"and w = x - y in [{box['w'][0]}, {box['w'][1]}]")
     click.echo(f"G_M: {info['gm_class']}")
     if info["symmetries"]:
         for s in info["symmetries"]:
@@ -62,4 +72,17 @@ def analyze(config: Configuration, as_json: bool) -> None:
                f"literal-parallel {yes[u['literal-parallel']]}  ({U_READINGS})")
     conds = [c for c, v in info["conditions"].items() if v]
     click.echo(f"Lemma 8 conditions: {', '.join(conds) if conds else 'none of C1, C2, C3'}")
-    click.echo(f"Weber min-max nodes: {[tuple(v) for v in info['weber_minmax_nodes']]}")
+    wr = info["weber_rectangle"]
+    if info["weber_nodes"] is not None:
+        click.echo(f"Weber nodes: {[tuple(v) for v in info['weber_nodes']]}")
+    else:
+        click.echo(f"Weber nodes: the {wr['count']} nodes with x in [{wr['x'][0]}, {wr['x'][1]}] "
+                   f"and y in [{wr['y'][0]}, {wr['y'][1]}]")
+    if info["weber_minmax_nodes"] is not None:
+        click.echo(f"Weber min-max nodes: {[tuple(v) for v in info['weber_minmax_nodes']]}")
+    elif info["weber_minmax_segments"] is not None:
+        click.echo("Weber min-max nodes: " + "; ".join(
+            f"{s['count']} nodes from {tuple(s['from'])} to {tuple(s['to'])} in steps of {tuple(s['step'])}"
+            for s in info["weber_minmax_segments"]))
+    for what in info["omitted"]:
+        click.echo(f"omitted: {what}")

@@ -11,7 +11,7 @@ from .definitions import (
     centers_box,
     gm_class,
     intersection_rectangle,
-    minmax_nodes,
+    num_minmax,
 )
 from .symmetry import Automorphism, automorphisms
 
@@ -34,7 +34,7 @@ def algorithm_class(R: Configuration) -> str:
     classes disjoint; a configuration with two or more reflection axes also has a rotation
     (their composition), so it is put in I4.
     """
-    if len(minmax_nodes(R)) == 1:
+    if num_minmax(R) == 1:
         return "I1"
     if rotations(R):
         return "I4"
@@ -118,7 +118,7 @@ def corollary3_applies(R: Configuration, rotation_reading: str = "node") -> bool
         return False
     if any(a.axis in ("vertical", "horizontal") for a in reflections(R)):
         return True
-    even = len(minmax_nodes(R)) % 2 == 0
+    even = num_minmax(R) % 2 == 0
     return even and any(rotation_reading == "any" or a.center_kind == "node" for a in rotations(R))
 
 
@@ -138,7 +138,7 @@ def corollary4_applies(
     kind = gm_class(R)
     if not (kind == "step" or (single_is_step and kind == "single")):
         return False
-    nm = len(minmax_nodes(R))
+    nm = num_minmax(R)
     if nm > 2 and any(a.axis in ("vertical", "horizontal") for a in reflections(R)):
         return True
     if any(fixed_line_reading in diagonal_axis_relation(R, a) for a in reflections(R)):

@@ -239,6 +239,37 @@ class RotatedBox:
     def strictly_inside(self, v: Node) -> bool:
         return self.contains(v) and not self.on_boundary(v)
 
+    def count(self) -> int:
+        """The number of grid nodes in the box, without listing them: pairs (u, w) of equal
+        parity, i.e. (even u) x (even w) plus (odd u) x (odd w)."""
+        if self.u_lo > self.u_hi or self.w_lo > self.w_hi:
+            return 0
+        eu, ew = _evens(self.u_lo, self.u_hi), _evens(self.w_lo, self.w_hi)
+        nu, nw = self.u_hi - self.u_lo + 1, self.w_hi - self.w_lo + 1
+        return eu * ew + (nu - eu) * (nw - ew)
+
+    def is_empty(self) -> bool:
+        return self.count() == 0
+
+    def tight(self) -> "RotatedBox":
+        """The smallest box holding the same grid nodes (the extreme u and w of its nodes),
+        without listing them; raises ValueError when the box holds no node.
+
+        When the box spans two or more values of w, every u of its range has a node (one of
+        the w values has u's parity); when it spans a single w, only the u of that parity do.
+        """
+        if self.is_empty():
+            raise ValueError("the box holds no grid node")
+
+        def ends(lo: int, hi: int, olo: int, ohi: int) -> tuple[int, int]:
+            if ohi > olo:
+                return lo, hi
+            return lo + (lo - olo) % 2, hi - (hi - olo) % 2
+
+        u_lo, u_hi = ends(self.u_lo, self.u_hi, self.w_lo, self.w_hi)
+        w_lo, w_hi = ends(self.w_lo, self.w_hi, self.u_lo, self.u_hi)
+        return RotatedBox(u_lo, u_hi, w_lo, w_hi)
+
     def nodes(self) -> list[Node]:
         out = []
         for u in range(self.u_lo, self.u_hi + 1):
@@ -257,6 +288,11 @@ class RotatedBox:
         return [v for v in self.nodes() if rotated(v)[0 if name[0] == "u" else 1] == getattr(self, name)]
 
 
+def _evens(lo: int, hi: int) -> int:
+    """The number of even integers in [lo, hi]."""
+    return hi // 2 - (lo - 1) // 2 if lo <= hi else 0
+
+
 def _rotated_ranges(R: Configuration) -> tuple[int, int, int, int]:
     us = [rotated(v)[0] for v in R.nodes]
     ws = [rotated(v)[1] for v in R.nodes]
@@ -271,7 +307,7 @@ def radius(R: Configuration) -> int:
     """
     umin, umax, wmin, wmax = _rotated_ranges(R)
     k = max((umax - umin + 1) // 2, (wmax - wmin + 1) // 2)
-    while not RotatedBox(umax - k, umin + k, wmax - k, wmin + k).nodes():
+    while RotatedBox(umax - k, umin + k, wmax - k, wmin + k).is_empty():  # at most once more
         k += 1
     return k
 
@@ -286,6 +322,11 @@ def centers_box(R: Configuration) -> RotatedBox:
 @lru_cache(maxsize=65536)
 def _minmax_fast_cached(R: Configuration) -> tuple[Node, ...]:
     return tuple(centers_box(R).nodes())
+
+
+def num_minmax(R: Configuration) -> int:
+    """|V_M(R)|, counted in the box of :func:`centers_box` without listing it."""
+    return centers_box(R).count()
 
 
 def minmax_nodes(R: Configuration) -> list[Node]:
@@ -306,16 +347,13 @@ def intersection_rectangle(R: Configuration) -> RotatedBox:
     """IR(R) of Definition 10: the intersection of all minimal enclosing diamonds.
 
     Each MED is a box in rotated coordinates, so their intersection is the box
-    [max u_c - k, min u_c + k] x [max w_c - k, min w_c + k] over the centres c in V_M(R).
+    [max u_c - k, min u_c + k] x [max w_c - k, min w_c + k] over the centres c in V_M(R);
+    the extreme u_c and w_c are the sides of the tight box of :func:`centers_box`, so V_M is
+    not listed.  Tests compare with :func:`intersection_of_meds_nodes`.
     """
     k = radius(R)
-    cs = [rotated(c) for c in minmax_nodes(R)]
-    return RotatedBox(
-        max(u for u, _ in cs) - k,
-        min(u for u, _ in cs) + k,
-        max(w for _, w in cs) - k,
-        min(w for _, w in cs) + k,
-    )
+    c = centers_box(R).tight()
+    return RotatedBox(c.u_hi - k, c.u_lo + k, c.w_hi - k, c.w_lo + k)
 
 
 def intersection_of_meds_nodes(R: Configuration) -> set[Node]:
@@ -427,11 +465,47 @@ def is_four_cycle(G: nx.Graph) -> bool:
 GM_CLASSES = ("single", "step", "disconnected-step", "four-cycle", "other")
 
 
+GRAPH_LIMIT = 4096
+"""Above this many min-max nodes :func:`gm_class` reads the kind of G_M off the shape of the
+box of :func:`centers_box` (:func:`box_graph_kind`) instead of building the graph."""
+
+
 def gm_class(R: Configuration) -> str:
     """The kind of G_M(R): ``single`` (one node), ``step`` (a step-graph with >= 2 nodes),
-    ``disconnected-step``, ``four-cycle`` or ``other`` (Theorem 1 says never ``other``)."""
-    G = minmax_graph(R)
-    return graph_kind(G)
+    ``disconnected-step``, ``four-cycle`` or ``other`` (Theorem 1 says never ``other``).
+
+    The graph of Definition 11 is built when |V_M| <= :data:`GRAPH_LIMIT`; a larger V_M (two
+    robots far apart on a diagonal have millions) is classified by :func:`box_graph_kind`,
+    which the tests compare with the graph on every small box."""
+    box = centers_box(R)
+    if box.count() > GRAPH_LIMIT:
+        return box_graph_kind(box)
+    return graph_kind(minmax_graph(R))
+
+
+def box_graph_kind(box: RotatedBox) -> str:
+    """The kind of the grid subgraph induced by the nodes of a rotated box, from its shape.
+
+    Two nodes are grid neighbours iff their u differ by 1 and their w differ by 1.  So when
+    the box's nodes share one u (or one w) they lie 2 apart on one diagonal line, each the
+    diagonal neighbour of the next and no two on a grid line: a disconnected step-graph
+    (Definition 13).  When they take exactly two values of u (or of w), consecutive nodes
+    alternate between the two lines and each is a neighbour of the next: a path turning at
+    every node, a step-graph (Definition 12).  Four nodes around a unit square form the
+    four-cycle; any wider box holds a node with three neighbours (``other``).
+    """
+    t = box.tight()
+    n = box.count()
+    if n == 1:
+        return "single"
+    du, dw = t.u_hi - t.u_lo, t.w_hi - t.w_lo
+    if min(du, dw) == 0:
+        return "disconnected-step"
+    if min(du, dw) == 1:
+        return "step"
+    if du == dw == 2 and n == 4:
+        return "four-cycle"
+    return "other"
 
 
 def graph_kind(G: nx.Graph) -> str:
@@ -540,15 +614,34 @@ def co_boundary_side(M: Diamond, name: str) -> set[Node]:
     return {v for v in co_boundary(M) if any(w in B for w in neighbours(v))}
 
 
+def distance_to_boundary(v: Node, M: Diamond, name: str) -> int:
+    """d_M(v, B_name): the distance from node v to the nearest node of the boundary B_name.
+
+    In rotated coordinates (u, w) the distance is max(|du|, |dw|) and B_name is a side of the
+    square M: one coordinate is fixed (u = u_c + k on B_UR, u_c - k on B_DL, w = w_c - k on
+    B_UL, w_c + k on B_DR), the other runs over c - k, c - k + 2, ..., c + k.  So the
+    distance is computed without listing the k + 1 nodes of B_name; tests compare it with
+    the minimum over :func:`boundary`.
+    """
+    u, w = rotated(v)
+    uc, wc = rotated(M.center)
+    k = M.k
+    fixed, other, lo = {"UR": (u - (uc + k), w, wc - k), "DL": (u - (uc - k), w, wc - k),
+                        "UL": (w - (wc - k), u, uc - k), "DR": (w - (wc + k), u, uc - k)}[name]
+    hi = lo + 2 * k
+    along = lo - other if other < lo else other - hi if other > hi else (other - lo) % 2
+    return max(abs(fixed), along)
+
+
 def within_distance_one_of(R: Configuration, M: Diamond, name: str) -> list[Node]:
     """Robot positions at distance <= 1 from the boundary B_name (Lemma 8, C2 and C3).
 
-    Reading: distance from a node to the set B_name, minimum over its nodes.  Robots lie in
-    the closed diamond, so when B_name holds no robot these are the robots on S_CB(B_name).
-    Alternative reading (not used): robots at distance exactly 1 from every node of B_name.
+    Reading: distance from a node to the set B_name, minimum over its nodes
+    (:func:`distance_to_boundary`).  Robots lie in the closed diamond, so when B_name holds
+    no robot these are the robots on S_CB(B_name).  Alternative reading (not used): robots at
+    distance exactly 1 from every node of B_name.
     """
-    B = boundary(M, name)
-    return [v for v in R.nodes if min(manhattan(v, b) for b in B) <= 1]
+    return [v for v in R.nodes if distance_to_boundary(v, M, name) <= 1]
 
 
 # ---------------------------------------------------------------------------------------

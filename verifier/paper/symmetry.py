@@ -223,13 +223,36 @@ class Frame:
 
     Implemented as the point symmetry g after which the corner is the lower-left corner of
     the MER and the scan runs up each column (lines parallel to the y-axis), columns taken
-    left to right.  ``string`` is the ternary string of lambda values.
+    left to right.  The ternary string of lambda values is kept sparse: ``cells`` holds the
+    (position, lambda) of the occupied nodes in scan order, so that a frame costs the number
+    of robots, not the area of the MER; :attr:`string` is the dense string of Section 2.
     """
 
     g: Linear
     offset: Node
-    string: tuple[int, ...]
+    cells: tuple[tuple[int, int], ...]  # (position in the string, lambda > 0), by position
+    width: int  # number of scanned lines minus one
     height: int  # number of nodes per scanned line minus one
+
+    @property
+    def string(self) -> tuple[int, ...]:
+        """The string s_AD(t) itself: lambda of every node of the MER in scan order."""
+        s = [0] * ((self.width + 1) * (self.height + 1))
+        for i, lam in self.cells:
+            s[i] = lam
+        return tuple(s)
+
+    def order_key(self) -> tuple[tuple[int, int], ...]:
+        """A key ordering frames (of one MER) as their strings compare lexicographically.
+
+        Two strings of equal length first differ at the smallest position where their
+        occupied cells differ; the one holding the larger lambda there is larger (an empty
+        node is 0).  Comparing the sequences of (-position, lambda) element by element gives
+        exactly that, and a sequence that runs on after a common prefix has one more occupied
+        cell, so it is larger too, as in Python's tuple order.  Tests compare with the dense
+        strings.
+        """
+        return tuple((-i, lam) for i, lam in self.cells)
 
     def index(self, v: Node) -> int:
         """Position of node v in this frame's string (v must lie in the MER)."""
@@ -258,8 +281,9 @@ def frame_strings(R: Configuration) -> list[Frame]:
         w, h = xmax - xmin, ymax - ymin
         if h > w:
             continue  # scanned lines must be parallel to the shorter side
-        s = tuple(img.lam((x - off[0], y - off[1])) for x in range(w + 1) for y in range(h + 1))
-        frames.append(Frame(g, off, s, h))
+        cells = tuple(sorted(((x + off[0]) * (h + 1) + (y + off[1]), lam)
+                             for (x, y), lam in img.items()))
+        frames.append(Frame(g, off, cells, w, h))
     return frames
 
 
@@ -275,8 +299,8 @@ def key_frames(R: Configuration) -> list[Frame]:
 @lru_cache(maxsize=65536)
 def _key_frames_cached(W: Configuration) -> tuple[Frame, ...]:
     fs = frame_strings(W)
-    best = max(f.string for f in fs)
-    return tuple(f for f in fs if f.string == best)
+    best = max(f.order_key() for f in fs)
+    return tuple(f for f in fs if f.order_key() == best)
 
 
 def key_corners(R: Configuration) -> list[Node]:
