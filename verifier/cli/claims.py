@@ -21,9 +21,9 @@ from ..paper.configuration import Configuration
 from ..claims.registry import Claim, UnknownClaim
 from ..claims.verdict import EncodingBug, Verdict
 from ..report.catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim
-from ..report.results import (LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
+from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
                               rerender_box, run_label, write_box_counterexample, write_trace_files)
-from .params import SCHEDULER, CheckerBug, UserError, parse_robots
+from .params import SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, export_option, parse_robots
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
 
@@ -114,8 +114,7 @@ def show_verdict(claim: Claim, v: Verdict) -> None:
 
 
 def _claim_options(f):
-    f = click.option("--export", "export_dir", type=click.Path(file_okay=False), default=None,
-                     help="Write the counterexample / witness as JSON and SVG into DIR.")(f)
+    f = export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)")(f)
     f = click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")(f)
     f = click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
                      help="Seconds for the solver (all its queries) or for the whole enumeration; then 'unknown'.")(f)
@@ -233,14 +232,21 @@ CLAIM_COMMANDS = [make_claim_command(w) for w in KIND_WORDS]
               help="Run only these entries (repeatable), e.g. --only 'lemma 12'.")
 @click.option("--render-only", is_flag=True, help="Only rewrite the explanations and claims-by-box.md from claims-by-box.json.")
 @click.option("--resume", is_flag=True, help="Skip the entries this run (same method, box, robots) already decided.")
-@click.option("--out", "out_dir", type=click.Path(file_okay=False), default="results", show_default=True,
-              help="Directory of claims-by-box.json, claims-by-box.md and counterexamples/.")
-def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
+              help=f"Directory of claims-by-box.json, claims-by-box.md and counterexamples/ "
+                   f"[default: ./{SCRATCH_DIR}].")
+@click.option("--write-results", is_flag=True,
+              help="Write into the repository's committed results/ (what regenerates results/claims-by-box.*).")
+def claims(box, method, robots, timeout, only, render_only, resume, out_dir, write_results):
     """List every registered claim, or (with --box) check them all and write the results.
 
     Results are merged into OUT/claims-by-box.json and OUT/claims-by-box.md after every entry (a record
     per claim and run; an interrupted run keeps what is done), counterexamples go to
-    OUT/counterexamples/."""
+    OUT/counterexamples/.  OUT is ./verify-out unless --out or --write-results says otherwise:
+    an exploratory run never touches the committed results/."""
+    if write_results and out_dir is not None:
+        raise UserError("give --out DIR or --write-results, not both")
+    out_dir = str(DEFAULT_RESULTS) if write_results else (out_dir or SCRATCH_DIR)
     registry = all_claims()
     if render_only:
         n = rerender_box(Path(out_dir))

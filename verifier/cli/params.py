@@ -46,6 +46,19 @@ class CheckerBug(click.ClickException):
 
 SCHEDULER = click.Choice(SCHEDULERS)
 
+SCRATCH_DIR = "verify-out"
+"""Where exploratory runs write (relative to the current directory) unless told otherwise:
+``verify claims --box B`` (``--out``), ``--export`` without a directory, ``verify algorithm``
+(``--out``).  Only ``verify all`` writes the committed ``results/`` by default; ``verify claims
+--write-results`` does when asked."""
+
+
+def export_option(what: str):
+    """``--export [DIR]``: write ``what`` into DIR, or into ./verify-out when DIR is left out."""
+    return click.option("--export", "export_dir", is_flag=False, flag_value=SCRATCH_DIR, default=None,
+                        metavar="[DIR]", type=click.Path(file_okay=False),
+                        help=f"Write {what} into DIR (just --export: ./{SCRATCH_DIR}).")
+
 
 def parse_robots(text: str | None) -> tuple[int, int] | None:
     """``N`` or ``A-B`` (inclusive) -> (lo, hi); None when not given."""

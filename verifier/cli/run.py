@@ -9,7 +9,7 @@ import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claims, claim_properties
-from .params import CONFIG, SCHEDULER, UserError
+from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, export_option
 from ..paper.configuration import Configuration, render_ascii
 
 
@@ -62,7 +62,7 @@ def _check_distinct(config: Configuration):
 @click.option("--u-scope", type=click.Choice(["all", "distinct", "quiescent"]), default="all", show_default=True,
               help="Which reachable configurations the never-U property applies to.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-@click.option("--export", "export_dir", default=None, metavar="DIR", help="Write each violation's trace (JSON + ASCII).")
+@export_option("each violation's trace (JSON + ASCII)")
 @click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
 def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
             export_dir, show_trace):
@@ -150,11 +150,11 @@ def replay_cmd(trace_file, as_json, quiet):
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
 @click.option("--resume", is_flag=True, help="Skip the configurations already in the results file.")
-@click.option("--out", default=None, help="Results file (JSON lines); default results/checker/algorithm-...jsonl")
+@click.option("--out", default=None,
+              help=f"Results file (JSON lines) [default: ./{SCRATCH_DIR}/algorithm-MODEL-nN-bB-SCHEDULER.jsonl].")
 @click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
 @click.option("--report", default=None, help="Also write the Markdown table here.")
-@click.option("--export", "export_dir", default=None, metavar="DIR",
-              help="Write traces here: the first per class, property and kind (all with --export-all).")
+@export_option("traces: the first per class, property and kind (all with --export-all)")
 @click.option("--export-all", is_flag=True)
 @click.option("--json", "as_json", is_flag=True)
 def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
@@ -170,6 +170,8 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     from models.registry import parse_options
 
     opts = parse_options(option_pairs)
+    if out is None:
+        out = os.path.join(SCRATCH_DIR, f"algorithm-{model_name}-n{robots}-b{box}-{scheduler}.jsonl")
     prog = Progress(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
                     TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
                     transient=False, disable=as_json)
@@ -217,7 +219,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
 @click.option("--max-steps", type=click.IntRange(1), default=2000, show_default=True)
 @click.option("--json", "as_json", is_flag=True)
-@click.option("--export", "export_dir", default=None, metavar="DIR")
+@export_option("the trace of each violation (JSON + ASCII)")
 def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_pairs, max_steps, as_json, export_dir):
     """Random fair schedules from CONFIG (or random configurations: --robots N --box B)."""
     from rich.progress import Progress

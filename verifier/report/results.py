@@ -221,11 +221,7 @@ def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str
     else:
         payload = dict(cex)
         payload.setdefault("claim", entry.id)
-    jpath = write_counterexample_files(base, payload, ("svg", "tikz"))
-    try:
-        return jpath.resolve().relative_to(ROOT).as_posix()
-    except ValueError:
-        return jpath.as_posix()
+    return repo_path(write_counterexample_files(base, payload, ("svg", "tikz")))
 
 
 def profile_record(entry, profile: str, fields: dict, cex, cex_file: str | None) -> dict:
@@ -387,7 +383,16 @@ def write_box_counterexample(v: Verdict, claim: Claim, directory: Path, robots=N
             "verdict": v.verdict, "robots": [[x, y] for x, y in R.robots()],
             "minmax_nodes": [[x, y] for x, y in minmax_nodes(R)], "detail": v.detail}
     title = f"{claim.id}: {v.verdict} ({R.n} robots, box {v.box}, {v.method})"
-    return str(write_counterexample_files(directory / base, data, ("svg",), ExportInput(config=R, title=title)))
+    return repo_path(write_counterexample_files(directory / base, data, ("svg",), ExportInput(config=R, title=title)))
+
+
+def repo_path(path: Path) -> str:
+    """``path`` relative to the repository when it lies inside it (as the committed files name
+    each other), else as given."""
+    try:
+        return path.resolve().relative_to(ROOT).as_posix()
+    except ValueError:
+        return path.as_posix()
 
 
 def box_record(claim: Claim, v: Verdict, run: str, requested, cx_file: str | None) -> dict:
