@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Callable, Iterable
 
 from ..paper.configuration import Configuration
-from .catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim
+from .catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, unknown_claim_hint
 from .results import DEFAULT_RESULTS, ROOT, profile_record, write_partial, write_profile_counterexample
 
 DEFAULT_BOUNDS = ROOT / "specs" / "bounds.toml"
@@ -104,7 +104,7 @@ def select_entries(families: tuple[str, ...] = ("configuration", "algorithm"),
         wanted = {" ".join(w.lower().split()) for w in only}
         unknown = wanted - {e.id for e in entries}
         if unknown:
-            raise SuiteError(f"unknown claim(s): {', '.join(sorted(unknown))}")
+            raise SuiteError(unknown_claim_hint(sorted(unknown)[0]))
         entries = [e for e in entries if e.id in wanted]
     return entries
 
