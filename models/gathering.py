@@ -581,6 +581,7 @@ class GatheringModel:
 
     name = "gathering"
     rules = RULES
+    OPTIONS = OPTIONS  # name -> (default, allowed values, meaning): what --option NAME=VALUE sets
 
     def __init__(self, options: dict | None = None):
         self.options = resolve_options(options)

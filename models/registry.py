@@ -64,6 +64,12 @@ def parse_options(pairs) -> dict:
     return out
 
 
+def model_options(name: str) -> dict[str, tuple]:
+    """The model's own table of options, ``NAME -> (default, allowed values, meaning)``, as
+    ``--option NAME=VALUE`` sets them; empty for a model without options."""
+    return dict(getattr(load_model(name), "OPTIONS", {}) or {})
+
+
 def load_model(name: str, options: dict | None = None):
     if name not in MODELS:
         raise ModelError(f"unknown model {name!r}; choose from {', '.join(MODELS)}")

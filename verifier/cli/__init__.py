@@ -53,5 +53,5 @@ main.add_command(export.export_cmd)
 main.add_command(export.figures_cmd)
 for _cmd in claims.CLAIM_COMMANDS + [claims.claims]:
     main.add_command(_cmd)
-for _cmd in (run.run_cmd, run.replay_cmd, run.algorithm_cmd, run.simulate_cmd):
+for _cmd in (run.run_cmd, run.replay_cmd, run.algorithm_cmd, run.simulate_cmd, run.options_cmd):
     main.add_command(_cmd)

@@ -20,7 +20,8 @@ from ..claims.dispatch import (MAX_BOX, METHODS, MethodDisagreement, SMTUnavaila
 from ..paper.configuration import Configuration
 from ..claims.registry import Claim, UnknownClaim
 from ..claims.verdict import EncodingBug, Verdict
-from ..report.catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim
+from ..report.catalogue import (algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim,
+                                 unknown_claim_hint)
 from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
                               rerender_box, run_label, write_box_counterexample, write_trace_files)
 from .params import SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, export_option, parse_robots
@@ -114,21 +115,27 @@ def show_verdict(claim: Claim, v: Verdict) -> None:
 
 
 def _claim_options(f):
-    f = export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)")(f)
-    f = click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")(f)
-    f = click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
-                     help="Seconds for the solver (all its queries) or for the whole enumeration; then 'unknown'.")(f)
-    f = click.option("--robots", default=None, metavar="N|A-B", help="Number of robots, or an inclusive range.")(f)
-    f = click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True,
-                     help="smt (z3), enum (every configuration up to symmetry), or both (must agree).")(f)
-    f = click.option("--box", type=int, default=None,
-                     help="Side of the box (nodes); default 7, or 4 for the algorithm's claims.")(f)
-    f = click.option("--scheduler", type=SCHEDULER, default="async", show_default=True,
-                     help="Algorithm claims (Lemmas 25-41, Theorem 3): the scheduler.")(f)
-    f = click.option("--model", "model_name", default="gathering", show_default=True,
-                     help="Algorithm claims: the model under verification (models/registry.py).")(f)
-    f = click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
-                     help="Algorithm claims: worker processes.")(f)
+    """The options of ``verify lemma N`` (and the other kinds), in the order --help lists them
+    (decorators apply last first)."""
+    options = [
+        click.option("--box", type=int, default=None,
+                     help="Side of the box (nodes); default 7, or 4 for an algorithm claim."),
+        click.option("--robots", default=None, metavar="N|A-B",
+                     help="Number of robots, or an inclusive range (an algorithm claim takes one number)."),
+        click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True,
+                     help="smt (z3), enum (every configuration up to symmetry), or both (must agree)."),
+        click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
+                     help="Seconds for the solver (all its queries) or for the whole enumeration; then 'unknown'."),
+        click.option("--scheduler", type=SCHEDULER, default="async", show_default=True, help="The scheduler."),
+        click.option("--model", "model_name", default="gathering", show_default=True,
+                     help="The model under verification (models/registry.py)."),
+        click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+                     help="Worker processes."),
+        click.option("--json", "as_json", is_flag=True, help="Print one JSON object."),
+        export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)"),
+    ]
+    for opt in reversed(options):
+        f = opt(f)
     return f
 
 
@@ -179,20 +186,94 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         click.echo(f"exported:  {path} (and .svg, .tikz; verify replay {path})")
 
 
+FAMILY_OPTIONS = {
+    "configuration": ("method", "timeout"),
+    "algorithm": ("scheduler", "model_name", "workers"),
+}
+"""The options that apply to one family of claims only (the others apply to both)."""
+
+FAMILY_WORDS = {
+    "configuration": "configuration claims (enumeration or z3)",
+    "algorithm": "algorithm claims (Lemmas 25-41, Theorem 3: the model checker)",
+}
+
+
+def claim_family(claim_id: str) -> str | None:
+    """``algorithm``, ``configuration``, or None for an id that is not registered."""
+    if is_algorithm_claim(claim_id):
+        return "algorithm"
+    try:
+        get_claim(claim_id)
+    except UnknownClaim:
+        return None
+    return "configuration"
+
+
+def refuse_other_family(ctx: click.Context, claim_id: str, family: str) -> None:
+    """A one-line error for an option of the other family given on the command line."""
+    from click.core import ParameterSource
+
+    other = "algorithm" if family == "configuration" else "configuration"
+    given = [p for p in FAMILY_OPTIONS[other]
+             if ctx.get_parameter_source(p) in (ParameterSource.COMMANDLINE, ParameterSource.ENVIRONMENT)]
+    if given:
+        opt = "--" + given[0].replace("model_name", "model")
+        mine = ", ".join("--" + p.replace("model_name", "model") for p in FAMILY_OPTIONS[family])
+        raise UserError(f"{opt} applies to {FAMILY_WORDS[other]}; {claim_id} is one of the {FAMILY_WORDS[family]}, "
+                        f"whose own options are {mine} (see 'verify {claim_id} --help')")
+
+
+class ClaimCommand(click.Command):
+    """``verify lemma NUMBER``: its --help lists the options that apply to the claim named
+    first (when NUMBER is given), then those of the other family; without NUMBER, the options
+    of configuration claims first."""
+
+    def parse_args(self, ctx, args):
+        try:
+            number = self.make_parser(ctx).parse_args(args=list(args))[0].get("number")
+        except Exception:  # a usage error is reported by the real parse below
+            number = None
+        ctx.meta["claim_id"] = f"{self.name} {number}" if number else None
+        return super().parse_args(ctx, args)
+
+    def format_options(self, ctx, formatter):
+        cid = ctx.meta.get("claim_id")
+        family = claim_family(cid) if cid else None
+        first = family or "configuration"
+        second = "algorithm" if first == "configuration" else "configuration"
+        records = {"configuration": [], "algorithm": [], "both": []}
+        for p in self.get_params(ctx):
+            rec = p.get_help_record(ctx) if isinstance(p, click.Option) else None
+            if rec is None:
+                continue
+            fam = next((f for f, names in FAMILY_OPTIONS.items() if p.name in names), "both")
+            records[fam].append(rec)
+        title = (f"Options for {cid}, one of the {FAMILY_WORDS[first]}" if family
+                 else f"Options for {FAMILY_WORDS[first]}")
+        with formatter.section(title):
+            formatter.write_dl(records[first] + records["both"])
+        title = (f"Options of {FAMILY_WORDS[second]}, refused for {cid}" if family
+                 else f"Options for {FAMILY_WORDS[second]}")
+        with formatter.section(title):
+            formatter.write_dl(records[second])
+
+
 def make_claim_command(word: str) -> click.Command:
-    @click.command(name=word)
+    @click.command(name=word, cls=ClaimCommand)
     @click.argument("number")
     @_claim_options
-    def command(number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers):
+    @click.pass_context
+    def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers):
         cid = " ".join(f"{word} {number}".lower().split())
-        if is_algorithm_claim(cid):
+        family = claim_family(cid)
+        if family is None:
+            raise UserError(unknown_claim_hint(cid))
+        refuse_other_family(ctx, cid, family)
+        if family == "algorithm":
             run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir)
             return
         box = 7 if box is None else box
-        try:
-            claim = get_claim(f"{word} {number}")
-        except UnknownClaim:
-            raise UserError(f"unknown claim '{word} {number}'; 'verify claims' lists the registered ones") from None
+        claim = get_claim(cid)
         rng = parse_robots(robots)
         validate_box(box, rng)
         validate_enum_size([claim], box, method, rng)
@@ -211,7 +292,8 @@ def make_claim_command(word: str) -> click.Command:
 
     command.__doc__ = (f"Check {word} NUMBER of the paper in a bounded box.\n\nNUMBER as the paper "
                        f"numbers it ('12', '2.1'), with a reading suffix ('23/b') or a remark name "
-                       f"('i4-shape'); 'verify claims' lists them.")
+                       f"('i4-shape'); 'verify claims' lists them.  'verify {word} NUMBER --help' lists "
+                       f"the options of that claim first.")
     command.help = command.__doc__
     return command
 
@@ -262,10 +344,17 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir, wri
     validate_box(box, rng)
     selected = list(registry.values())
     if only:
-        try:
-            selected = [get_claim(i) for i in only]
-        except UnknownClaim as exc:
-            raise UserError(str(exc.args[0])) from None
+        selected = []
+        for i in only:
+            cid = " ".join(i.lower().split())
+            family = claim_family(cid)
+            if family is None:
+                raise UserError(unknown_claim_hint(cid))
+            if family == "algorithm":
+                raise UserError(f"{cid} is an algorithm claim, checked by the model checker: 'verify claims --box B' "
+                                f"runs the configuration claims only; run it with 'verify {cid} --robots 9 --box 4' "
+                                f"or 'verify all --family algorithm --only \"{cid}\"'")
+            selected.append(get_claim(cid))
     validate_enum_size(selected, box, method, rng)
     if method in ("smt", "both"):
         from ..claims.dispatch import smt_available

@@ -55,7 +55,8 @@ def _check_distinct(config: Configuration):
 @click.argument("config", type=CONFIG)
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True, help="gathering, stay, line-gather, min-view-step")
-@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE", help="A model option (repeatable).")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
+              help="A model option (repeatable); 'verify options' lists them with their values.")
 @click.option("--properties", default=None, help=f"Comma-separated subset of: {', '.join(PROPERTY_NAMES)}.")
 @click.option("--claim", "claim_ids", multiple=True, help="Also check an algorithm claim, e.g. 'lemma 28' (repeatable).")
 @click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
@@ -147,7 +148,8 @@ def replay_cmd(trace_file, as_json, quiet):
 @click.option("--box", type=click.IntRange(1), required=True)
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
-@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
+              help="A model option (repeatable); 'verify options' lists them.")
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
 @click.option("--resume", is_flag=True, help="Skip the configurations already in the results file.")
 @click.option("--out", default=None,
@@ -216,7 +218,8 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
 @click.option("--box", type=click.IntRange(1), default=None)
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
-@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
+              help="A model option (repeatable); 'verify options' lists them.")
 @click.option("--max-steps", type=click.IntRange(1), default=2000, show_default=True)
 @click.option("--json", "as_json", is_flag=True)
 @export_option("the trace of each violation (JSON + ASCII)")
@@ -252,3 +255,31 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
         click.echo("summary: " + ", ".join(f"{k} {v}" for k, v in sorted(tally.items())))
     if any(o.outcome == "violation" for o in outs):
         raise SystemExit(1)
+
+
+@click.command("options")
+@click.option("--model", "model_name", default="gathering", show_default=True)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+def options_cmd(model_name, as_json):
+    """List the options of a model (what --option NAME=VALUE of verify run, algorithm and
+    simulate sets): default, allowed values and meaning, from the model's own table."""
+    from models.registry import ModelError, model_names, model_options
+
+    try:
+        table = model_options(model_name)
+    except ModelError as exc:
+        raise UserError(str(exc)) from None
+    if as_json:
+        click.echo(json.dumps({"model": model_name, "options": {
+            k: {"default": d, "values": list(vals), "meaning": text} for k, (d, vals, text) in table.items()}},
+            sort_keys=True))
+        return
+    if not table:
+        others = [m for m in model_names() if model_options(m)]
+        click.echo(f"model {model_name} has no options" + (f" (models with options: {', '.join(others)})" if others else ""))
+        return
+    click.echo(f"Options of model {model_name}: --option NAME=VALUE (repeatable) for verify run, algorithm, simulate")
+    for name, (default, values, text) in table.items():
+        click.echo("")
+        click.echo(f"  {name}={default}  (one of: {', '.join(map(str, values))})")
+        click.echo(f"      {text}")
