@@ -8,7 +8,7 @@ import os
 import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
-from ..report.catalogue import algorithm_claims, claim_properties
+from ..report.catalogue import algorithm_claim, algorithm_claims, claim_properties
 from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, export_option
 from ..paper.configuration import Configuration, render_ascii
 
@@ -44,6 +44,27 @@ def _write_export(directory: str, stem: str, trace: dict) -> str:
     with open(os.path.join(directory, f"{stem}.txt"), "w", encoding="utf-8") as fh:
         fh.write(render_trace(trace) + "\n")
     return path
+
+
+def paper_hypotheses(R: Configuration, model) -> dict:
+    """Whether R meets the hypotheses of the paper's correctness claims (Theorem 3, Lemmas
+    25-41): at least ``min_robots`` robots, and not in U under the model's ``u_reading``
+    (literal for a model without that option).  ``notes`` says what is not met: outside
+    them the paper claims nothing, and a verdict only says what the model does."""
+    from ..paper.classes import in_U
+
+    theorem = algorithm_claim("theorem 3")
+    reading = (getattr(model, "options", None) or {}).get("u_reading", "literal")
+    in_u = in_U(R, reading)
+    notes = []
+    if R.n < theorem.min_robots:
+        notes.append(f"outside the paper's hypotheses: {R.n} robots, the paper assumes n >= {theorem.min_robots} "
+                     "(Section 4), so it claims nothing here; the verdict says what the model does")
+    if in_u:
+        notes.append(f"outside the paper's hypotheses: C(0) is in U, the ungatherable configurations (u_reading={reading}; "
+                     "Corollaries 2-4), where the paper claims nothing (the algorithm's robots stay)")
+    return {"robots": R.n, "min_robots": theorem.min_robots, "u_reading": reading, "in_U": in_u,
+            "met": not notes, "notes": notes}
 
 
 def _check_distinct(config: Configuration):
@@ -90,12 +111,15 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
                               claim_properties={p.name: p for p in claims})
         if export_dir:
             _write_export(export_dir, f"trace-{i + 1}-{v.property.replace(' ', '')}-{v.kind}", v.trace)
+    hyp = paper_hypotheses(config, model)
     if as_json:
-        click.echo(json.dumps(res.to_json(), sort_keys=True))
+        click.echo(json.dumps({**res.to_json(), "hypotheses": hyp}, sort_keys=True))
     else:
         click.echo(render_ascii(config))
         click.echo("")
         click.echo(f"model {model_name}, scheduler {scheduler}: {res.verdict}")
+        for note in hyp["notes"]:
+            click.echo(f"note: {note}")
         click.echo(f"states {res.states}, transitions {res.transitions}, final states {res.final_states}, "
                    f"{res.seconds:.2f} s ({res.states / res.seconds if res.seconds else 0:.0f} states/s)")
         for note in res.notes:
@@ -229,6 +253,8 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
 
     from ..modelcheck.simulate import simulate
 
+    if config is not None and (robots is not None or box is not None):
+        raise UserError("give a CONFIG or --robots N --box B (random initial configurations), not both")
     if config is None and (robots is None or box is None):
         raise UserError("give a CONFIG, or --robots and --box for random initial configurations")
     if config is not None:
@@ -248,10 +274,17 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
                                "runs": [o.to_json() for o in outs]}, sort_keys=True))
     else:
         tally: dict = {}
+        if config is not None:
+            click.echo(f"initial configuration: {' '.join(f'{x},{y}' for x, y in config.robots())}")
+            click.echo(render_ascii(config))
+            click.echo(f"model {model_name}, scheduler {scheduler}, seed {seed}, {runs} runs")
         for o in outs:
             tally[o.outcome] = tally.get(o.outcome, 0) + 1
             extra = f" {o.property} ({o.kind}): {o.message}" if o.outcome == "violation" else ""
-            click.echo(f"run {o.run} (seed {o.seed}): {o.outcome} after {o.steps} events, {o.rounds} rounds{extra}")
+            where = f" on {tuple(o.node)}" if o.outcome == "gathered" else ""
+            start = "" if config is not None else f" from {' '.join(f'{x},{y}' for x, y in o.initial)}"
+            click.echo(f"run {o.run} (seed {o.seed}){start}: {o.outcome}{where} after {o.steps} events, "
+                       f"{o.rounds} rounds{extra}")
         click.echo("summary: " + ", ".join(f"{k} {v}" for k, v in sorted(tally.items())))
     if any(o.outcome == "violation" for o in outs):
         raise SystemExit(1)

@@ -44,10 +44,13 @@ class RunOutcome:
     kind: str | None = None
     message: str | None = None
     trace: dict | None = None
+    node: list | None = None  # where the robots gathered (outcome "gathered")
 
     def to_json(self) -> dict:
         d = {"run": self.run, "seed": self.seed, "initial": self.initial, "outcome": self.outcome, "steps": self.steps,
              "rounds": self.rounds}
+        if self.outcome == "gathered":
+            d["node"] = self.node
         if self.outcome == "violation":
             d.update(property=self.property, kind=self.kind, message=self.message, trace=self.trace)
         return d
@@ -166,7 +169,7 @@ def simulate_one(model, initial: Configuration, scheduler: str, seed: int, max_s
         cfg = config()
         if stuck(cfg):
             if len(cfg) == 1:
-                return outcome("gathered")
+                return outcome("gathered", node=list(cfg.nodes[0]))
             msg = "a reachable configuration that is not final and from which no robot ever moves"
             return outcome("violation", property="gathering", kind="dead-end", message=msg,
                            trace=trace("gathering", "dead-end", msg))
