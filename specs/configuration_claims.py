@@ -24,6 +24,8 @@ Conventions of the readings
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from verifier.paper.configuration import Configuration
 from verifier.paper.classes import (
     algorithm_class,
@@ -41,6 +43,7 @@ from verifier.paper.definitions import (
     Diamond,
     conditions,
     gm_class,
+    graph_kind,
     induced_grid_subgraph,
     intersection_of_meds_nodes,
     intersection_rectangle,
@@ -471,6 +474,183 @@ def _all_four_boundaries(R):
 
 def _i1_rot_hyp(R):
     return len(VM(R)) == 1 and bool(rotations(R))
+
+
+# ---------------------------------------------------------------------------------------
+# Which part of a conclusion fails (Claim.fails): called on a confirmed counterexample,
+# computed with the same plain definitions as the conclusion itself
+# ---------------------------------------------------------------------------------------
+def _part(part: str, text: str, **data) -> dict:
+    return {"part": part, "text": text, **data}
+
+
+def _pts(vs) -> list:
+    return [list(v) for v in sorted(vs)]
+
+
+_IR_SIDES = {"u_lo": ("x + y", "down-left"), "u_hi": ("x + y", "up-right"),
+             "w_lo": ("x - y", "up-left"), "w_hi": ("x - y", "down-right")}
+
+
+def _obs4_parts(inside: bool, sides: bool):
+    """Observation 4: robots outside IR, and the sides of IR holding no robot."""
+
+    def fails(R):
+        ir = intersection_rectangle(R)
+        parts = []
+        if inside:
+            out = [v for v in R.nodes if not ir.contains(v)]
+            if out:
+                parts.append(_part("every robot is on or inside IR", f"robots outside IR: {sorted(out)}",
+                                   robots_outside_ir=_pts(out)))
+        if sides:
+            empty = []
+            for name, (expr, faces) in _IR_SIDES.items():
+                idx = 0 if name[0] == "u" else 1
+                if not any(rotated(v)[idx] == getattr(ir, name) for v in R.nodes):
+                    empty.append({"side": name, "line": f"{expr} = {getattr(ir, name)}", "faces": faces})
+            if empty:
+                parts.append(_part(
+                    "each side of IR holds a robot",
+                    "no robot on the side(s) " + ", ".join(f"{e['side']} ({e['line']}, facing {e['faces']})" for e in empty)
+                    + f" of IR = [{ir.u_lo}, {ir.u_hi}] x [{ir.w_lo}, {ir.w_hi}] in (u, w) = (x + y, x - y)",
+                    empty_sides=empty, ir={"u": [ir.u_lo, ir.u_hi], "w": [ir.w_lo, ir.w_hi]}))
+        return parts
+
+    return fails
+
+
+def _partitive_fails(R):
+    """'C admits a partitive automorphism': every automorphism fixes a grid node (named)."""
+    auts = automorphisms(R)
+    if not auts:
+        return [_part("C admits a partitive automorphism", "C has no automorphism but the identity", automorphisms=[])]
+    data = [{"automorphism": a.sentence(), "fixed_node": list(a.fixed_node(R))} for a in auts]
+    return [_part("C admits a partitive automorphism (Definition 14)",
+                  "no automorphism is partitive: " + "; ".join(f"the {d['automorphism']} fixes the node "
+                                                               f"{tuple(d['fixed_node'])}" for d in data),
+                  automorphisms=data)]
+
+
+def _obs5_fails(R):
+    fr = key_frames(R)
+    corners = sorted({f.corner() for f in fr})
+    return [_part("exactly one frame attains the largest string",
+                  f"{len(fr)} frames attain it, from the corner(s) {corners}", key_frames=len(fr), key_corners=_pts(corners))]
+
+
+def _obs6_fails(R):
+    from verifier.paper.definitions import mer
+
+    phi = the_single_reflection(R)
+    by_view: dict = {}
+    for v in mer(R).nodes():
+        if on_axis(phi, v):
+            by_view.setdefault(view(R, v)[0], []).append(v)
+    same = [sorted(vs) for vs in by_view.values() if len(vs) > 1]
+    return [_part("the nodes of l have pairwise different views",
+                  f"nodes of l with the same view: {same}", same_view=[_pts(vs) for vs in same])]
+
+
+def _def10_fails(R):
+    nodes = intersection_of_meds_nodes(R)
+    if not nodes:
+        return [_part("the nodes in every MED form a box", "no node lies in every MED")]
+    from verifier.paper.definitions import RotatedBox
+
+    box = RotatedBox(min(rotated(v)[0] for v in nodes), max(rotated(v)[0] for v in nodes),
+                     min(rotated(v)[1] for v in nodes), max(rotated(v)[1] for v in nodes))
+    missing = sorted(set(box.nodes()) - nodes)
+    return [_part("the nodes in every MED form a box in (u, w)",
+                  f"the smallest box around them also holds {missing}, which are not in every MED", missing=_pts(missing))]
+
+
+def _lemma1_fails(R):
+    bad = sorted({M.center for M in meds(R)} - VM(R))
+    return [_part("every MED centre is a min-max node", f"MED centres that are not min-max nodes: {bad}", centres=_pts(bad))]
+
+
+def _lemma2_fails(R):
+    bad = sorted(VM(R) - {M.center for M in meds(R)})
+    return [_part("every min-max node is a MED centre", f"min-max nodes that centre no MED: {bad}", nodes=_pts(bad))]
+
+
+def _lemma3_fails(R):
+    from collections import Counter
+
+    vm = VM(R)
+    lines = [f"y = {y}" for y, c in Counter(v[1] for v in vm).items() if c > 2]
+    lines += [f"x = {x}" for x, c in Counter(v[0] for v in vm).items() if c > 2]
+    return [_part("no grid line holds more than two min-max nodes", f"grid lines with three or more: {sorted(lines)}",
+                  lines=sorted(lines))]
+
+
+def _lemma4_fails(R):
+    vm = sorted(VM(R))
+    pairs = [[list(a), list(b)] for i, a in enumerate(vm) for b in vm[i + 1:]
+             if (a[0] == b[0] or a[1] == b[1]) and manhattan(a, b) != 1]
+    return [_part("two min-max nodes on a grid line are neighbours",
+                  f"min-max nodes on a common grid line but not neighbours: {pairs}", pairs=pairs)]
+
+
+def _lemma7_fails(R):
+    bad = []
+    for v in sorted(VM(R)):
+        no_nb = not vm_neighbours(R, v)
+        if no_nb != _has_opposite_pair(R, med_at(R, v)):
+            occ = sorted(occupied_boundaries(R, med_at(R, v)))
+            bad.append({"node": list(v), "min-max neighbours": _pts(vm_neighbours(R, v)), "occupied_boundaries": occ})
+    return [_part("no min-max neighbour iff two opposite boundaries hold robots",
+                  "; ".join(f"{tuple(b['node'])}: min-max neighbours {b['min-max neighbours']}, occupied boundaries "
+                            f"{b['occupied_boundaries']}" for b in bad), nodes=bad)]
+
+
+def _graph_fails(R):
+    G = GM(R)
+    kinds = [graph_kind(G.subgraph(c).copy()) for c in nx.connected_components(G)]
+    return [_part("the shape of G_M", f"G_M has {len(kinds)} component(s) of kind {sorted(set(kinds))} "
+                  f"({G.number_of_nodes()} nodes, {G.number_of_edges()} edges)", components=sorted(kinds))]
+
+
+def _weber_fails(R):
+    c = _node_rotation_center(R)
+    w = weber_nodes(R)
+    return [_part("the centre of rotation is the only Weber node",
+                  f"the Weber nodes are {w}, not only the centre {c}", weber_nodes=_pts(w), centre=list(c))]
+
+
+def _boundaries_fails(R):
+    (m,) = VM(R)
+    occ = occupied_boundaries(R, med_at(R, m))
+    empty = [b for b in BOUNDARY_NAMES if b not in occ]
+    return [_part("all four boundaries of the MED hold robots",
+                  f"the MED centred at {m} (k = {radius(R)}) has no robot on its boundaries {', '.join(empty)}",
+                  empty_boundaries=empty, centre=list(m))]
+
+
+def _i4_shape_fails(R):
+    from verifier.paper.definitions import central_nodes
+
+    vm = VM(R)
+    kind = _kind(R)
+    parts = []
+    if kind != "disconnected-step":
+        parts.append(_part("G_M is a disconnected step-graph", f"G_M is {kind}", gm=kind))
+    if len(vm) % 2 == 0:
+        parts.append(_part("|V_M| is odd", f"|V_M| = {len(vm)}", num_minmax=len(vm)))
+    if kind == "disconnected-step" and len(vm) % 2:
+        (c,) = central_nodes(GM(R))
+        off = [a.sentence() for a in rotations(R)
+               if not (a.center_kind == "node" and (int(a.center[0]), int(a.center[1])) == c)]
+        parts.append(_part("every rotation is centred at the central min-max node",
+                           f"centred elsewhere than {c}: {off}", central=list(c), rotations=off))
+    return parts
+
+
+def _i3_fourcycle_fails(R):
+    phi = the_single_reflection(R)
+    on = sorted(v for v in VM(R) if on_axis(phi, v))
+    return [_part("exactly two min-max nodes on l", f"{len(on)} min-max node(s) on l: {on}", on_axis=_pts(on))]
 
 
 # ---------------------------------------------------------------------------------------
@@ -994,6 +1174,36 @@ _ENTRIES = [
         notes=("Section 4, I1 rotational case: 'all boundary positions must include robot positions'.",),
     ),
 ]
+
+# Which part of the conclusion a counterexample breaks (Claim.fails), by claim id, and for
+# every claim whose conclusion is "admits a partitive automorphism"; the others report their
+# whole conclusion (Claim.failing_parts).
+_FAILS = {
+    "observation 5": _obs5_fails,
+    "observation 6": _obs6_fails,
+    "definition 10": _def10_fails,
+    "observation 4": _obs4_parts(inside=True, sides=True),
+    "observation 4/a": _obs4_parts(inside=True, sides=False),
+    "observation 4/b": _obs4_parts(inside=True, sides=True),
+    "lemma 1": _lemma1_fails,
+    "lemma 2": _lemma2_fails,
+    "lemma 3": _lemma3_fails,
+    "lemma 4": _lemma4_fails,
+    "lemma 7": _lemma7_fails,
+    "lemma 12": _graph_fails,
+    "lemma 13": _graph_fails,
+    "corollary 1": _graph_fails,
+    "lemma 14": _graph_fails,
+    "lemma 15": _graph_fails,
+    "theorem 1": _graph_fails,
+    "remark i4-shape": _i4_shape_fails,
+    "remark rotation-weber": _weber_fails,
+    "remark i3-fourcycle": _i3_fourcycle_fails,
+    "remark i1-hv-boundaries": _boundaries_fails,
+    "remark i1-rotation-boundaries": _boundaries_fails,
+}
+_ENTRIES = [replace(c, fails=_FAILS.get(c.id) or (_partitive_fails if c.conclusion is partitive else None))
+            for c in _ENTRIES]
 
 CLAIMS: dict[str, Claim] = {c.id: c for c in _ENTRIES}
 assert len(CLAIMS) == len(_ENTRIES), "duplicate claim id"

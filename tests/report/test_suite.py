@@ -69,6 +69,8 @@ def test_run_records_counterexample_and_vacuous(tmp_path):
     by = {r["id"]: r for r in recs}
     assert by["observation 4"]["verdict"] == "counterexample"
     assert sorted(map(tuple, by["observation 4"]["counterexample_robots"])) == [(0, 0), (0, 1), (1, 0)]
+    # which part fails: the down-left side of IR (x + y = -1) holds no robot
+    assert [e["side"] for p in by["observation 4"]["fails"] for e in p["empty_sides"]] == ["u_lo"]
     assert by["lemma 20"]["verdict"] == "vacuous"
     assert by["lemma 3"]["verdict"] == "holds"
     cx = tmp_path / "results" / "counterexamples" / "t"  # profiles other than full get a subfolder
@@ -80,6 +82,7 @@ def test_run_records_counterexample_and_vacuous(tmp_path):
     report = (tmp_path / "results" / "REPORT.md").read_text()
     assert "**observation 4** (counterexample)" in report and "**lemma 20** (vacuous)" in report
     assert "0,0 0,1 1,0" in report
+    assert "What fails: each side of IR holds a robot: no robot on the side(s) u_lo (x + y = -1" in report
 
 
 def test_merge_keeps_other_profiles_and_compare_lists_differences(tmp_path):

@@ -48,6 +48,19 @@ class Claim:
     alternatives: tuple[str, ...] = ()  # ids of the other readings of the same text
     min_robots: int = 1
     tags: tuple[str, ...] = field(default=())
+    fails: Callable[[Configuration], list[dict]] | None = None
+
+    def failing_parts(self, R: Configuration) -> list[dict]:
+        """Which part of the conclusion a counterexample R breaks: a list of
+        ``{"part": ..., "text": ..., **data}`` computed by the claim's ``fails`` (from the plain
+        definitions); without one, the whole conclusion of the reading."""
+        if self.kind != "universal" or not self.is_counterexample(R):
+            return []
+        parts = self.fails(R) if self.fails is not None else []
+        if not parts:
+            conclusion = self.reading.split("=>", 1)[1].strip() if "=>" in self.reading else self.reading
+            parts = [{"part": conclusion, "text": f"the conclusion is false: {conclusion}"}]
+        return parts
 
     def __post_init__(self):
         if self.kind == "universal":

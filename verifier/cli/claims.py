@@ -24,6 +24,7 @@ from ..report.catalogue import (algorithm_claim, algorithm_claims, all_claims, g
                                  unknown_claim_hint)
 from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
                               rerender_box, run_label, write_box_counterexample, write_trace_files)
+from ..report.suite import trace_fails
 from .params import SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, export_option, parse_robots
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
@@ -106,6 +107,8 @@ def show_verdict(claim: Claim, v: Verdict) -> None:
         click.echo(f"{what}: {R.n} robots, MER side {mer_side(R)}"
                    + (f" ({d['minimality']})" if d.get("minimality") else ""))
         click.echo(f"robots:    {' '.join(f'{x},{y}' for x, y in R.robots())}")
+        for part in (claim.failing_parts(R) if v.verdict == "counterexample" else []):
+            click.echo(f"fails:     {part['part']}: {part['text']}")
         if d.get("witness") is not None:
             click.echo(f"witness:   {json.dumps(d['witness'], default=str)}")
         click.echo(f"           {describe(R)}")
@@ -168,7 +171,8 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
                "configurations": res["configurations"], "matching": res["matching"], "states": res["states"],
                "counterexample": ({"robots": res["counterexample"]["robots"], "message": res["counterexample"]["message"],
                                    "trace": res["trace"]} if res["counterexample"] else None),
-               "statement": claim.statement, "reading": claim.reading, "exported": path}
+               "statement": claim.statement, "reading": claim.reading, "exported": path,
+               "fails": trace_fails(res["trace"]) if res["counterexample"] else None}
         click.echo(json.dumps(out, sort_keys=True, default=str))
         return
     click.echo(f"{cid}: {claim.statement}")
@@ -284,6 +288,7 @@ def make_claim_command(word: str) -> click.Command:
             out["statement"] = claim.statement
             out["reading"] = claim.reading
             out["exported"] = path
+            out["fails"] = claim.failing_parts(v.counterexample) if v.verdict == "counterexample" else None
             click.echo(json.dumps(out, sort_keys=True, default=str))
             return
         show_verdict(claim, v)

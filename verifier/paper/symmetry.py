@@ -116,6 +116,32 @@ class Automorphism:
             return self.center_kind == "node"
         return True
 
+    def sentence(self) -> str:
+        """The automorphism in words: ``reflection in x - y = 0 (diagonal axis through nodes)``,
+        ``rotation by 180 about (1.5, 0) (an edge)``."""
+        if self.kind == "reflection":
+            return f"reflection in {self.axis_equation} ({self.axis} axis through {self.through})"
+        if self.kind == "rotation":
+            cx, cy = (_number(c) for c in self.center)
+            return f"rotation by {self.angle} about ({cx}, {cy}) ({'an' if self.center_kind == 'edge' else 'a'} {self.center_kind})"
+        return "identity"
+
+    def fixed_node(self, R: Configuration) -> Node | None:
+        """A grid node that phi maps to itself, inside the MER of R when one is (the axis of
+        an automorphism of R crosses its MER); None when phi fixes no node (phi partitive)."""
+        if not self.fixes_a_node():
+            return None
+        if self.kind == "rotation":
+            return (int(self.center[0]), int(self.center[1]))
+        xmin, ymin, xmax, ymax = bounding_box(R.nodes)
+        cands = [(x, y) for x in (xmin, xmax, (xmin + xmax) // 2) for y in range(ymin, ymax + 1)]
+        cands += [(x, y) for y in (ymin, ymax, (ymin + ymax) // 2) for x in range(xmin, xmax + 1)]
+        for v in sorted(set(cands)):
+            if self(v) == v:
+                return v
+        tx, ty = self.t  # the axis misses the MER (not an automorphism of R): a node on it
+        return {"flip_x": (tx // 2, 0), "flip_y": (0, ty // 2), "diag": (tx, 0), "anti": (tx, 0)}[self.g.name]
+
     def describe(self) -> dict:
         d: dict = {"kind": self.kind, "map": self.g.name, "translation": list(self.t)}
         if self.kind == "reflection":

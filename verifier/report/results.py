@@ -96,52 +96,11 @@ def section_key(section: str) -> list[int]:
 # ---------------------------------------------------------------------------------------
 # explanations of verdicts
 # ---------------------------------------------------------------------------------------
-def _aut_text(a) -> str:
-    d = a.describe()
-    if a.kind == "reflection":
-        return f"reflection in {d['equation']} ({a.axis} axis through {d['through']})"
-    return f"rotation by {d['angle']} about ({d['center'][0]}, {d['center'][1]}) ({'an' if a.center_kind == 'edge' else 'a'} {a.center_kind})"
-
-
 def describe(R: Configuration) -> str:
     """A short description of R in the paper's terms (for explanations)."""
     auts = automorphisms(R)
-    sym = "asymmetric" if not auts else "symmetries: " + "; ".join(_aut_text(a) for a in auts)
+    sym = "asymmetric" if not auts else "symmetries: " + "; ".join(a.sentence() for a in auts)
     return f"|V_M| = {len(minmax_nodes(R))}, G_M is {gm_class(R)}, {sym}"
-
-
-def diagnose(claim: Claim, R: Configuration) -> str:
-    """What, computed from the definitions, breaks the conclusion on R (a clause, or '')."""
-    from ..paper.definitions import (BOUNDARY_NAMES, Diamond, intersection_rectangle, occupied_boundaries,
-                               radius, weber_nodes)
-    from ..paper.grid import rotated
-    from ..paper.symmetry import is_partitive
-
-    base = claim.id.split("/")[0]
-    if base.startswith("observation 4"):
-        ir = intersection_rectangle(R)
-        outside = [v for v in R.nodes if not ir.contains(v)]
-        empty = [name for name in ("u_lo", "u_hi", "w_lo", "w_hi")
-                 if not any(rotated(v)[0 if name[0] == "u" else 1] == getattr(ir, name) for v in R.nodes)]
-        parts = []
-        if outside:
-            parts.append(f"robots outside IR: {outside}")
-        if empty:
-            parts.append(f"IR = [{ir.u_lo}, {ir.u_hi}] x [{ir.w_lo}, {ir.w_hi}] in (u, w) = (x+y, x-y) has no robot "
-                         f"on its side(s) {', '.join(empty)}")
-        return "; ".join(parts)
-    if claim.conclusion is not None and getattr(claim.conclusion, "__name__", "") == "partitive":
-        auts = automorphisms(R)
-        return ("no automorphism is partitive (" + "; ".join(
-            f"{_aut_text(a)} {'is partitive' if is_partitive(a) else 'fixes a grid node'}" for a in auts) + ")")
-    if claim.id == "remark rotation-weber":
-        return f"the Weber nodes are {weber_nodes(R)}"
-    if claim.id.startswith("remark i1-"):
-        (m,) = minmax_nodes(R)
-        occ = occupied_boundaries(R, Diamond(m, radius(R)))
-        return (f"the MED centred at the min-max node {m} has robots only on the boundaries "
-                f"{', '.join(b for b in BOUNDARY_NAMES if b in occ)}")
-    return ""
 
 
 def explain_verdict(v: Verdict, claim: Claim) -> str:
@@ -154,10 +113,10 @@ def explain_verdict(v: Verdict, claim: Claim) -> str:
         R = v.counterexample
         small = "a smallest" if d.get("minimal") else "a"
         hyp = _hyp(claim)
-        why = diagnose(claim, R)
+        why = "; ".join(p["text"] for p in claim.failing_parts(R))
         return (f"{small.capitalize()} counterexample has {R.n} robots in a box of side {mer_side(R)}: "
                 + (f"it meets the hypothesis ({hyp}) and breaks the conclusion" if hyp else "it breaks the claim")
-                + f"; {describe(R)}" + (f"; {why}" if why else "") + ".")
+                + f"; {describe(R)}" + (f"; what fails: {why}" if why else "") + ".")
     if v.verdict == "vacuous":
         return (f"No configuration with {rng} inside a {v.box}x{v.box} box meets the hypothesis "
                 f"({_hyp(claim) or claim.reading}), so the claim says nothing there.")
@@ -319,6 +278,9 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
             lines.append("")
             for r in [r for r in prs if r["section"] == sec and r["verdict"] not in ("holds",)]:
                 lines.append(f"**{r['id']}** ({r['verdict']}). {explain_record(r)}")
+                if r.get("fails"):
+                    lines.append("")
+                    lines.append("What fails: " + "; ".join(f"{p['part']}: {p['text']}" for p in r["fails"]) + ".")
                 if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
                     lines.append("")
                     lines.append(f"Why: {findings[r['id']]}")
@@ -381,7 +343,8 @@ def write_box_counterexample(v: Verdict, claim: Claim, directory: Path, robots=N
     R = v.counterexample
     data = {"claim": claim.id, "statement": claim.statement, "box": v.box, "method": v.method,
             "verdict": v.verdict, "robots": [[x, y] for x, y in R.robots()],
-            "minmax_nodes": [[x, y] for x, y in minmax_nodes(R)], "detail": v.detail}
+            "minmax_nodes": [[x, y] for x, y in minmax_nodes(R)], "detail": v.detail,
+            "fails": claim.failing_parts(R) if v.verdict == "counterexample" else None}
     title = f"{claim.id}: {v.verdict} ({R.n} robots, box {v.box}, {v.method})"
     return repo_path(write_counterexample_files(directory / base, data, ("svg",), ExportInput(config=R, title=title)))
 
@@ -412,6 +375,7 @@ def box_record(claim: Claim, v: Verdict, run: str, requested, cx_file: str | Non
         "configurations": v.configurations,
         "hypothesis_met": v.hypothesis_met,
         "counterexample": [[x, y] for x, y in v.counterexample.robots()] if v.counterexample else None,
+        "fails": claim.failing_parts(v.counterexample) if v.verdict == "counterexample" else None,
         "counterexample_file": cx_file,
         "smallest": {k: d[k] for k in ("n", "mer_side", "minimal") if k in d} or None,
         "witness": d.get("witness"),

@@ -120,6 +120,8 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
     v = check(claim, bound["box"], method=method, robots=robots, timeout=timeout)
     fields = {"box": bound["box"], "method": v.method, "verdict": v.verdict, "seconds": round(v.seconds, 3),
               "robots": list(v.robots) if v.robots else None}
+    if v.verdict == "counterexample":
+        fields["fails"] = claim.failing_parts(v.counterexample)
     extra = []
     enum_box = bound.get("enum_box")
     if enum_box and method != "enum":
@@ -135,6 +137,14 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
     if extra:
         fields["cross_checks"] = extra
     return fields, v.counterexample, v.detail
+
+
+def trace_fails(trace: dict) -> list[dict]:
+    """What an algorithm counterexample breaks: the checker's property (and its kind) that the
+    trace violates, with its message."""
+    prop, kind = trace.get("property"), trace.get("kind")
+    what = f"property {prop!r}" + (f" ({kind})" if kind and kind != "state" else "")
+    return [{"part": what, "text": trace.get("message") or "see the trace", "property": prop, "kind": kind}]
 
 
 def _algo_key(bound: dict) -> tuple:
@@ -170,6 +180,7 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
     if res.get("counterexample"):
         fields["counterexample_robots"] = res["counterexample"]["robots"]
         fields["message"] = res["counterexample"].get("message")
+        fields["fails"] = trace_fails(res["counterexample"]["trace"])
     detail = {k: res.get(k) for k in ("concerns", "matching", "checked", "incomplete", "configurations")}
     return fields, res.get("trace") or (res.get("counterexample") or {}).get("trace"), detail
 
