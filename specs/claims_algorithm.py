@@ -32,8 +32,17 @@ Readings shared by every entry
   Section 4 allows other multiplicities in the rotational cases, and the stronger form for
   the other cases is property ``multiplicity`` of the checker.  That a multiplicity is
   created at all is the liveness property ``gathering``, not repeated here.
-* **"The gathering is finalised at the target"** (Lemmas 27, 34, 38, 40): every reachable
-  final configuration (all robots on one node, all staying) is on a candidate target.
+* **"The gathering is finalised at the target"** (Lemmas 27, 34, 38, 40): the claim's verdict
+  is that of its location part, "every reachable final configuration (all robots on one
+  node, all staying) is on a candidate target"; alone it would hold on an execution that
+  never gathers.  Its liveness part, "every fair execution reaches a final configuration",
+  is the checker's property ``gathering`` on the same initial configurations
+  (:meth:`AlgorithmClaim.liveness_claim`), checked in the same pass and shown beside the
+  verdict (``verify lemma 27``, the tables of REPORT.md, the summary of what fails), so a
+  row never reads "holds" without saying whether the robots gather at all.  Alternative
+  (not used): one verdict for the conjunction; we keep the two apart so that the row says
+  which half fails (the location, or the gathering itself).  Theorem 3 is the conjunction
+  already (properties ``gathering`` and ``optimality``).
 * **Lemma 41**: no reachable configuration is in U (literal reading of Corollaries 2-4), for
   C(0) in I \\ U.
 * Every hypothesis includes "C(0) is not in U" (literal reading) and the class of C(0);
@@ -69,6 +78,7 @@ class AlgorithmClaim:
     section: str = "5"
     tags: tuple = field(default=())
     builtin: tuple = ()  # checker properties (verifier.modelcheck.engine.PROPERTY_NAMES) that make up the claim
+    liveness: tuple = ()  # checker properties checked beside the claim on its configurations (see the docstring)
 
     def violated_by(self, prop: str) -> bool:
         """Does a violation of checker property ``prop`` refute this claim?"""
@@ -76,6 +86,20 @@ class AlgorithmClaim:
 
     def as_property(self) -> StateProperty:
         return StateProperty(self.id, self.check, anchor=self.anchor, description=self.statement)
+
+    def liveness_claim(self) -> "AlgorithmClaim | None":
+        """The liveness part checked beside this claim: the checker's ``liveness`` properties
+        on the initial configurations of the claim's hypothesis (id ``"lemma 27 gathering"``),
+        or None."""
+        if not self.liveness:
+            return None
+        names = " and ".join(self.liveness)
+        return AlgorithmClaim(
+            f"{self.id} {'-'.join(self.liveness)}",
+            f"{self.id.capitalize()}'s liveness part: every fair execution reaches a final configuration.",
+            self.concerns, self.hypothesis, _no_anchor, _never,
+            f"the checker's property {names} on the initial configurations of {self.id} ({self.concerns})",
+            min_robots=self.min_robots, section=self.section, builtin=tuple(self.liveness))
 
 
 # ---------------------------------------------------------------------------------------
@@ -231,8 +255,12 @@ def _no_anchor(R: Configuration) -> set:
 # ---------------------------------------------------------------------------------------
 # The registry
 # ---------------------------------------------------------------------------------------
-def _c(id, statement, concerns, hyp, anchor, check, reading, notes=()):
-    return AlgorithmClaim(id, statement, concerns, hyp, anchor, check, reading, tuple(notes))
+def _c(id, statement, concerns, hyp, anchor, check, reading, notes=(), liveness=()):
+    return AlgorithmClaim(id, statement, concerns, hyp, anchor, check, reading, tuple(notes), liveness=liveness)
+
+
+GATHERS = ("gathering",)
+"""The liveness part of the lemmas that say the robots gather at the target (27, 34, 38, 40)."""
 
 
 _CLAIMS = [
@@ -244,7 +272,8 @@ _CLAIMS = [
        "a reachable configuration with a multiplicity has one on m (creation itself: property gathering)"),
     _c("lemma 27", "From an I1 configuration the robots gather at the target.",
        "I1, not in U", in_class("I1"), unique_minmax, final_on_anchor,
-       "every reachable final configuration is on m"),
+       "every reachable final configuration is on m",
+       liveness=GATHERS),
     _c("lemma 28", "I2 with a disconnected step-graph and odd |V_M|: the target (the central node) never changes while the multiplicity is created.",
        "I2, G_M a disconnected step-graph, |V_M| odd", in_class("I2", "disconnected-step", "odd"), central, target_equals_anchor,
        "every target computed in a multiplicity-free reachable configuration is the central node of G_M(C0)"),
@@ -267,7 +296,8 @@ _CLAIMS = [
        "a reachable configuration with a multiplicity has one on a candidate target of C0 (central nodes / four-cycle)"),
     _c("lemma 34", "From an I2 configuration the robots gather at a target.",
        "I2, not in U", in_class("I2"), i2_candidates, final_on_anchor,
-       "every reachable final configuration is on a candidate target of C0"),
+       "every reachable final configuration is on a candidate target of C0",
+       liveness=GATHERS),
     _c("lemma 35", "I3 with a disconnected step-graph: no new target appears (the target stays a central node).",
        "I3, G_M a disconnected step-graph", in_class("I3", "disconnected-step"), central, target_within_anchor,
        "every target computed in a multiplicity-free reachable configuration is a central node of G_M(C0)"),
@@ -279,14 +309,16 @@ _CLAIMS = [
        "a reachable configuration with a multiplicity has one on a candidate target of C0"),
     _c("lemma 38", "From an I3 configuration the robots gather at a target.",
        "I3, not in U", in_class("I3"), i3_candidates, final_on_anchor,
-       "every reachable final configuration is on a candidate target of C0"),
+       "every reachable final configuration is on a candidate target of C0",
+       liveness=GATHERS),
     _c("lemma 39", "From an I4 configuration the target (the centre of rotation) never changes.",
        "I4, not in U", in_class("I4"), rotation_centre, target_equals_anchor,
        "every target computed in a multiplicity-free reachable configuration is the centre of rotation of C0",
        ["if the centre of C0 is not a node the anchor is empty and any reported target is a violation"]),
     _c("lemma 40", "From an I4 configuration the robots gather at the centre of rotation.",
        "I4, not in U", in_class("I4"), rotation_centre, final_on_anchor,
-       "every reachable final configuration is on the centre of rotation of C0"),
+       "every reachable final configuration is on the centre of rotation of C0",
+       liveness=GATHERS),
     _c("lemma 41", "From a configuration outside U the execution never reaches a configuration in U.",
        "I \\ U", not_in_U, _no_anchor, never_in_U,
        "no reachable configuration (t > 0) is in U, literal reading; see verifier.modelcheck.engine (u_scope)"),

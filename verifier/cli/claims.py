@@ -145,7 +145,7 @@ def _claim_options(f):
 def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir) -> None:
     """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
     configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
-    from ..modelcheck.sweep import check_algorithm_claim
+    from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims
 
     claim = algorithm_claim(cid)
     box = 4 if box is None else box
@@ -161,18 +161,37 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         load_model(model_name, {})
     except Exception as exc:  # unknown model name
         raise UserError(f"cannot load model {model_name!r}: {exc}") from None
-    res = check_algorithm_claim(claim, robots=n, box=box, scheduler=scheduler, model=model_name, workers=workers)
+    beside = claim.liveness_claim()
+    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name)
+    if workers > 1 or beside is None:
+        res = check_algorithm_claim(claim, workers=workers, **kw)
+        res_b = check_algorithm_claim(beside, workers=workers, **kw) if beside is not None else None
+    else:  # the claim and its liveness part in one pass, as verify all does
+        both = check_algorithm_claims([claim, beside], **kw)
+        res, res_b = both[claim.id], both[beside.id]
+        res["seconds"] = res_b["seconds"] = res["batch_seconds"]
     path = None
     if export_dir and res.get("trace"):
         path = write_trace_files(cid, res["trace"], Path(export_dir))
+    path_b = None
+    if export_dir and res_b is not None and res_b.get("trace"):
+        path_b = write_trace_files(beside.id, res_b["trace"], Path(export_dir))
+
+    def cx_json(r):
+        return ({"robots": r["counterexample"]["robots"], "message": r["counterexample"]["message"],
+                 "trace": r["trace"]} if r["counterexample"] else None)
+
     if as_json:
         out = {"claim": cid, "box": box, "method": "model-checker", "verdict": res["verdict"],
                "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name,
                "configurations": res["configurations"], "matching": res["matching"], "states": res["states"],
-               "counterexample": ({"robots": res["counterexample"]["robots"], "message": res["counterexample"]["message"],
-                                   "trace": res["trace"]} if res["counterexample"] else None),
+               "counterexample": cx_json(res),
                "statement": claim.statement, "reading": claim.reading, "exported": path,
-               "fails": trace_fails(res["trace"]) if res["counterexample"] else None}
+               "fails": trace_fails(res["trace"]) if res["counterexample"] else None,
+               "beside": ({"claim": beside.id, "property": ", ".join(beside.builtin), "reading": beside.reading,
+                           "verdict": res_b["verdict"], "counterexample": cx_json(res_b), "exported": path_b,
+                           "fails": trace_fails(res_b["trace"]) if res_b["counterexample"] else None}
+                          if res_b is not None else None)}
         click.echo(json.dumps(out, sort_keys=True, default=str))
         return
     click.echo(f"{cid}: {claim.statement}")
@@ -188,6 +207,15 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
                    f"({len(res['trace']['events'])} events; confirmed by replay)")
     if path:
         click.echo(f"exported:  {path} (and .svg, .tikz; verify replay {path})")
+    if res_b is not None:
+        click.echo(f"liveness:  {res_b['verdict']}  (checked beside the verdict: every fair execution reaches a final "
+                   f"configuration, the checker's property {', '.join(beside.builtin)})")
+        if res_b["counterexample"]:
+            R = Configuration([tuple(p) for p in res_b["counterexample"]["robots"]])
+            click.echo(f"           from {' '.join(f'{x},{y}' for x, y in R.robots())}: "
+                       f"{res_b['counterexample']['message']} ({len(res_b['trace']['events'])} events; confirmed by replay)")
+        if path_b:
+            click.echo(f"exported:  {path_b} (and .svg, .tikz; verify replay {path_b})")
 
 
 FAMILY_OPTIONS = {

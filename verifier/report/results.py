@@ -160,6 +160,8 @@ def explain_record(rec: dict) -> str:
         return f"No configuration in {bound} shows what the claim says can happen."
     if v == "witness":
         return "Shown possible by the witness below."
+    if v == "holds":
+        return f"Holds at {bound} as read ({rec['reading']})."
     return ""
 
 
@@ -234,7 +236,142 @@ def load_findings(path: str | os.PathLike = DEFAULT_FINDINGS) -> dict[str, str]:
         return {}
 
 
+def _rel(path: str) -> str:
+    """A path of results/ as REPORT.md (which lives there) links it."""
+    return path[len("results/"):] if path.startswith("results/") else path
+
+
+def _pairs(robots) -> str:
+    return " ".join(f"{x},{y}" for x, y in sorted(tuple(p) for p in robots))
+
+
+def _bound_text(r: dict) -> str:
+    return f"box {r.get('box')}" + (f", n {r['robots'][0]}-{r['robots'][1]}" if r.get("robots") else "")
+
+
+def failures(rec: dict) -> list[dict]:
+    """Every failure a record of ``verify all`` carries, as lines of the summary: the verdict
+    at the profile's bound, a committed run at a larger bound, the liveness part checked
+    beside the claim.  Each: what, bound, robots, fails, command, trace (or None)."""
+    out = []
+    algo = rec.get("family") == "algorithm"
+    if rec["verdict"] == "counterexample":
+        out.append({"what": rec["id"], "bound": f"{_bound_text(rec)} ({rec['method']})",
+                    "robots": rec.get("counterexample_robots"), "fails": rec.get("fails") or [],
+                    "command": rec.get("command"), "trace": rec.get("counterexample") if algo else None})
+    for x in rec.get("extra_runs") or []:
+        if x["verdict"] == "counterexample":
+            out.append({"what": rec["id"], "bound": f"{_bound_text(x)} ({x.get('method')}, committed run; "
+                                                    f"{rec['verdict']} at the profile's {_bound_text(rec)})",
+                        "robots": x.get("counterexample_robots"), "fails": x.get("fails") or [],
+                        "command": x["command"], "trace": x["file"] if algo else None})
+    b = rec.get("beside") or {}
+    if b.get("verdict") == "counterexample":
+        out.append({"what": f"{rec['id']}, its liveness part ({b['property']})",
+                    "bound": f"{_bound_text(rec)} ({rec['method']}; the claim itself: {rec['verdict']})",
+                    "robots": b.get("counterexample_robots"), "fails": b.get("fails") or [],
+                    "command": b.get("command"), "trace": b.get("counterexample")})
+    return out
+
+
+def summary_lines(recs: list[dict]) -> list[str]:
+    """'What fails': one line per failing claim (and per failing part), from the first profile
+    (full, then quick) in which it fails, with the bound, the smallest counterexample, the
+    command that prints it and, for an algorithm claim, the trace file."""
+    order = {"full": 0, "quick": 1}
+    by_claim: dict[str, list] = {}
+    for r in sorted(recs, key=lambda r: order.get(r["profile"], 2)):
+        f = failures(r)
+        if f and r["id"] not in by_claim:
+            by_claim[r["id"]] = [(r["profile"], x) for x in f]
+    ids = [r["id"] for r in recs if r["profile"] == min((r["profile"] for r in recs), key=lambda p: order.get(p, 2))]
+    ids += [i for i in by_claim if i not in ids]
+    lines = []
+    for cid in ids:
+        for profile, x in by_claim.get(cid, []):
+            parts = [f"**{x['what']}** fails at {x['bound']}, profile `{profile}`"]
+            if x["robots"]:
+                n = len(x["robots"])
+                word = "from the initial configuration" if x["trace"] else "smallest counterexample"
+                parts.append(f"{word} ({n} robots) `{_pairs(x['robots'])}`")
+            if x["fails"]:
+                parts.append("; ".join(f"{p['part']}: {p['text']}" for p in x["fails"]))
+            if x["command"]:
+                parts.append(f"reproduce: `{x['command']}`")
+            if x["trace"]:
+                parts.append(f"trace: [{_rel(x['trace'])}]({_rel(x['trace'])}) (`verify replay {x['trace']}`)")
+            lines.append("- " + "; ".join(parts) + ".")
+    return lines
+
+
+def _verdict_cell(r: dict) -> str:
+    v = r["verdict"]
+    cell = f"**{v}**" if v not in ("holds", "witness") else v
+    for x in r.get("extra_runs") or []:
+        cell += f"; {_bound_text(x)} (committed run): **{x['verdict']}**"
+    b = r.get("beside")
+    if b:
+        bv = b["verdict"]
+        cell += f"; liveness ({b['property']}): " + (f"**{bv}**" if bv not in ("holds",) else bv)
+    return cell
+
+
+def _needs_block(r: dict) -> bool:
+    return (r["verdict"] != "holds" or bool(r.get("extra_runs"))
+            or (r.get("beside") or {}).get("verdict") not in (None, "holds"))
+
+
+def _same_as(r: dict, other: dict | None) -> bool:
+    """Whether record r says what ``other`` (the same claim in another profile) says."""
+    if other is None:
+        return False
+    keys = ("verdict", "counterexample_robots", "extra_runs")
+    return (all(r.get(k) == other.get(k) for k in keys)
+            and (r.get("beside") or {}).get("verdict") == (other.get("beside") or {}).get("verdict")
+            and (r.get("beside") or {}).get("counterexample_robots") == (other.get("beside") or {}).get("counterexample_robots"))
+
+
+def _block(r: dict, findings: dict[str, str]) -> list[str]:
+    lines = [f"**{r['id']}** ({r['verdict']}). {explain_record(r)}"]
+    if r.get("fails"):
+        lines += ["", "What fails: " + "; ".join(f"{p['part']}: {p['text']}" for p in r["fails"]) + "."]
+    for x in r.get("extra_runs") or []:
+        text = f"At {_bound_text(x)} (a committed run, `{x['command']}`): **{x['verdict']}**"
+        if x["verdict"] == "counterexample":
+            text += (f", from `{_pairs(x['counterexample_robots'])}`: {x.get('message')}; the trace "
+                     f"[{_rel(x['file'])}]({_rel(x['file'])}) replays ({x.get('replay')})")
+        else:
+            text += f" ({x.get('reason')})"
+        lines += ["", text + "."]
+    b = r.get("beside")
+    if b:
+        text = f"Liveness part, checked beside the verdict ({b['reading']}): **{b['verdict']}**"
+        if b.get("counterexample_robots"):
+            text += f", from `{_pairs(b['counterexample_robots'])}`: {b.get('message')}"
+            if b.get("counterexample"):
+                text += f"; trace [{_rel(b['counterexample'])}]({_rel(b['counterexample'])})"
+        lines += ["", text + "."]
+    if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
+        lines += ["", f"Why: {findings[r['id']]}"]
+    if r.get("counterexample_robots"):
+        R = Configuration([tuple(p) for p in r["counterexample_robots"]])
+        lines += ["", "```", picture(R), "```",
+                  f"Robots: `{' '.join(f'{x},{y}' for x, y in R.robots())}` "
+                  "(`o` robot, `*` min-max node, `O` robot on a min-max node)."]
+        if r.get("command"):
+            lines.append(f"Printed by `{r['command']}`.")
+    if r.get("counterexample"):
+        rel = _rel(Path(r["counterexample"]).with_suffix(".svg").as_posix())
+        lines.append(f"Files: [{rel}]({rel}), JSON and TikZ beside it.")
+    lines.append("")
+    return lines
+
+
 def write_report(data: dict, path: Path, findings: dict[str, str] | None = None) -> None:
+    """REPORT.md: what fails first (:func:`summary_lines`), then each profile's verdict tables
+    by section with the explanation of every verdict that is not 'holds'.  A profile after
+    the first (quick after full) explains only the verdicts that differ from the first's; the
+    others point back to it."""
     findings = load_findings() if findings is None else findings
 
     lines = ["# minmax-verify: verdicts on the claims of *Min-Max Gathering on Infinite Grid*", ""]
@@ -249,7 +386,20 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
                  "`specs/configuration_claims.py`), the paper's figures rebuilt (`figures/README.md`).")
     lines.append("")
     recs = data["records"]
+    summary = summary_lines(recs)
+    lines += ["## What fails", ""]
+    if summary:
+        lines.append("Every claim that fails, at the largest bound where it was checked, with its smallest "
+                     "counterexample: the command after it prints that very counterexample (its bound is the "
+                     "counterexample's own number of robots and box side; enumeration walks it in a fixed order). "
+                     "An algorithm claim's trace replays with `verify replay`.")
+        lines.append("")
+        lines += summary
+    else:
+        lines.append("No claim fails at the bounds checked.")
+    lines.append("")
     profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
+    first = {r["id"]: r for r in recs if profiles and r["profile"] == profiles[0]}
     for profile in profiles:
         prs = [r for r in recs if r["profile"] == profile]
         if not prs:
@@ -259,8 +409,14 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
         counts: dict[str, int] = {}
         for r in prs:
             counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
-        lines.append("Totals: " + ", ".join(f"{v} {c}" for v, c in sorted(counts.items())))
+        lines.append("Totals at the profile's bounds: " + ", ".join(f"{v} {c}" for v, c in sorted(counts.items())))
+        more = [r["id"] for r in prs if r["verdict"] != "counterexample" and failures(r)]
+        if more:
+            lines.append("")
+            lines.append(f"Failing beyond these verdicts (a committed run at a larger bound, or the liveness part "
+                         f"checked beside the claim): {', '.join(more)}.")
         lines.append("")
+        collapsed = []
         sections = sorted({r["section"] for r in prs}, key=section_key)
         for sec in sections:
             lines.append(f"### {PROFILE_SECTION_TITLES.get(sec, 'Section ' + sec)}")
@@ -268,35 +424,21 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
             lines.append("| claim | statement | bound | method | verdict | seconds |")
             lines.append("|---|---|---|---|---|---|")
             for r in [r for r in prs if r["section"] == sec]:
-                bound = f"box {r.get('box')}" + (f", n {r['robots'][0]}-{r['robots'][1]}" if r.get("robots") else "")
-                verdict = f"**{r['verdict']}**" if r["verdict"] not in ("holds", "witness") else r["verdict"]
                 method = r["method"]
                 for c in r.get("cross_checks") or []:
                     method += f"; {c['method']} box {c['box']}: {c['verdict']}"
-                cells = [r["id"], r["statement"], bound, method, verdict, str(r["seconds"])]
+                cells = [r["id"], r["statement"], _bound_text(r), method, _verdict_cell(r), str(r["seconds"])]
                 lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
             lines.append("")
-            for r in [r for r in prs if r["section"] == sec and r["verdict"] not in ("holds",)]:
-                lines.append(f"**{r['id']}** ({r['verdict']}). {explain_record(r)}")
-                if r.get("fails"):
-                    lines.append("")
-                    lines.append("What fails: " + "; ".join(f"{p['part']}: {p['text']}" for p in r["fails"]) + ".")
-                if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
-                    lines.append("")
-                    lines.append(f"Why: {findings[r['id']]}")
-                if r.get("counterexample_robots"):
-                    R = Configuration([tuple(p) for p in r["counterexample_robots"]])
-                    lines.append("")
-                    lines.append("```")
-                    lines.append(picture(R))
-                    lines.append("```")
-                    lines.append(f"Robots: `{' '.join(f'{x},{y}' for x, y in R.robots())}` "
-                                 "(`o` robot, `*` min-max node, `O` robot on a min-max node).")
-                if r.get("counterexample"):
-                    svg = Path(r["counterexample"]).with_suffix(".svg").as_posix()
-                    rel = svg[len("results/"):] if svg.startswith("results/") else svg
-                    lines.append(f"Files: [{rel}]({rel}), JSON and TikZ beside it.")
-                lines.append("")
+            for r in [r for r in prs if r["section"] == sec and _needs_block(r)]:
+                if profile != profiles[0] and _same_as(r, first.get(r["id"])):
+                    collapsed.append(r["id"])
+                    continue
+                lines += _block(r, findings)
+        if collapsed:
+            lines.append(f"As in profile `{profiles[0]}` (same verdict and counterexample, explained there): "
+                         f"{', '.join(collapsed)}.")
+            lines.append("")
     write_text(path, "\n".join(lines) + "\n")
 
 
@@ -506,4 +648,4 @@ def rerender_box(out: Path) -> int:
 def write_trace_files(claim_id: str, trace: dict, directory: Path) -> str:
     """``verify lemma N --export DIR``: the counterexample trace of an algorithm claim as JSON,
     SVG and TikZ; returns the path of the JSON file."""
-    return str(write_counterexample_files(directory / slug(claim_id, keep="."), trace, ("svg", "tikz")))
+    return repo_path(write_counterexample_files(directory / slug(claim_id, keep="."), trace, ("svg", "tikz")))

@@ -35,16 +35,21 @@ class SuiteError(ValueError):
 # ---------------------------------------------------------------------------------------
 # bounds
 # ---------------------------------------------------------------------------------------
-def load_bounds(path: str | os.PathLike = DEFAULT_BOUNDS, profile: str = "full") -> dict:
+def _read_bounds_file(path: str | os.PathLike) -> dict:
     try:
         with open(path, "rb") as fh:
-            data = tomllib.load(fh)
+            return tomllib.load(fh)
     except FileNotFoundError:
         raise SuiteError(f"bounds file {path} not found") from None
     except tomllib.TOMLDecodeError as exc:
         raise SuiteError(f"bounds file {path}: {exc}") from None
-    if profile not in data:
-        raise SuiteError(f"bounds file {path} has no profile {profile!r} (has: {', '.join(sorted(data))})")
+
+
+def load_bounds(path: str | os.PathLike = DEFAULT_BOUNDS, profile: str = "full") -> dict:
+    data = _read_bounds_file(path)
+    profiles = sorted(k for k, v in data.items() if isinstance(v, dict))
+    if profile not in profiles:
+        raise SuiteError(f"bounds file {path} has no profile {profile!r} (has: {', '.join(profiles)})")
     prof = data[profile]
     for key in ("configuration", "algorithm"):
         if key not in prof:
@@ -53,6 +58,80 @@ def load_bounds(path: str | os.PathLike = DEFAULT_BOUNDS, profile: str = "full")
     if not isinstance(box, int) or box < 1:
         raise SuiteError(f"profile {profile!r}: configuration box must be a positive integer")
     return prof
+
+
+def load_extra_runs(path: str | os.PathLike = DEFAULT_BOUNDS) -> list[dict]:
+    """The ``[[extra_runs]]`` of the bounds file: runs committed at a larger bound than a
+    profile's (claim, box, robots, scheduler, model, file, command), re-read by
+    :func:`reread_extra_run` in every profile."""
+    runs = _read_bounds_file(path).get("extra_runs", [])
+    if not isinstance(runs, list):
+        raise SuiteError(f"bounds file {path}: extra_runs must be an array of tables ([[extra_runs]])")
+    known = set(all_claims()) | set(algorithm_claims())
+    out = []
+    for i, r in enumerate(runs):
+        missing = [k for k in ("claim", "box", "file", "command") if k not in r]
+        if missing:
+            raise SuiteError(f"bounds file {path}: extra run {i + 1} has no {missing[0]!r}")
+        cid = " ".join(str(r["claim"]).lower().split())
+        if cid not in known:
+            raise SuiteError(f"bounds file {path}: extra run {i + 1}: {unknown_claim_hint(cid)}")
+        if not isinstance(r["box"], int) or r["box"] < 1:
+            raise SuiteError(f"bounds file {path}: extra run {i + 1}: box must be a positive integer")
+        out.append({**r, "claim": cid})
+    return out
+
+
+def reread_extra_run(run: dict) -> dict:
+    """Check a committed run's file again and give its verdict at its bound.
+
+    A trace (algorithm claim): its claim and model must be the run's, its initial
+    configuration must have the run's number of robots, fit the box and meet the claim's
+    hypothesis, and replaying it with the model must confirm the violation; then the verdict
+    is ``counterexample``.  A configuration (configuration claim) must be a counterexample by
+    the claim's own predicates, inside the bound.  Anything else is ``unknown``, with the
+    reason: a committed file never gives a verdict the checks do not confirm again."""
+    from ..claims.dispatch import mer_side
+    from ..modelcheck.trace import TraceError, load_trace, replay
+
+    cid, box = run["claim"], run["box"]
+    path = ROOT / run["file"]
+    out = {"box": box, "file": run["file"], "command": run["command"], "source": "committed run"}
+
+    def unknown(reason: str) -> dict:
+        return {**out, "verdict": "unknown", "reason": reason}
+
+    if cid in algorithm_claims():
+        claim = algorithm_claim(cid)
+        n = run.get("robots", claim.min_robots)
+        out.update(robots=[n, n], method=f"model-checker ({run.get('scheduler', 'async')}, {run.get('model', 'gathering')})")
+        try:
+            trace = load_trace(str(path))
+        except TraceError as exc:
+            return unknown(str(exc))
+        if trace.get("claim") != cid and not claim.violated_by(trace.get("property")):
+            return unknown(f"the trace is about {trace.get('claim') or trace.get('property')}, not {cid}")
+        if (trace.get("model"), trace.get("scheduler")) != (run.get("model", "gathering"), run.get("scheduler", "async")):
+            return unknown(f"the trace is of model {trace.get('model')} under {trace.get('scheduler')}")
+        R = Configuration([tuple(p) for p in trace["initial"]])
+        if R.n != n or mer_side(R) > box or not claim.hypothesis(R):
+            return unknown("the trace's initial configuration is outside the run's bound or hypothesis")
+        rr = replay(trace, claim_properties={cid: claim.as_property()})
+        if not rr.confirmed:
+            return unknown(f"the committed trace does not replay: {rr.reason}")
+        return {**out, "verdict": "counterexample", "counterexample_robots": [list(p) for p in R.robots()],
+                "message": trace.get("message"), "fails": trace_fails(trace), "replay": rr.reason}
+    claim = get_claim(cid)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        R = Configuration([tuple(p) for p in data["robots"]])
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        return unknown(f"cannot read {run['file']}: {exc}")
+    out.update(robots=[R.n, R.n], method=run.get("method", "committed"))
+    if R.has_multiplicity() or mer_side(R) > box or not claim.is_counterexample(R):
+        return unknown("the committed configuration is not a counterexample inside the bound")
+    return {**out, "verdict": "counterexample", "counterexample_robots": [list(p) for p in R.robots()],
+            "fails": claim.failing_parts(R)}
 
 
 def bound_for(prof: dict, family: str, claim_id: str) -> dict:
@@ -109,8 +188,63 @@ def select_entries(families: tuple[str, ...] = ("configuration", "algorithm"),
     return entries
 
 
+REPRO_ENUM_LIMIT = 3_000_000
+"""A reproduction command uses enumeration when it looks at no more subsets than this."""
+
+
+def claim_command(claim_id: str, *options) -> list[str]:
+    """``verify`` arguments that check ``claim_id``: ``lemma 23/b`` -> ``verify lemma 23/b``."""
+    word, _, number = claim_id.partition(" ")
+    return [word, number, *map(str, options)]
+
+
+def command_text(args: list[str]) -> str:
+    """The command line a user types for ``verify`` arguments (shell quoting where needed)."""
+    import shlex
+
+    return " ".join(["verify", *map(shlex.quote, args)])
+
+
+def reproduce(claim, found: Configuration, timeout: float | None = None) -> tuple[list[str], object]:
+    """The command that prints a smallest counterexample (or witness) like ``found``, and the
+    verdict it prints; the record and REPORT.md show that verdict's configuration, so that the
+    report and its command agree by construction.
+
+    The command's bound is the counterexample's own: its number of robots n and the side s of
+    its box.  Enumeration walks that bound in a fixed order (fewest robots, then the smallest
+    box, then lexicographically), so ``verify CLAIM --box s --robots n --method enum`` prints
+    the first counterexample of that order, whatever ran before; the suite calls the same
+    function with the same arguments.  Where enumeration would look at more than
+    :data:`REPRO_ENUM_LIMIT` subsets the command uses z3, whose answer depends on what the
+    process asked before, so it is run as that very command in a fresh process."""
+    import subprocess
+    import sys
+
+    from ..claims.dispatch import check, mer_side
+    from ..claims.verdict import Verdict
+    from ..paper import enumeration as en
+
+    n, side = found.n, mer_side(found)
+    if en.total_to_scan(side, n, n) <= REPRO_ENUM_LIMIT:
+        args = claim_command(claim.id, "--box", side, "--robots", n, "--method", "enum")
+        return args, check(claim, side, method="enum", robots=(n, n))
+    args = claim_command(claim.id, "--box", side, "--robots", n, "--method", "smt",
+                         *(("--timeout", f"{timeout:g}") if timeout else ()))
+    proc = subprocess.run([sys.executable, "-m", "verifier.cli", *args, "--json"], cwd=ROOT, capture_output=True,
+                          text=True)
+    if proc.returncode != 0:
+        raise AssertionError(f"{command_text(args)} failed: {proc.stderr.strip() or proc.stdout.strip()}")
+    d = json.loads(proc.stdout)
+    R = Configuration([tuple(p) for p in d["counterexample"]["robots"]]) if d.get("counterexample") else None
+    return args, Verdict(claim=claim.id, box=side, method="smt", verdict=d["verdict"], seconds=d["seconds"],
+                         counterexample=R, detail=d.get("detail"), robots=tuple(d["robots"]) if d.get("robots") else None)
+
+
 def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Configuration | None, object]:
-    """Check one configuration claim at its bound; returns (record fields, counterexample, detail)."""
+    """Check one configuration claim at its bound; returns (record fields, counterexample, detail).
+
+    A counterexample or witness is then reproduced (:func:`reproduce`): the record keeps the
+    command and the configuration it prints."""
     from ..claims.dispatch import check
 
     claim = get_claim(entry.id)
@@ -120,6 +254,13 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
     v = check(claim, bound["box"], method=method, robots=robots, timeout=timeout)
     fields = {"box": bound["box"], "method": v.method, "verdict": v.verdict, "seconds": round(v.seconds, 3),
               "robots": list(v.robots) if v.robots else None}
+    if v.counterexample is not None:
+        args, vr = reproduce(claim, v.counterexample, timeout)
+        if vr.verdict != v.verdict:
+            raise AssertionError(f"{entry.id}: {v.verdict} at box {bound['box']} but {command_text(args)} "
+                                 f"prints {vr.verdict}")
+        fields["command"] = command_text(args)
+        v.counterexample, v.detail = vr.counterexample, vr.detail
     if v.verdict == "counterexample":
         fields["fails"] = claim.failing_parts(v.counterexample)
     extra = []
@@ -160,13 +301,20 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
 
     t0 = time.time()
     robots, box, scheduler, model = _algo_key(bound)
+    claim = algorithm_claim(entry.id)
+    beside = claim.liveness_claim()
     if batch is not None and group:
         key = _algo_key(bound)
         if key not in batch:
-            batch[key] = check_algorithm_claims([algorithm_claim(c) for c in group], robots=robots, box=box, scheduler=scheduler, model=model)
+            claims = [algorithm_claim(c) for c in group]
+            claims += [c.liveness_claim() for c in claims if c.liveness_claim() is not None]
+            batch[key] = check_algorithm_claims(claims, robots=robots, box=box, scheduler=scheduler, model=model)
         res = batch[key][entry.id]
+        res_beside = batch[key][beside.id] if beside is not None else None
     else:
-        res = check_algorithm_claim(algorithm_claim(entry.id), robots=robots, box=box, scheduler=scheduler, model=model)
+        both = check_algorithm_claims([claim] + ([beside] if beside else []), robots=robots, box=box,
+                                      scheduler=scheduler, model=model)
+        res, res_beside = both[claim.id], both.get(beside.id) if beside else None
     fields = {
         "box": bound.get("box", 4),
         "robots": [bound.get("robots", 9), bound.get("robots", 9)],
@@ -177,11 +325,23 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
         "states": res.get("states"),
         "matching": res.get("matching"),
     }
+    command = command_text(claim_command(entry.id, "--robots", robots, "--box", box, "--scheduler", scheduler,
+                                         "--model", model))
     if res.get("counterexample"):
         fields["counterexample_robots"] = res["counterexample"]["robots"]
         fields["message"] = res["counterexample"].get("message")
         fields["fails"] = trace_fails(res["counterexample"]["trace"])
+        fields["command"] = command
     detail = {k: res.get(k) for k in ("concerns", "matching", "checked", "incomplete", "configurations")}
+    if res_beside is not None:
+        b = {"claim": beside.id, "property": ", ".join(beside.builtin), "verdict": res_beside["verdict"],
+             "statement": beside.statement, "reading": beside.reading}
+        if res_beside.get("counterexample"):
+            cx = res_beside["counterexample"]
+            b.update(counterexample_robots=cx["robots"], message=cx.get("message"), fails=trace_fails(cx["trace"]),
+                     command=command)
+            detail["beside_trace"] = cx["trace"]
+        fields["beside"] = b
     return fields, res.get("trace") or (res.get("counterexample") or {}).get("trace"), detail
 
 
@@ -197,6 +357,7 @@ def run_suite(
     ``out_dir`` is given: counterexample files as they are found, and a partial results
     file after each claim so that an interrupted run keeps what it computed)."""
     prof = load_bounds(bounds_path, profile)
+    extra_runs = load_extra_runs(bounds_path)
     entries = select_entries(families, only)
     out = Path(out_dir) if out_dir is not None else None
     records: list[dict] = []
@@ -221,8 +382,16 @@ def run_suite(
             fields = {"box": bound.get("box"), "method": bound.get("method", "?"), "verdict": "unknown",
                       "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
             cex, detail = None, None
+        beside_trace = detail.pop("beside_trace", None) if isinstance(detail, dict) else None
         cex_file = write_profile_counterexample(e, cex, detail, out, profile) if out is not None else None
+        if beside_trace is not None and out is not None:
+            b = fields["beside"]
+            b["counterexample"] = write_profile_counterexample(
+                SuiteClaim(b["claim"], e.section, b["statement"], b["reading"], e.family), beside_trace, None, out, profile)
         rec = profile_record(e, profile, fields, cex, cex_file)
+        extras = [reread_extra_run(r) for r in extra_runs if r["claim"] == e.id]
+        if extras:
+            rec["extra_runs"] = extras
         records.append(rec)
         if on_record:
             on_record(rec)
@@ -256,20 +425,35 @@ def _paper_order(cid: str):
     return (_KIND_ORDER.get(word, 2), word, int(m.group(1)) if m else 0, rest)
 
 
+def _runs_key(runs) -> list:
+    return [(r.get("box"), tuple(r.get("robots") or ()), r.get("verdict")) for r in runs or []]
+
+
 def compare(committed: list[dict], fresh: list[dict], profile: str) -> list[str]:
-    """Differences of verdict between the committed records of ``profile`` and a fresh run."""
+    """Differences between the committed records of ``profile`` and a fresh run: the verdict
+    at the profile's bound and its counterexample; the verdicts of the committed runs at
+    larger bounds (``extra_runs``) and of the liveness part checked beside a claim
+    (``beside``) when the committed record has them (a results file written before they
+    existed has neither, and is compared on the rest)."""
     old = {r["id"]: r for r in committed if r.get("profile") == profile}
     new = {r["id"]: r for r in fresh}
     diffs = []
     for cid in sorted(set(old) | set(new), key=_paper_order):
         if cid not in old:
             diffs.append(f"{cid}: new claim, verdict {new[cid]['verdict']} (not in the committed results)")
-        elif cid not in new:
+            continue
+        if cid not in new:
             diffs.append(f"{cid}: committed verdict {old[cid]['verdict']} but the claim was not run")
-        elif old[cid]["verdict"] != new[cid]["verdict"]:
-            diffs.append(f"{cid}: committed {old[cid]['verdict']}, now {new[cid]['verdict']}")
-        elif old[cid].get("counterexample_robots") != new[cid].get("counterexample_robots"):
-            diffs.append(f"{cid}: same verdict {new[cid]['verdict']} but a different counterexample")
+            continue
+        o, f = old[cid], new[cid]
+        if o["verdict"] != f["verdict"]:
+            diffs.append(f"{cid}: committed {o['verdict']}, now {f['verdict']}")
+        elif o.get("counterexample_robots") != f.get("counterexample_robots"):
+            diffs.append(f"{cid}: same verdict {f['verdict']} but a different counterexample")
+        if "extra_runs" in o and _runs_key(o["extra_runs"]) != _runs_key(f.get("extra_runs")):
+            diffs.append(f"{cid}: committed runs at larger bounds were {_runs_key(o['extra_runs'])}, "
+                         f"now {_runs_key(f.get('extra_runs'))}")
+        if "beside" in o and (o["beside"] or {}).get("verdict") != (f.get("beside") or {}).get("verdict"):
+            diffs.append(f"{cid}: its {(o['beside'] or {}).get('property', 'liveness')} part was "
+                         f"{(o['beside'] or {}).get('verdict')}, now {(f.get('beside') or {}).get('verdict')}")
     return diffs
-
-
