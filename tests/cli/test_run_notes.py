@@ -71,3 +71,10 @@ def test_simulate_prints_what_reproduces_a_run():
     start = line.split(" from ")[1].split(":")[0]
     first = json.loads(run("simulate", "--robots", "9", "--box", "4", "--runs", "1", "--seed", "5", "--json").output)
     assert " ".join(f"{x},{y}" for x, y in first["runs"][0]["initial"]) == start
+
+
+def test_run_and_simulate_refuse_a_configuration_too_large_for_the_box_they_scan():
+    for cmd in ("run", "simulate"):
+        r = run(cmd, "0,0 10000000,0")
+        assert r.exit_code == 2 and len(r.output.strip().splitlines()) == 1
+        assert "spans 10000001 x 1 nodes" in r.output and "'verify analyze' takes any size" in r.output

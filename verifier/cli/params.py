@@ -60,6 +60,22 @@ def export_option(what: str):
                         help=f"Write {what} into DIR (just --export: ./{SCRATCH_DIR}).")
 
 
+RUN_EXTENT_LIMIT = 200
+"""The model checker and the simulator look at the whole minimum enclosing rectangle (every
+robot's snapshot, the pictures): they take configurations up to this many nodes a side."""
+
+
+def check_extent(config: Configuration, command: str) -> None:
+    """A one-line error for a configuration whose MER is larger than RUN_EXTENT_LIMIT a side."""
+    xs = [x for x, _ in config.nodes]
+    ys = [y for _, y in config.nodes]
+    w, h = max(xs) - min(xs) + 1, max(ys) - min(ys) + 1
+    if max(w, h) > RUN_EXTENT_LIMIT:
+        raise UserError(f"the configuration spans {w} x {h} nodes; {command} takes configurations within "
+                        f"{RUN_EXTENT_LIMIT} x {RUN_EXTENT_LIMIT} nodes (it looks at the whole box); "
+                        "'verify analyze' takes any size")
+
+
 def parse_robots(text: str | None) -> tuple[int, int] | None:
     """``N`` or ``A-B`` (inclusive) -> (lo, hi); None when not given."""
     if text is None:

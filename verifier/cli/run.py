@@ -9,7 +9,7 @@ import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claim, algorithm_claims, claim_properties
-from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, export_option
+from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, export_option
 from ..paper.configuration import Configuration, render_ascii
 
 
@@ -93,6 +93,7 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
     from ..modelcheck.trace import build_trace, render_trace
 
     _check_distinct(config)
+    check_extent(config, "verify run")
     model, opts = _model(model_name, option_pairs)
     claims = []
     if claim_ids:
@@ -259,6 +260,7 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
         raise UserError("give a CONFIG, or --robots and --box for random initial configurations")
     if config is not None:
         _check_distinct(config)
+        check_extent(config, "verify simulate")
     if config is None and robots > box * box:
         raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
     model, opts = _model(model_name, option_pairs)
