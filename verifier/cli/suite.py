@@ -48,7 +48,10 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
 
         def on_record(rec):
             progress.advance(task)
-            progress.console.print(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}")
+            more = "".join(f"; box {x['box']} (committed run): {x['verdict']}" for x in rec.get("extra_runs") or [])
+            if rec.get("beside"):
+                more += f"; liveness ({rec['beside']['property']}): {rec['beside']['verdict']}"
+            progress.console.print(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}{more}")
 
         try:
             records = run_suite(profile, bounds_file, out_dir, only=only or None, families=families, on_record=on_record)

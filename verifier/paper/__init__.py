@@ -6,8 +6,11 @@
   the intersection rectangle, G_M and its kinds, the conditions of Lemma 8, ...);
 * :mod:`.symmetry`: automorphisms, partitive ones (Definition 14), views, canonical forms;
 * :mod:`.classes`: the classes I1-I4 of Section 4 and the set U of Corollaries 2-4;
+* :mod:`.extremes`: the Weber nodes, the Weber min-max nodes and C1-C3 computed from the
+  rotated extremes and the medians, without scanning the box (tested against
+  :mod:`.definitions`);
 * :mod:`.analysis`: ``analyze`` and ``picture``, everything the paper says of one
-  configuration;
+  configuration, at any size of coordinates;
 * :mod:`.enumeration`: every configuration of a B x B box once up to the grid's
   automorphisms (the bounded universe of both checkers).
 
