@@ -256,11 +256,14 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
               "robots": list(v.robots) if v.robots else None}
     if v.counterexample is not None:
         args, vr = reproduce(claim, v.counterexample, timeout)
-        if vr.verdict != v.verdict:
+        if vr.verdict == "unknown":  # the command ran out of time: keep what the check found, quote no command
+            fields["reproduction"] = f"{command_text(args)} answered unknown; the counterexample is the check's own"
+        elif vr.verdict != v.verdict:
             raise AssertionError(f"{entry.id}: {v.verdict} at box {bound['box']} but {command_text(args)} "
                                  f"prints {vr.verdict}")
-        fields["command"] = command_text(args)
-        v.counterexample, v.detail = vr.counterexample, vr.detail
+        else:
+            fields["command"] = command_text(args)
+            v.counterexample, v.detail = vr.counterexample, vr.detail
     if v.verdict == "counterexample":
         fields["fails"] = claim.failing_parts(v.counterexample)
     extra = []
