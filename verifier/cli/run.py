@@ -8,9 +8,9 @@ import os
 import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
-from ..report.catalogue import algorithm_claims, claim_properties
+from ..report.catalogue import algorithm_claim, algorithm_claims, claim_properties
 from .output import ProgressBar
-from .params import CONFIG, SCHEDULER, UserError
+from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, export_option
 from ..paper.configuration import Configuration, render_ascii
 
 
@@ -51,6 +51,27 @@ def _write_export(directory: str, stem: str, trace: dict) -> str:
     return path
 
 
+def paper_hypotheses(R: Configuration, model) -> dict:
+    """Whether R meets the hypotheses of the paper's correctness claims (Theorem 3, Lemmas
+    25-41): at least ``min_robots`` robots, and not in U under the model's ``u_reading``
+    (literal for a model without that option).  ``notes`` says what is not met: outside
+    them the paper claims nothing, and a verdict only says what the model does."""
+    from ..paper.classes import in_U
+
+    theorem = algorithm_claim("theorem 3")
+    reading = (getattr(model, "options", None) or {}).get("u_reading", "literal")
+    in_u = in_U(R, reading)
+    notes = []
+    if R.n < theorem.min_robots:
+        notes.append(f"outside the paper's hypotheses: {R.n} robots, the paper assumes n >= {theorem.min_robots} "
+                     "(Section 4), so it claims nothing here; the verdict says what the model does")
+    if in_u:
+        notes.append(f"outside the paper's hypotheses: C(0) is in U, the ungatherable configurations (u_reading={reading}; "
+                     "Corollaries 2-4), where the paper claims nothing (the algorithm's robots stay)")
+    return {"robots": R.n, "min_robots": theorem.min_robots, "u_reading": reading, "in_U": in_u,
+            "met": not notes, "notes": notes}
+
+
 def _check_distinct(config: Configuration):
     if config.has_multiplicity():
         raise UserError("an initial configuration has robots on distinct nodes (Section 2): no multiplicity")
@@ -60,15 +81,15 @@ def _check_distinct(config: Configuration):
 @click.argument("config", type=CONFIG)
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True, help="gathering, stay, line-gather, min-view-step")
-@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE", help="A model option (repeatable).")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
+              help="A model option (repeatable); 'verify options' lists them with their values.")
 @click.option("--properties", default=None, help=f"Comma-separated subset of: {', '.join(PROPERTY_NAMES)}.")
 @click.option("--claim", "claim_ids", multiple=True, help="Also check an algorithm claim, e.g. 'lemma 28' (repeatable).")
 @click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
 @click.option("--u-scope", type=click.Choice(["all", "distinct", "quiescent"]), default="all", show_default=True,
               help="Which reachable configurations the never-U property applies to.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-@click.option("--export", "export_dir", default=None, metavar="DIR",
-              help="Write each violation's trace (JSON, ASCII, and an HTML page to step through).")
+@export_option("each violation's trace (JSON, ASCII, and an HTML page to step through)")
 @click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
 def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
             export_dir, show_trace):
@@ -77,6 +98,7 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
     from ..modelcheck.trace import build_trace, render_trace
 
     _check_distinct(config)
+    check_extent(config, "verify run")
     model, opts = _model(model_name, option_pairs)
     claims = []
     if claim_ids:
@@ -95,12 +117,15 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
                               claim_properties={p.name: p for p in claims})
         if export_dir:
             _write_export(export_dir, f"trace-{i + 1}-{v.property.replace(' ', '')}-{v.kind}", v.trace)
+    hyp = paper_hypotheses(config, model)
     if as_json:
-        click.echo(json.dumps(res.to_json(), sort_keys=True))
+        click.echo(json.dumps({**res.to_json(), "hypotheses": hyp}, sort_keys=True))
     else:
         click.echo(render_ascii(config))
         click.echo("")
         click.echo(f"model {model_name}, scheduler {scheduler}: {res.verdict}")
+        for note in hyp["notes"]:
+            click.echo(f"note: {note}")
         click.echo(f"states {res.states}, transitions {res.transitions}, final states {res.final_states}, "
                    f"{res.seconds:.2f} s ({res.states / res.seconds if res.seconds else 0:.0f} states/s)")
         for note in res.notes:
@@ -153,14 +178,15 @@ def replay_cmd(trace_file, as_json, quiet):
 @click.option("--box", type=click.IntRange(1), required=True)
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
-@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
+              help="A model option (repeatable); 'verify options' lists them.")
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
 @click.option("--resume", is_flag=True, help="Skip the configurations already in the results file.")
-@click.option("--out", default=None, help="Results file (JSON lines); default results/checker/algorithm-...jsonl")
+@click.option("--out", default=None,
+              help=f"Results file (JSON lines) [default: ./{SCRATCH_DIR}/algorithm-MODEL-nN-bB-SCHEDULER.jsonl].")
 @click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
 @click.option("--report", default=None, help="Also write the Markdown table here.")
-@click.option("--export", "export_dir", default=None, metavar="DIR",
-              help="Write traces here: the first per class, property and kind (all with --export-all).")
+@export_option("traces: the first per class, property and kind (all with --export-all)")
 @click.option("--export-all", is_flag=True)
 @click.option("--json", "as_json", is_flag=True)
 def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
@@ -176,6 +202,8 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     from models.registry import parse_options
 
     opts = parse_options(option_pairs)
+    if out is None:
+        out = os.path.join(SCRATCH_DIR, f"algorithm-{model_name}-n{robots}-b{box}-{scheduler}.jsonl")
     prog = ProgressBar(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
                        transient=False, enabled=not as_json)
@@ -220,18 +248,22 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
 @click.option("--box", type=click.IntRange(1), default=None)
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
-@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE")
+@click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
+              help="A model option (repeatable); 'verify options' lists them.")
 @click.option("--max-steps", type=click.IntRange(1), default=2000, show_default=True)
 @click.option("--json", "as_json", is_flag=True)
-@click.option("--export", "export_dir", default=None, metavar="DIR")
+@export_option("the trace of each violation (JSON + ASCII)")
 def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_pairs, max_steps, as_json, export_dir):
     """Random fair schedules from CONFIG (or random configurations: --robots N --box B)."""
     from ..modelcheck.simulate import simulate
 
+    if config is not None and (robots is not None or box is not None):
+        raise UserError("give a CONFIG or --robots N --box B (random initial configurations), not both")
     if config is None and (robots is None or box is None):
         raise UserError("give a CONFIG, or --robots and --box for random initial configurations")
     if config is not None:
         _check_distinct(config)
+        check_extent(config, "verify simulate")
     if config is None and robots > box * box:
         raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
     model, opts = _model(model_name, option_pairs)
@@ -247,10 +279,45 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
                                "runs": [o.to_json() for o in outs]}, sort_keys=True))
     else:
         tally: dict = {}
+        if config is not None:
+            click.echo(f"initial configuration: {' '.join(f'{x},{y}' for x, y in config.robots())}")
+            click.echo(render_ascii(config))
+            click.echo(f"model {model_name}, scheduler {scheduler}, seed {seed}, {runs} runs")
         for o in outs:
             tally[o.outcome] = tally.get(o.outcome, 0) + 1
             extra = f" {o.property} ({o.kind}): {o.message}" if o.outcome == "violation" else ""
-            click.echo(f"run {o.run} (seed {o.seed}): {o.outcome} after {o.steps} events, {o.rounds} rounds{extra}")
+            where = f" on {tuple(o.node)}" if o.outcome == "gathered" else ""
+            start = "" if config is not None else f" from {' '.join(f'{x},{y}' for x, y in o.initial)}"
+            click.echo(f"run {o.run} (seed {o.seed}){start}: {o.outcome}{where} after {o.steps} events, "
+                       f"{o.rounds} rounds{extra}")
         click.echo("summary: " + ", ".join(f"{k} {v}" for k, v in sorted(tally.items())))
     if any(o.outcome == "violation" for o in outs):
         raise SystemExit(1)
+
+
+@click.command("options")
+@click.option("--model", "model_name", default="gathering", show_default=True)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+def options_cmd(model_name, as_json):
+    """List the options of a model (what --option NAME=VALUE of verify run, algorithm and
+    simulate sets): default, allowed values and meaning, from the model's own table."""
+    from models.registry import ModelError, model_names, model_options
+
+    try:
+        table = model_options(model_name)
+    except ModelError as exc:
+        raise UserError(str(exc)) from None
+    if as_json:
+        click.echo(json.dumps({"model": model_name, "options": {
+            k: {"default": d, "values": list(vals), "meaning": text} for k, (d, vals, text) in table.items()}},
+            sort_keys=True))
+        return
+    if not table:
+        others = [m for m in model_names() if model_options(m)]
+        click.echo(f"model {model_name} has no options" + (f" (models with options: {', '.join(others)})" if others else ""))
+        return
+    click.echo(f"Options of model {model_name}: --option NAME=VALUE (repeatable) for verify run, algorithm, simulate")
+    for name, (default, values, text) in table.items():
+        click.echo("")
+        click.echo(f"  {name}={default}  (one of: {', '.join(map(str, values))})")
+        click.echo(f"      {text}")

@@ -116,19 +116,50 @@ class Automorphism:
             return self.center_kind == "node"
         return True
 
+    def sentence(self) -> str:
+        """The automorphism in words: ``reflection in x - y = 0 (diagonal axis through nodes)``,
+        ``rotation by 180 about (1.5, 0) (an edge)``."""
+        if self.kind == "reflection":
+            return f"reflection in {self.axis_equation} ({self.axis} axis through {self.through})"
+        if self.kind == "rotation":
+            cx, cy = (_number(c) for c in self.center)
+            return f"rotation by {self.angle} about ({cx}, {cy}) ({'an' if self.center_kind == 'edge' else 'a'} {self.center_kind})"
+        return "identity"
+
+    def fixed_node(self, R: Configuration) -> Node | None:
+        """A grid node that phi maps to itself, inside the MER of R when one is (the axis of
+        an automorphism of R crosses its MER); None when phi fixes no node (phi partitive)."""
+        if not self.fixes_a_node():
+            return None
+        if self.kind == "rotation":
+            return (int(self.center[0]), int(self.center[1]))
+        xmin, ymin, xmax, ymax = bounding_box(R.nodes)
+        cands = [(x, y) for x in (xmin, xmax, (xmin + xmax) // 2) for y in range(ymin, ymax + 1)]
+        cands += [(x, y) for y in (ymin, ymax, (ymin + ymax) // 2) for x in range(xmin, xmax + 1)]
+        for v in sorted(set(cands)):
+            if self(v) == v:
+                return v
+        tx, ty = self.t  # the axis misses the MER (not an automorphism of R): a node on it
+        return {"flip_x": (tx // 2, 0), "flip_y": (0, ty // 2), "diag": (tx, 0), "anti": (tx, 0)}[self.g.name]
+
     def describe(self) -> dict:
         d: dict = {"kind": self.kind, "map": self.g.name, "translation": list(self.t)}
         if self.kind == "reflection":
             d.update(axis=self.axis, equation=self.axis_equation, through=self.through)
         elif self.kind == "rotation":
             cx, cy = self.center
-            d.update(angle=self.angle, center=[_fmt(cx), _fmt(cy)], center_kind=self.center_kind)
+            d.update(angle=self.angle, center=[_number(cx), _number(cy)], center_kind=self.center_kind)
         d["partitive"] = is_partitive(self)
         return d
 
 
 def _fmt(q: Fraction) -> str | int:
     return int(q) if q.denominator == 1 else str(q)
+
+
+def _number(q: Fraction) -> int | float:
+    """A centre coordinate as a JSON number: an integer, or a half (exact as a float: 1.5)."""
+    return int(q) if q.denominator == 1 else float(q)
 
 
 def automorphisms(R: Configuration, include_identity: bool = False) -> list[Automorphism]:
@@ -218,13 +249,36 @@ class Frame:
 
     Implemented as the point symmetry g after which the corner is the lower-left corner of
     the MER and the scan runs up each column (lines parallel to the y-axis), columns taken
-    left to right.  ``string`` is the ternary string of lambda values.
+    left to right.  The ternary string of lambda values is kept sparse: ``cells`` holds the
+    (position, lambda) of the occupied nodes in scan order, so that a frame costs the number
+    of robots, not the area of the MER; :attr:`string` is the dense string of Section 2.
     """
 
     g: Linear
     offset: Node
-    string: tuple[int, ...]
+    cells: tuple[tuple[int, int], ...]  # (position in the string, lambda > 0), by position
+    width: int  # number of scanned lines minus one
     height: int  # number of nodes per scanned line minus one
+
+    @property
+    def string(self) -> tuple[int, ...]:
+        """The string s_AD(t) itself: lambda of every node of the MER in scan order."""
+        s = [0] * ((self.width + 1) * (self.height + 1))
+        for i, lam in self.cells:
+            s[i] = lam
+        return tuple(s)
+
+    def order_key(self) -> tuple[tuple[int, int], ...]:
+        """A key ordering frames (of one MER) as their strings compare lexicographically.
+
+        Two strings of equal length first differ at the smallest position where their
+        occupied cells differ; the one holding the larger lambda there is larger (an empty
+        node is 0).  Comparing the sequences of (-position, lambda) element by element gives
+        exactly that, and a sequence that runs on after a common prefix has one more occupied
+        cell, so it is larger too, as in Python's tuple order.  Tests compare with the dense
+        strings.
+        """
+        return tuple((-i, lam) for i, lam in self.cells)
 
     def index(self, v: Node) -> int:
         """Position of node v in this frame's string (v must lie in the MER)."""
@@ -253,8 +307,9 @@ def frame_strings(R: Configuration) -> list[Frame]:
         w, h = xmax - xmin, ymax - ymin
         if h > w:
             continue  # scanned lines must be parallel to the shorter side
-        s = tuple(img.lam((x - off[0], y - off[1])) for x in range(w + 1) for y in range(h + 1))
-        frames.append(Frame(g, off, s, h))
+        cells = tuple(sorted(((x + off[0]) * (h + 1) + (y + off[1]), lam)
+                             for (x, y), lam in img.items()))
+        frames.append(Frame(g, off, cells, w, h))
     return frames
 
 
@@ -270,8 +325,8 @@ def key_frames(R: Configuration) -> list[Frame]:
 @lru_cache(maxsize=65536)
 def _key_frames_cached(W: Configuration) -> tuple[Frame, ...]:
     fs = frame_strings(W)
-    best = max(f.string for f in fs)
-    return tuple(f for f in fs if f.string == best)
+    best = max(f.order_key() for f in fs)
+    return tuple(f for f in fs if f.order_key() == best)
 
 
 def key_corners(R: Configuration) -> list[Node]:
