@@ -268,3 +268,133 @@ def burnside_counts(box: int) -> dict[int, int]:
                 if c:
                     out[n] = out.get(n, 0) + c
     return out
+
+
+# ---------------------------------------------------------------------------------------
+# The symmetric configurations alone
+# ---------------------------------------------------------------------------------------
+def _bit_permuters(w: int, h: int) -> tuple[tuple[tuple[list[int], ...], ...], ...]:
+    """For each permutation of :func:`cell_permutations`, byte tables mapping a cell bitmask
+    to the bitmask of its image: ``img = OR_j table[j][(mask >> 8 j) & 255]``."""
+    n = w * h
+    chunks = (n + 7) // 8
+    out = []
+    for perm in cell_permutations(w, h):
+        tables = []
+        for j in range(chunks):
+            table = [0] * 256
+            for byte in range(256):
+                m = 0
+                for b in range(8):
+                    i = 8 * j + b
+                    if byte >> b & 1 and i < n:
+                        m |= 1 << perm[i]
+                table[byte] = m
+            tables.append(table)
+        out.append(tuple(tables))
+    return tuple(out)
+
+
+def _cycles(perm: tuple[int, ...]) -> list[list[int]]:
+    seen: set[int] = set()
+    out = []
+    for i in range(len(perm)):
+        if i in seen:
+            continue
+        cyc = [i]
+        seen.add(i)
+        j = perm[i]
+        while j != i:
+            cyc.append(j)
+            seen.add(j)
+            j = perm[j]
+        out.append(cyc)
+    return out
+
+
+def symmetric_sets(w: int, h: int, lo: int = 1, hi: int | None = None,
+                   tick: Callable[[int], None] | None = None) -> Iterator[tuple[int, ...]]:
+    """The canonical sets of :func:`canonical_sets` (MER exactly ``w x h``, ``w >= h``, lo..hi
+    cells) that a non-identity symmetry of the rectangle maps onto themselves.
+
+    A set with an automorphism is invariant under that automorphism, which maps its MER onto
+    itself: so it is a union of cycles of one of the permutations of
+    :func:`cell_permutations`.  For each permutation p in turn, every union of p's cycles is
+    looked at (2^cycles of them, in Gray-code order; far fewer than the 2^(w h) subsets
+    :func:`canonical_sets` scans) and kept when it touches the four sides, is canonical (no
+    image under the rectangle's group is lexicographically smaller) and no earlier
+    permutation of the list maps it onto itself (so that a set with several symmetries is
+    produced once).  Bitmasks: for two sets of equal size, the sorted tuples compare as the
+    lowest cell of their symmetric difference says.  The order is deterministic but not
+    lexicographic; nothing is kept in memory."""
+    assert w >= h >= 1
+    n_cells = w * h
+    hi = n_cells if hi is None else min(hi, n_cells)
+    left, right, bottom, top = _side_masks(w, h)
+    perms = cell_permutations(w, h)
+    permuters = _bit_permuters(w, h)
+    chunks = range((n_cells + 7) // 8)
+    for gi, perm in enumerate(perms):
+        cycles = _cycles(perm)
+        cmask = [sum(1 << i for i in c) for c in cycles]
+        csize = [len(c) for c in cycles]
+        mask = size = 0
+        total = 1 << len(cycles)
+        for step in range(1, total):
+            # Gray code: flip the cycle of the lowest set bit of step
+            b = (step & -step).bit_length() - 1
+            mask ^= cmask[b]
+            size += csize[b] if mask & cmask[b] else -csize[b]
+            if tick is not None and step % 65536 == 0:
+                tick(65536)
+            if not (lo <= size <= hi):
+                continue
+            if not (mask & left and mask & right and mask & bottom and mask & top):
+                continue
+            keep = True
+            for j, tables in enumerate(permuters):
+                if j == gi:
+                    continue
+                img = 0
+                for c in chunks:
+                    img |= tables[c][(mask >> (8 * c)) & 255]
+                if img == mask:
+                    if j < gi:
+                        keep = False
+                        break
+                    continue
+                d = img ^ mask
+                if img & d & -d:  # the image is lexicographically smaller
+                    keep = False
+                    break
+            if keep:
+                yield tuple(i for i in range(n_cells) if mask >> i & 1)
+        if tick is not None:
+            tick((total - 1) % 65536)
+
+
+def symmetric_configurations(
+    box: int, lo: int = 1, hi: int | None = None, tick: Callable[[int], None] | None = None
+) -> Iterator[tuple[int, int, Configuration]]:
+    """Every configuration of :func:`configurations` (same bound, same representatives) that
+    has a non-trivial automorphism, as ``(n, s, R)``; ordered by the longer MER side s, the
+    shorter side, then as :func:`symmetric_sets` produces them (not by n first).  Configurations without
+    automorphisms are skipped without being looked at, which makes boxes reachable where
+    :func:`configurations` is not (box 6: about 10^7 unions of cycles against 6.9 10^10
+    subsets).  ``tick`` receives numbers of unions looked at."""
+    if hi is None:
+        hi = box * box
+    for s in range(1, box + 1):
+        for w, h in shapes(s):
+            for combo in symmetric_sets(w, h, max(lo, 1), hi, tick):
+                yield len(combo), s, to_configuration(w, combo)
+
+
+def symmetric_sets_to_scan(box: int) -> int:
+    """How many unions of cycles :func:`symmetric_configurations` looks at in a box."""
+    total = 0
+    for s in range(1, box + 1):
+        for w, h in shapes(s):
+            for perm in cell_permutations(w, h):
+                total += (1 << len(_cycles(perm))) - 1
+    return total
