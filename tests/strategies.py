@@ -212,6 +212,17 @@ def bf_automorphisms_fast(R: Configuration, include_identity: bool = False) -> s
     return out
 
 
+def conjugate(a, g, t) -> tuple:
+    """psi o phi o psi^-1 for psi(v) = g(v) + t and phi an automorphism of the library (its
+    ``g`` and ``t``), as (matrix, translation)."""
+    G = g.compose(a.g).compose(g.inverse())
+    # psi phi psi^-1 (v) = G v - G t + g(a.t) + t
+    Gt = G(t)
+    ga = g(a.t)
+    s = (-Gt[0] + ga[0] + t[0], -Gt[1] + ga[1] + t[1])
+    return ((G.a, G.b, G.c, G.d), s)
+
+
 def affine_fixed_point(m, t):
     """The unique fixed point in the plane of v -> M v + t when M - I is invertible (rotations
     other than the identity), as Fractions; None otherwise."""

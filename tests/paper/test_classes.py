@@ -11,6 +11,7 @@ from strategies import (
     bf_algorithm_class,
     bf_automorphisms,
     bf_minmax_nodes,
+    conjugate,
     grid_symmetries,
     some_configurations,
     symmetric_configurations,
@@ -132,16 +133,6 @@ def test_step_graph_diagonal_axis_parallel_to_fixed_sides():
 # ------------------------------------------------------------------------------------------
 # Invariance under translations and the 8 grid symmetries
 # ------------------------------------------------------------------------------------------
-
-
-def conjugate(a: Automorphism, g, t) -> tuple:
-    """psi o phi o psi^-1 for psi(v) = g(v) + t, as (matrix, translation)."""
-    G = g.compose(a.g).compose(g.inverse())
-    # psi phi psi^-1 (v) = G v - G t + g(a.t) + t
-    Gt = G(t)
-    ga = g(a.t)
-    s = (-Gt[0] + ga[0] + t[0], -Gt[1] + ga[1] + t[1])
-    return ((G.a, G.b, G.c, G.d), s)
 
 
 def invariant_kind(a: Automorphism) -> tuple:

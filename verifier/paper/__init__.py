@@ -6,10 +6,12 @@
   the intersection rectangle, G_M and its kinds, the conditions of Lemma 8, ...);
 * :mod:`.symmetry`: automorphisms, partitive ones (Definition 14), views, canonical forms;
 * :mod:`.classes`: the classes I1-I4 of Section 4 and the set U of Corollaries 2-4;
+* :mod:`.impossibility`: impossibility certificates (partitive automorphisms, min-max
+  certificates) and the configurations with one that U misses;
 * :mod:`.analysis`: ``analyze`` and ``picture``, everything the paper says of one
   configuration;
 * :mod:`.enumeration`: every configuration of a B x B box once up to the grid's
-  automorphisms (the bounded universe of both checkers).
+  automorphisms (the bounded universe of both checkers), or only the symmetric ones.
 
 Imports nothing of the project: every other package builds on this one.
 """
