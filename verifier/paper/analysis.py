@@ -14,11 +14,13 @@ from .definitions import (
     weber_minmax_nodes,
     weber_nodes,
 )
+from .impossibility import ungatherable
 from .symmetry import automorphisms, is_asymmetric, key_corners
 
 
 def analyze(R: Configuration) -> dict:
-    """A JSON-ready summary of R: radius, V_M, kind of G_M, symmetries, class, C1-C3."""
+    """A JSON-ready summary of R: radius, V_M, kind of G_M, symmetries, class, C1-C3, and the
+    impossibility certificates (``ungatherable``: partitive and min-max, :mod:`.impossibility`)."""
     vm = minmax_nodes(R)
     ir = intersection_rectangle(R)
     literal_u = in_U_literal(R)
@@ -35,6 +37,7 @@ def analyze(R: Configuration) -> dict:
         "algorithm_class": algorithm_class(R),
         "in_U": {"literal": literal_u, "partitive": in_U(R, "partitive"),
                  "literal-parallel": in_U(R, "literal-parallel")},
+        "ungatherable": ungatherable(R),
         "conditions": conditions(R),
         "weber_nodes": [[x, y] for x, y in weber_nodes(R)],
         "weber_minmax_nodes": [[x, y] for x, y in weber_minmax_nodes(R)],
