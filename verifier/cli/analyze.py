@@ -11,6 +11,21 @@ from ..paper.configuration import Configuration
 from .params import CONFIG
 
 
+def certificate_line(cert: dict) -> str:
+    """One line naming the impossibility certificates of ``analyze``'s ``ungatherable`` field."""
+    if not cert["partitive"] and not cert["minmax"]:
+        return "impossibility certificates: none (no partitive automorphism, no automorphism fixing no robot and no min-max node)"
+
+    def names(cs):
+        return ", ".join(c["where"] for c in cs)
+
+    part = f"partitive [{names(cert['partitive'])}] (Theorem 2: no gathering at all)" if cert["partitive"] else "partitive: none"
+    same = [c["where"] for c in cert["minmax"]] == [c["where"] for c in cert["partitive"]]
+    mm = f"min-max [{'the same' if same else names(cert['minmax'])}] (no gathering on a min-max node)" \
+        if cert["minmax"] else "min-max: none"
+    return f"impossibility certificates: {part}; {mm}"
+
+
 # ignore_unknown_options: a CONFIG starting with a negative number ("-1,0 2,3") is an
 # argument, not an unknown option.
 @click.command(context_settings={"ignore_unknown_options": True})
@@ -46,6 +61,7 @@ def analyze(config: Configuration, as_json: bool) -> None:
     u = info["in_U"]
     click.echo(f"class: {info['class']}  (I-class {info['algorithm_class']}; in U: literal={u['literal']}, "
                f"partitive={u['partitive']}, literal-parallel={u['literal-parallel']})")
+    click.echo(certificate_line(info["ungatherable"]))
     conds = [c for c, v in info["conditions"].items() if v]
     click.echo(f"Lemma 8 conditions: {', '.join(conds) if conds else 'none of C1, C2, C3'}")
     click.echo(f"Weber min-max nodes: {[tuple(v) for v in info['weber_minmax_nodes']]}")
