@@ -491,3 +491,8 @@ ENCODERS: dict[str, Callable] = {
     "remark i1-hv-boundaries": remark_i1_hv,
     "remark i1-rotation-boundaries": remark_i1_rot,
 }
+
+# The claims about impossibility certificates and U (issue 11) live in their own module.
+from .certificates import CERTIFICATE_ENCODERS  # noqa: E402
+
+ENCODERS.update(CERTIFICATE_ENCODERS)
