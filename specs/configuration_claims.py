@@ -18,6 +18,11 @@ Conventions of the readings
   and Theorem 2 turns it into impossibility.  Ungatherability for another reason cannot be
   decided on one configuration, so a counterexample here says: the paper's argument does
   not apply, not that the configuration is gatherable.
+* the ``/c`` readings of Lemmas 16 and 17 read "ungatherable" as "admits a min-max
+  certificate" instead (:mod:`verifier.paper.impossibility`: a non-identity automorphism that
+  fixes no robot and no min-max node; it rules out gathering on a min-max node, the argument is
+  in ``specs/impossibility.md``); ``remark u-complete`` asks whether U contains every
+  configuration with a certificate of either kind.
 * "single line of symmetry" (Lemma 16, Observation 6, I3) means |Aut(C)| = 2 with the
   non-trivial automorphism a reflection; the /b readings allow other symmetries too.
 """
@@ -56,6 +61,8 @@ from verifier.paper.definitions import (
 from verifier.paper.grid import Node, diagonals, manhattan, neighbours, rotated
 from verifier.claims.registry import Claim
 from verifier.paper.symmetry import admits_partitive_automorphism, automorphisms, key_frames, view
+from verifier.paper.impossibility import admits_certificate, admits_minmax_certificate
+from verifier.paper.classes import in_U_literal
 
 import networkx as nx
 
@@ -481,6 +488,13 @@ _PARTITIVE_NOTE = (
     "(Definition 14), which is what the proof shows and Theorem 2 needs."
 )
 
+_MINMAX_NOTE = (
+    "'ungatherable' is read as in issue 11: gathering on a min-max node of C(0) is impossible because "
+    "C(0) has a min-max certificate, a non-identity automorphism fixing no robot and no min-max node "
+    "(the argument, for ASYNC, SSYNC and FSYNC: specs/impossibility.md; "
+    "verifier.paper.impossibility.minmax_certificates)."
+)
+
 _ENTRIES = [
     # -- Section 2 -------------------------------------------------------------------------
     Claim(
@@ -740,7 +754,7 @@ _ENTRIES = [
         reading="Aut(C) = {id, reflection in l} and l holds no robot and no min-max node => C admits a partitive automorphism",
         hypothesis=_lemma16_hyp,
         conclusion=partitive,
-        alternatives=("lemma 16/b",),
+        alternatives=("lemma 16/b", "lemma 16/c"),
         notes=(_PARTITIVE_NOTE, "The proof argues that such an l must pass through edge midpoints."),
     ),
     Claim(
@@ -750,8 +764,25 @@ _ENTRIES = [
         reading="some reflection axis l of C holds no robot and no min-max node => C admits a partitive automorphism",
         hypothesis=_lemma16b_hyp,
         conclusion=partitive,
-        alternatives=("lemma 16",),
+        alternatives=("lemma 16", "lemma 16/c"),
         notes=(_PARTITIVE_NOTE,),
+    ),
+    Claim(
+        id="lemma 16/c",
+        section="3.2",
+        statement="Lemma 16 with 'ungatherable' read as: no algorithm gathers the robots on a min-max node.",
+        reading="Aut(C) = {id, reflection in l} and l holds no robot and no min-max node => C admits a min-max certificate (a non-identity automorphism fixing no robot and no min-max node)",
+        hypothesis=_lemma16_hyp,
+        conclusion=admits_minmax_certificate,
+        alternatives=("lemma 16", "lemma 16/b"),
+        notes=(
+            _MINMAX_NOTE,
+            "The reflection in l is itself a min-max certificate, so this reading holds by the definitions: "
+            "the check confirms that the hypothesis, the certificate function and their z3 encodings agree. "
+            "Under it the statement of Lemma 16 is right; what fails is its proof's step 'no robot and no "
+            "min-max node on l, hence l crosses edge midpoints and C is partitive' (lemma 16), and U omits "
+            "such configurations (remark u-complete).",
+        ),
     ),
     Claim(
         id="lemma 17",
@@ -760,7 +791,26 @@ _ENTRIES = [
         reading="C has a rotation whose centre is not a robot position nor a min-max node (a non-node centre counts) => C admits a partitive automorphism",
         hypothesis=_lemma17_hyp,
         conclusion=partitive,
+        alternatives=("lemma 17/c",),
         notes=(_PARTITIVE_NOTE,),
+    ),
+    Claim(
+        id="lemma 17/c",
+        section="3.2",
+        statement="Lemma 17 with 'ungatherable' read as: no algorithm gathers the robots on a min-max node.",
+        reading="C has a rotation whose centre is not a robot position nor a min-max node (a non-node centre counts) => C admits a min-max certificate",
+        hypothesis=_lemma17_hyp,
+        conclusion=admits_minmax_certificate,
+        alternatives=("lemma 17",),
+        notes=(
+            _MINMAX_NOTE,
+            "The rotation of the hypothesis fixes at most its centre, so it is itself a min-max certificate: "
+            "this reading holds by the definitions, and the check confirms that the predicates and their "
+            "z3 encodings agree.",
+            "A rotation about a node always has that node as a min-max node (V_M is a box in rotated "
+            "coordinates centred there), so the hypothesis only admits rotations about non-nodes, which are "
+            "partitive: lemma 17 and this reading say the same (specs/impossibility.md).",
+        ),
     ),
     Claim(
         id="lemma 18",
@@ -992,6 +1042,25 @@ _ENTRIES = [
         conclusion=_all_four_boundaries,
         min_robots=9,
         notes=("Section 4, I1 rotational case: 'all boundary positions must include robot positions'.",),
+    ),
+    Claim(
+        id="remark u-complete",
+        section="4",
+        statement="The set U of Corollaries 2-4 contains every configuration that admits a partitive automorphism or a min-max certificate.",
+        reading="C admits a partitive automorphism (Theorem 2) or a non-identity automorphism fixing no robot and no min-max node => C is in U as Corollaries 2-4 state it",
+        hypothesis=admits_certificate,
+        conclusion=in_U_literal,
+        notes=(
+            "Section 4 calls U the set of ungatherable configurations listed in Corollaries 2-4 and lets "
+            "Gathering() handle every initial configuration outside U (Theorem 3). A configuration with a "
+            "certificate cannot be gathered on a min-max node by any algorithm (Theorem 2; "
+            "specs/impossibility.md), so a counterexample is a configuration that U misses: Theorem 3 then "
+            "quantifies over a configuration that no algorithm gathers.",
+            "U is read literally (verifier.paper.classes.in_U_literal): rotations 'about a node', the diagonal "
+            "axis 'crossing' a fixed line, a single min-max node not a step-graph.",
+            "The missed configurations counted by kind, per box and number of robots: results/u-gaps.md "
+            "(made by 'verify u-gaps').",
+        ),
     ),
 ]
 
