@@ -14,7 +14,7 @@ import sys
 
 import click
 
-from . import analyze, claims, export, run, suite
+from . import analyze, claims, export, run, suite, ugaps
 
 
 class OneLineErrors(click.Group):
@@ -49,6 +49,7 @@ def main() -> None:
 # Each command lives in its own module of this package; register it here.
 main.add_command(analyze.analyze)
 main.add_command(suite.run_all)
+main.add_command(ugaps.u_gaps_cmd)
 main.add_command(export.export_cmd)
 main.add_command(export.figures_cmd)
 for _cmd in claims.CLAIM_COMMANDS + [claims.claims]:

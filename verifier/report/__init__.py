@@ -7,6 +7,7 @@
 * :mod:`.results`: the one results pipeline of ``verify all`` and ``verify claims --box``
   (records, merges, ``claims.json``, ``claims-by-box.json``, ``REPORT.md``,
   ``claims-by-box.md``, counterexample files, explanations of verdicts);
+* :mod:`.ugaps`: the table of the configurations U misses (``verify u-gaps``, ``u-gaps.md``);
 * :mod:`.export`: SVG, TikZ and ASCII pictures of configurations and traces;
 * :mod:`.figures`: the paper's missing figures, from configurations that meet their captions.
 
