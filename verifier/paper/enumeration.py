@@ -199,6 +199,26 @@ def count_classes(box: int, lo: int = 1, hi: int | None = None) -> dict[int, int
 # ---------------------------------------------------------------------------------------
 # Burnside: an independent count
 # ---------------------------------------------------------------------------------------
+def cycles(perm) -> list[list]:
+    """The cycles of a permutation given as a tuple (of 0..n-1) or a dict, each from its first
+    element in the order of the keys."""
+    keys = range(len(perm)) if isinstance(perm, tuple) else list(perm)
+    seen: set = set()
+    out = []
+    for i in keys:
+        if i in seen:
+            continue
+        cyc = [i]
+        seen.add(i)
+        j = perm[i]
+        while j != i:
+            cyc.append(j)
+            seen.add(j)
+            j = perm[j]
+        out.append(cyc)
+    return out
+
+
 def _poly_mul(a: list[int], b: list[int]) -> list[int]:
     out = [0] * (len(a) + len(b) - 1)
     for i, x in enumerate(a):
@@ -230,19 +250,7 @@ def burnside_shape_counts(w: int, h: int) -> list[int]:
         mx = min(p[0] for p in img)
         my = min(p[1] for p in img)
         mapping = {c: (p[0] - mx, p[1] - my) for c, p in zip(cells, img)}
-        seen: set = set()
-        orbits = []
-        for c in cells:
-            if c in seen:
-                continue
-            orb = [c]
-            seen.add(c)
-            d = mapping[c]
-            while d != c:
-                orb.append(d)
-                seen.add(d)
-                d = mapping[d]
-            orbits.append(orb)
+        orbits = cycles(mapping)
         for mask in range(16):
             avoided = [sides[i] for i in range(4) if mask >> i & 1]
             poly = [1]
@@ -295,21 +303,6 @@ def _bit_permuters(w: int, h: int) -> tuple[tuple[tuple[list[int], ...], ...], .
     return tuple(out)
 
 
-def _cycles(perm: tuple[int, ...]) -> list[list[int]]:
-    seen: set[int] = set()
-    out = []
-    for i in range(len(perm)):
-        if i in seen:
-            continue
-        cyc = [i]
-        seen.add(i)
-        j = perm[i]
-        while j != i:
-            cyc.append(j)
-            seen.add(j)
-            j = perm[j]
-        out.append(cyc)
-    return out
 
 
 def symmetric_sets(w: int, h: int, lo: int = 1, hi: int | None = None,
@@ -335,11 +328,11 @@ def symmetric_sets(w: int, h: int, lo: int = 1, hi: int | None = None,
     permuters = _bit_permuters(w, h)
     chunks = range((n_cells + 7) // 8)
     for gi, perm in enumerate(perms):
-        cycles = _cycles(perm)
-        cmask = [sum(1 << i for i in c) for c in cycles]
-        csize = [len(c) for c in cycles]
+        cyc = cycles(perm)
+        cmask = [sum(1 << i for i in c) for c in cyc]
+        csize = [len(c) for c in cyc]
         mask = size = 0
-        total = 1 << len(cycles)
+        total = 1 << len(cyc)
         for step in range(1, total):
             # Gray code: flip the cycle of the lowest set bit of step
             b = (step & -step).bit_length() - 1
@@ -396,5 +389,5 @@ def symmetric_sets_to_scan(box: int) -> int:
     for s in range(1, box + 1):
         for w, h in shapes(s):
             for perm in cell_permutations(w, h):
-                total += (1 << len(_cycles(perm))) - 1
+                total += (1 << len(cycles(perm))) - 1
     return total
