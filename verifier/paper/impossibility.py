@@ -22,7 +22,7 @@ automorphism of Section 2, only preserve lambda: a partitive automorphism that m
 with two robots onto a node with three is not a min-max certificate.
 
 The records are JSON-ready dicts (:meth:`verifier.paper.symmetry.Automorphism.describe` plus
-``reason``), in the deterministic order of :func:`verifier.paper.symmetry.automorphisms`, so
+``where`` and ``reason``), in the deterministic order of :func:`verifier.paper.symmetry.automorphisms`, so
 that a sweep can call these functions per configuration and store the result.
 """
 
@@ -105,7 +105,7 @@ def minmax_certificates(R: Configuration) -> list[dict]:
             what = "it fixes no grid node at all (partitive)"
         elif phi.kind == "reflection":
             what = "no robot and no min-max node lies on the axis"
-        else:
+        else:  # never met: a rotation about a node has its centre in V_M (specs/impossibility.md)
             what = "the centre is a node holding no robot and not a min-max node"
         out.append(certificate_record(
             phi, f"{where(phi)}: {what}, so the robots can only meet on a node it fixes, none of them "
