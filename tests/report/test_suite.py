@@ -112,5 +112,11 @@ def test_quick_profile_reproduces_the_committed_verdicts():
     committed = load_results(COMMITTED)["records"]
     assert any(r["profile"] == "quick" for r in committed), "results/claims.json holds no quick-profile records"
     fresh = run_suite("quick", out_dir=None)
-    assert compare(committed, fresh, "quick") == []
+    # a claim registered since results/ was last regenerated has no committed verdict to
+    # reproduce: compare() lists it as new (verify all --check fails on it); here only the
+    # committed verdicts are the regression
+    known = {r["id"] for r in committed if r["profile"] == "quick"}
+    new = [d for d in compare(committed, fresh, "quick") if d.split(":")[0] not in known]
+    assert all("new claim" in d for d in new)
+    assert compare(committed, [r for r in fresh if r["id"] in known], "quick") == []
     assert DEFAULT_RESULTS == ROOT / "results"
