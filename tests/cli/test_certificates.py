@@ -87,3 +87,25 @@ def test_u_gaps_bad_input_is_one_line(args, fragment):
     assert r.exit_code == 2, r.output
     lines = [ln for ln in r.output.splitlines() if ln.strip()]
     assert len(lines) == 1 and lines[0].startswith("Error:") and fragment in lines[0], r.output
+
+
+def test_u_gaps_interrupted_keeps_and_writes_what_was_counted(tmp_path, monkeypatch):
+    from verifier.cli import ugaps as cmd
+
+    def interrupted(box, robots, tick):
+        calls = []
+
+        def stop(k):
+            calls.append(k)
+            if len(calls) == 20:  # inside side 3 of the 3x3 box
+                raise KeyboardInterrupt
+
+        return u_gaps(box, robots, stop)
+
+    monkeypatch.setattr(cmd, "u_gaps", interrupted)
+    r = invoke("u-gaps", "--box", "3", "--out", str(tmp_path / "g"))
+    assert r.exit_code == 130
+    assert "Error: interrupted; the counts cover the MER sides [1, 2] in full and were written" in r.output
+    data = json.loads((tmp_path / "g.json").read_text())
+    assert data["complete"] is False and data["sides_done"] == [1, 2]
+    assert "**Incomplete** (interrupted): MER sides counted in full: 1, 2." in (tmp_path / "g.md").read_text()
