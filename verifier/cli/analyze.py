@@ -16,6 +16,21 @@ U_READINGS = ("literal: Corollaries 2-4 as stated; partitive: some automorphism 
 """The three readings of U (verifier.paper.classes.in_U), in one line."""
 
 
+def certificate_line(cert: dict) -> str:
+    """One line naming the impossibility certificates of ``analyze``'s ``ungatherable`` field."""
+    if not cert["partitive"] and not cert["minmax"]:
+        return "impossibility certificates: none (no partitive automorphism, no automorphism fixing no robot and no min-max node)"
+
+    def names(cs):
+        return ", ".join(c["where"] for c in cs)
+
+    part = f"partitive [{names(cert['partitive'])}] (Theorem 2: no gathering at all)" if cert["partitive"] else "partitive: none"
+    same = [c["where"] for c in cert["minmax"]] == [c["where"] for c in cert["partitive"]]
+    mm = f"min-max [{'the same' if same else names(cert['minmax'])}] (no gathering on a min-max node)" \
+        if cert["minmax"] else "min-max: none"
+    return f"impossibility certificates: {part}; {mm}"
+
+
 # ignore_unknown_options: a CONFIG starting with a negative number ("-1,0 2,3") is an
 # argument, not an unknown option.
 @click.command(context_settings={"ignore_unknown_options": True})
@@ -70,6 +85,7 @@ def analyze(config: Configuration, as_json: bool) -> None:
     click.echo(f"class: {info['class']}  (I-class {info['algorithm_class']}; 'U' when in U by the literal reading)")
     click.echo(f"in U: literal {yes[u['literal']]}, partitive {yes[u['partitive']]}, "
                f"literal-parallel {yes[u['literal-parallel']]}  ({U_READINGS})")
+    click.echo(certificate_line(info["ungatherable"]))
     conds = [c for c, v in info["conditions"].items() if v]
     click.echo(f"Lemma 8 conditions: {', '.join(conds) if conds else 'none of C1, C2, C3'}")
     wr = info["weber_rectangle"]

@@ -9,10 +9,12 @@
 * :mod:`.extremes`: the Weber nodes, the Weber min-max nodes and C1-C3 computed from the
   rotated extremes and the medians, without scanning the box (tested against
   :mod:`.definitions`);
+* :mod:`.impossibility`: impossibility certificates (partitive automorphisms, min-max
+  certificates) and the configurations with one that U misses;
 * :mod:`.analysis`: ``analyze`` and ``picture``, everything the paper says of one
   configuration, at any size of coordinates;
 * :mod:`.enumeration`: every configuration of a B x B box once up to the grid's
-  automorphisms (the bounded universe of both checkers).
+  automorphisms (the bounded universe of both checkers), or only the symmetric ones.
 
 Imports nothing of the project: every other package builds on this one.
 """

@@ -15,6 +15,7 @@ from .classes import algorithm_class, in_U, in_U_literal
 from .configuration import Configuration, render_ascii
 from .definitions import centers_box, gm_class, intersection_rectangle, interior_robots_ir, mer, minmax_nodes, radius
 from .extremes import LIST_LIMIT, TooLarge, conditions_fast, rect_count, weber_minmax_segments, weber_rectangle
+from .impossibility import ungatherable
 from .symmetry import automorphisms, is_asymmetric, key_corners
 
 PICTURE_LIMIT = 200
@@ -23,7 +24,8 @@ PICTURE_LIMIT = 200
 
 def analyze(R: Configuration) -> dict:
     """A JSON-ready summary of R: radius, V_M, kind of G_M, symmetries, class, C1-C3,
-    Weber nodes.  ``minmax_nodes``, ``weber_nodes`` and ``weber_minmax_nodes`` are None when
+    Weber nodes, and the impossibility certificates (``ungatherable``: partitive and min-max,
+    :mod:`.impossibility`).  ``minmax_nodes``, ``weber_nodes`` and ``weber_minmax_nodes`` are None when
     they hold more than LIST_LIMIT nodes; ``minmax_box``, ``weber_rectangle`` and
     ``weber_minmax_segments`` describe them whatever their size; ``omitted`` lists what was
     left out."""
@@ -77,6 +79,7 @@ def analyze(R: Configuration) -> dict:
         "algorithm_class": algorithm_class(R),
         "in_U": {"literal": literal_u, "partitive": in_U(R, "partitive"),
                  "literal-parallel": in_U(R, "literal-parallel")},
+        "ungatherable": ungatherable(R),
         "conditions": conditions_fast(R),
         "weber_nodes": weber_list,
         "weber_rectangle": {"x": [weber.xmin, weber.xmax], "y": [weber.ymin, weber.ymax], "count": n_weber},
