@@ -88,7 +88,9 @@ def test_timeout_gives_unknown_never_holds():
     assert v.verdict == "unknown" and "timeout" in v.detail["reason"] and v.configurations == 256
 
 
-def test_ctrl_c_gives_unknown_with_count():
+def test_ctrl_c_is_never_a_verdict():
+    """An interrupt inside the enumeration goes up as KeyboardInterrupt (issue 18, item 2),
+    for enum alone and for both methods (it must not leave one method's verdict standing)."""
     calls = []
 
     def hyp(R):
@@ -98,8 +100,12 @@ def test_ctrl_c_gives_unknown_with_count():
         return True
 
     c = Claim(id="test interrupted", section="t", statement="", reading="", hypothesis=hyp, conclusion=lambda R: True)
-    v = check_enum(c, 4)
-    assert v.verdict == "unknown" and v.detail["interrupted"] and v.configurations == 40
+    with pytest.raises(KeyboardInterrupt):
+        check_enum(c, 4)
+    assert len(calls) == 40
+    calls.clear()
+    with pytest.raises(KeyboardInterrupt):
+        check(c, 4, method="enum")
 
 
 # ---------------------------------------------------------------------------------------
@@ -151,7 +157,7 @@ def test_registry_entry_box3_enum_matches_naive(cid):
 # the SMT side of the engine, with fake solvers (the real one is tested below if present)
 # ---------------------------------------------------------------------------------------
 def _fake_smt(answer):
-    def check_smt(claim, box, robots=None, timeout=None):
+    def check_smt(claim, box, robots=None, timeout=None, **kw):
         return answer(claim, box, robots)
 
     return lambda: check_smt

@@ -99,8 +99,8 @@ def test_wrong_decoding_raises_encoding_bug(test_encoders):
     # min-max node, so the result is never a counterexample of UNIQUE_MINMAX nor a witness of
     # THREE_MINMAX, whatever model z3 returns (dropping a single robot of a larger model
     # could still leave a genuine counterexample and make the test depend on z3's choice).
-    def drop_one(enc, model):
-        R = decode(enc, model)
+    def drop_one(enc, backend):
+        R = decode(enc, backend)
         return Configuration(R.nodes[:1])
 
     with pytest.raises(EncodingBug):

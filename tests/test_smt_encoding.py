@@ -139,9 +139,12 @@ def test_core_definitions_match_python(mode):
         assert vm == set(minmax_nodes_bruteforce(R)), R
         meds = {v for v, e in zip(enc.nodes, exprs["med"]) if _val(ev(e))}
         assert meds == {M.center for M in minimal_enclosing_diamonds(R)}, R
+        # the fast encoding reads boundaries of the enclosing diamonds (c, k), c in V_M, only
+        # (false elsewhere): every claim speaks of boundaries of MEDs
         for v, occ in zip(enc.nodes, exprs["occ"]):
             got = {b for b, e in zip(BOUNDARY_NAMES, occ) if _val(ev(e))}
-            assert got == occupied_boundaries(R, Diamond(v, k)), (R, v)
+            want = occupied_boundaries(R, Diamond(v, k)) if mode == "literal" or v in vm else set()
+            assert got == want, (R, v)
         G = minmax_graph(R)
         assert _val(ev(exprs["ncomp"])) == nx.number_connected_components(G), R
         cyclic = {v for C in nx.connected_components(G) if not nx.is_tree(G.subgraph(C)) for v in C}
@@ -161,7 +164,8 @@ def test_core_definitions_match_python(mode):
                 got = {u for u in enc.nodes if _val(ev(exprs["cbs"][(c, b, u)]))}
                 assert got == co_boundary_side(Diamond(c, k), b) & set(enc.nodes), (R, c, b)
         for (c, b), e in exprs["near"].items():
-            assert _val(ev(e)) == bool(within_distance_one_of(R, Diamond(c, k), b)), (R, c, b)
+            want = bool(within_distance_one_of(R, Diamond(c, k), b)) and (mode == "literal" or c in vm)
+            assert _val(ev(e)) == want, (R, c, b)
 
 
 def test_symmetry_and_classes_match_python():

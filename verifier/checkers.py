@@ -20,7 +20,10 @@ Rules that every verdict obeys (see :mod:`verifier.verdict`):
   claim's own Python predicates (:func:`recheck`); an SMT model that fails the re-check
   raises :class:`verifier.verdict.EncodingBug`;
 * a universal claim whose hypothesis no configuration of the bound meets is ``vacuous``;
-* a timeout, a solver ``unknown`` or Ctrl-C gives ``unknown``, never ``holds``.
+* a timeout, a memory cap or a solver ``unknown`` gives ``unknown``, never ``holds``;
+* Ctrl-C is never a verdict: :class:`KeyboardInterrupt` goes up to the caller (the command
+  line exits with status 130), so with ``both`` an interrupted SMT check cannot leave the
+  enumeration's verdict standing alone (:mod:`verifier.interrupts`).
 
 Reading chosen for "both fit": enumeration is run only when the number of subsets it would
 look at is at most :data:`ENUM_LIMIT`; beyond that ``both`` runs SMT alone and says so in the
@@ -32,14 +35,16 @@ error.
 from __future__ import annotations
 
 import sys
+import threading
 import time
 from contextlib import contextmanager
-from typing import Iterator
+from typing import Callable, Iterator
 
+from . import interrupts
 from .config import Configuration
 from .grid import bounding_box
 from .registry import Claim, get_claim
-from .verdict import EncodingBug, Verdict
+from .verdict import EncodingBug, SolverDisagreement, Verdict
 from . import enumerate as en
 
 METHODS = ("smt", "enum", "both")
@@ -48,6 +53,12 @@ ENUM_LIMIT = 3_000_000
 
 MAX_BOX = 64
 """Larger boxes are refused as absurd (the SMT encoding has one variable per cell)."""
+
+SOLVERS = ("z3", "cvc5", "both")
+DEFAULT_TIMEOUT = 180.0
+"""Seconds per claim: one solver's whole check (building, queries, shrinking), or an enumeration."""
+DEFAULT_MEMORY = 4096
+"""Megabytes for the process while a solver checks a claim."""
 
 
 class MethodDisagreement(AssertionError):
@@ -116,11 +127,41 @@ def recheck(claim: Claim, R: Configuration, verdict: str, box: int, lo: int, hi:
     return witness
 
 
+def on_terminal() -> bool:
+    """Progress is drawn only when both stdout and stderr are terminals (never into a pipe,
+    a file or the JSON output)."""
+    return sys.stdout.isatty() and sys.stderr.isatty()
+
+
+@contextmanager
+def stage_progress(enabled: bool, description: str, delay: float = 2.0) -> Iterator[Callable[[str], None]]:
+    """A one-line status on stderr for a single long check (issue 18, item 11): the claim,
+    the current stage (``say(text)``) and the time elapsed; it appears once the check has run
+    ``delay`` seconds and vanishes when it ends.  Only on a terminal; yields ``say``."""
+    if not enabled or not on_terminal():
+        yield lambda text: None
+        return
+    from rich.console import Console
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    prog = Progress(SpinnerColumn(), TextColumn("[bold]{task.description}"), TextColumn("{task.fields[stage]}"),
+                    TimeElapsedColumn(), console=Console(stderr=True), transient=True)
+    with prog:
+        task = prog.add_task(description, stage="", visible=False)
+        timer = threading.Timer(delay, lambda: prog.update(task, visible=True))
+        timer.daemon = True
+        timer.start()
+        try:
+            yield lambda text: prog.update(task, stage=text)
+        finally:
+            timer.cancel()
+
+
 @contextmanager
 def _progress(enabled: bool, description: str, total: int) -> Iterator:
-    """A rich progress bar on stderr (only when enabled and stderr is a terminal); yields
+    """A rich progress bar on stderr (only when enabled and on a terminal); yields
     ``(advance(k), set_found(text))``."""
-    if not enabled or total < 20_000 or not sys.stderr.isatty():
+    if not enabled or total < 20_000 or not on_terminal():
         yield (lambda k: None), (lambda text: None)
         return
     from rich.console import Console
@@ -159,8 +200,8 @@ def check_enum(
     Universal: the first configuration meeting the hypothesis and not the conclusion is
     the counterexample (a smallest one); if none and at least one meets the hypothesis,
     ``holds``; if none meets it, ``vacuous``.  Existential: the first witness, else
-    ``no-witness``.  A timeout (seconds, wall clock) or Ctrl-C stops the walk: ``unknown``,
-    with the number of configurations examined."""
+    ``no-witness``.  A timeout (seconds, wall clock) stops the walk: ``unknown``, with the
+    number of configurations examined.  Ctrl-C raises KeyboardInterrupt (no verdict)."""
     claim = as_claim(claim)
     lo, hi = robot_range(claim, box, robots)
     t0 = time.monotonic()
@@ -170,27 +211,25 @@ def check_enum(
     found_n = found_s = None
     reason = None
     total = en.total_to_scan(box, lo, hi) if lo <= hi else 0
-    try:
-        with _progress(progress, f"{claim.id} box {box}", total) as (advance, show):
-            for n, s, R in en.configurations(box, lo, hi, tick=advance):
-                examined += 1
-                if universal:
-                    if claim.hypothesis(R):
-                        met += 1
-                        if not claim.conclusion(R):
-                            found, found_n, found_s = R, n, s
-                            break
-                elif claim.witness(R) is not None:
-                    found, found_n, found_s = R, n, s
-                    break
-                if examined % 256 == 0:
-                    show(f"{examined} configs, n={n}, hypothesis met {met}" if universal
-                         else f"{examined} configs, n={n}")
-                    if timeout is not None and time.monotonic() - t0 > timeout:
-                        reason = f"timeout after {timeout:g} s"
+    with _progress(progress, f"{claim.id} box {box}", total) as (advance, show):
+        for n, s, R in en.configurations(box, lo, hi, tick=advance):
+            examined += 1
+            if universal:
+                if claim.hypothesis(R):
+                    met += 1
+                    if not claim.conclusion(R):
+                        found, found_n, found_s = R, n, s
                         break
-    except KeyboardInterrupt:
-        reason = "interrupted (Ctrl-C)"
+            elif claim.witness(R) is not None:
+                found, found_n, found_s = R, n, s
+                break
+            if examined % 256 == 0:
+                interrupts.checkpoint()
+                show(f"{examined} configs, n={n}, hypothesis met {met}" if universal
+                     else f"{examined} configs, n={n}")
+                if timeout is not None and time.monotonic() - t0 > timeout:
+                    reason = f"timeout after {timeout:g} s"
+                    break
     seconds = time.monotonic() - t0
     common = dict(claim=claim.id, box=box, method="enum", seconds=seconds,
                   robots=(lo, hi), configurations=examined,
@@ -204,8 +243,7 @@ def check_enum(
             detail["witness"] = witness
         return Verdict(verdict=word, counterexample=found, detail=detail, **common)
     if reason is not None:
-        return Verdict(verdict="unknown", detail={"reason": reason, "interrupted": "Ctrl-C" in reason},
-                       **common)
+        return Verdict(verdict="unknown", detail={"reason": reason, "cap": "time", "timeout_s": timeout}, **common)
     notes = []
     if lo > hi:
         notes.append(f"no robot count in the bound (min_robots {claim.min_robots}, box {box} holds at most {box * box})")
@@ -233,10 +271,11 @@ def _smt():
     return check_smt
 
 
-def _smt_once(claim: Claim, box: int, lo: int, hi: int, timeout: float | None) -> Verdict:
-    """One call of check_smt, its counterexample / witness re-checked."""
+def _smt_once(claim: Claim, box: int, lo: int, hi: int, timeout: float | None, **kw) -> Verdict:
+    """One call of check_smt, its counterexample / witness re-checked.  ``kw``: solver, memory,
+    progress, minimise (passed only when given, so a stand-in check_smt may ignore them)."""
     check_smt = _smt()
-    v = check_smt(claim, box, robots=(lo, hi), timeout=timeout)
+    v = check_smt(claim, box, robots=(lo, hi), timeout=timeout, **{k: x for k, x in kw.items() if x is not None})
     if not isinstance(v, Verdict):
         raise EncodingBug(f"{claim.id}: check_smt returned {type(v).__name__}, not a Verdict")
     if v.verdict in ("counterexample", "witness"):
@@ -254,13 +293,20 @@ def check_smt_minimal(
     claim: Claim | str,
     box: int,
     robots: int | tuple[int, int] | None = None,
-    timeout: float | None = None,
+    timeout: float | None = DEFAULT_TIMEOUT,
     minimize: bool = True,
+    solver: str | None = None,
+    memory: float | None = DEFAULT_MEMORY,
+    progress: Callable[[str], None] | None = None,
 ) -> Verdict:
-    """check_smt over the bound, then (``minimize``) a smallest counterexample / witness:
-    repeatedly ask for one with fewer robots than the best so far, then, at that number
-    of robots, in a smaller box.  A query that ends ``unknown`` stops the shrinking and the
-    result says that minimality is not proven.  ``timeout`` is per query."""
+    """check_smt over the bound, then (``minimize``) a smallest counterexample / witness.
+
+    check_smt shrinks its own answer under its caps and says so (``Verdict.minimality``); for
+    a stand-in that does not, this function shrinks: repeatedly ask for one with fewer robots
+    than the best so far, then, at that number of robots, in a smaller box.  A query that ends
+    ``unknown`` stops the shrinking and the result says that minimality is not proven.
+    ``timeout`` (seconds) and ``memory`` (MB) are the caps of each check_smt call; ``solver``
+    is z3, cvc5 or both.  Ctrl-C propagates (KeyboardInterrupt), it is never a verdict."""
     claim = as_claim(claim)
     lo, hi = robot_range(claim, box, robots)
     t0 = time.monotonic()
@@ -268,11 +314,10 @@ def check_smt_minimal(
         word = "vacuous" if claim.kind == "universal" else "no-witness"
         return Verdict(claim=claim.id, box=box, method="smt", verdict=word, seconds=0.0, robots=(lo, hi),
                        notes=[f"no robot count in the bound (min_robots {claim.min_robots}, box {box} holds at most {box * box})"])
-    try:
-        v = _smt_once(claim, box, lo, hi, timeout)
-    except KeyboardInterrupt:
-        return Verdict(claim=claim.id, box=box, method="smt", verdict="unknown", seconds=time.monotonic() - t0,
-                       robots=(lo, hi), detail={"reason": "interrupted (Ctrl-C)", "interrupted": True})
+    extra = dict(solver=solver, memory=memory, progress=progress)
+    if not minimize:
+        extra["minimise"] = False
+    v = _smt_once(claim, box, lo, hi, timeout, **extra)
     v.method, v.claim, v.box, v.robots = "smt", claim.id, box, (lo, hi)
     if v.verdict not in ("counterexample", "witness") or not minimize:
         v.seconds = time.monotonic() - t0
@@ -285,9 +330,11 @@ def check_smt_minimal(
         # and says whether every smaller query was unsat
         proven = bool(v.minimality.get("proven"))
         witness = recheck(claim, best, v.verdict, box, lo, hi, "the SMT encoding")
-        detail = {"n": best.n, "mer_side": mer_side(best), "minimal": proven,
-                  "minimality": ("fewest robots, then smallest MER side (check_smt's own shrinking, every smaller query unsat)"
-                                 if proven else "not proven: a shrinking query ran out of time")}
+        detail = dict(v.detail) if isinstance(v.detail, dict) else {}
+        detail.update({"n": best.n, "mer_side": mer_side(best), "minimal": proven,
+                       "minimality": ("fewest robots, then smallest MER side (check_smt's own shrinking, every smaller query unsat)"
+                                      if proven else "not proven: the shrinking was stopped by "
+                                      + str(v.minimality.get("stopped_by") or "an undecided query"))})
         if witness is not None:
             detail["witness"] = witness
         v.counterexample, v.detail = best, detail
@@ -381,25 +428,40 @@ def check(
     box: int,
     method: str = "smt",
     robots: int | tuple[int, int] | None = None,
-    timeout: float | None = None,
+    timeout: float | None = DEFAULT_TIMEOUT,
     progress: bool = False,
     minimize: bool = True,
+    solver: str = "z3",
+    memory: float | None = DEFAULT_MEMORY,
 ) -> Verdict:
     """Check ``claim`` in a ``box x box`` box with ``method`` (``smt``, ``enum`` or ``both``).
 
+    ``solver`` (z3, cvc5 or both) and ``memory`` (MB) concern the SMT check; ``timeout``
+    (seconds, None: no cap) is the cap of one solver's check and of the enumeration.
+    ``progress`` draws a status line / progress bar on a terminal.
+
     Raises :class:`SMTUnavailable` if SMT is asked and verifier.smt is missing,
     :class:`EncodingBug` for an unconfirmed SMT model, :class:`MethodDisagreement` when the
-    two methods decide differently."""
+    two methods decide differently, :class:`SolverDisagreement` when z3 and cvc5 do;
+    KeyboardInterrupt on Ctrl-C."""
     claim = as_claim(claim)
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if solver not in SOLVERS:
+        raise ValueError(f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
     if not (1 <= box <= MAX_BOX):
         raise ValueError(f"box must be between 1 and {MAX_BOX}, not {box}")
     if method == "enum":
         return check_enum(claim, box, robots, timeout, progress)
+
+    def smt() -> Verdict:
+        with stage_progress(progress, f"{claim.id} box {box} ({solver})") as say:
+            return check_smt_minimal(claim, box, robots, timeout, minimize, solver=solver, memory=memory,
+                                     progress=say if progress else None)
+
     if method == "smt":
-        return check_smt_minimal(claim, box, robots, timeout, minimize)
-    vs = check_smt_minimal(claim, box, robots, timeout, minimize)
+        return smt()
+    vs = smt()
     if not enum_fits(claim, box, robots):
         vs.method = "both"
         vs.notes.append(f"enum skipped: more than {ENUM_LIMIT} sets to scan at box {box}; verdict from smt alone")

@@ -25,6 +25,10 @@ class EncodingBug(AssertionError):
     """A model returned by a solver is not confirmed by the Python definitions."""
 
 
+class SolverDisagreement(AssertionError):
+    """z3 and cvc5 gave different decided answers to the same encoding (``--solver both``)."""
+
+
 @dataclass
 class Verdict:
     claim: str
@@ -41,6 +45,8 @@ class Verdict:
     # Set by a method that shrank its own counterexample / witness: {"n", "mer_side",
     # "proven"} (proven: every query for fewer robots / a smaller MER side was unsat).
     minimality: dict | None = None
+    solver: str | None = None  # z3, cvc5 or both (SMT only)
+    caps: dict | None = None  # {"timeout_s", "memory_mb"} in force (SMT only; None = no cap)
 
     def __post_init__(self):
         if self.verdict not in VERDICTS:
@@ -64,4 +70,6 @@ class Verdict:
             "hypothesis_met": self.hypothesis_met,
             "notes": self.notes,
             "minimality": self.minimality,
+            "solver": self.solver,
+            "caps": self.caps,
         }

@@ -31,7 +31,7 @@ import z3
 
 from ..definitions import ADJACENT_PAIRS, BOUNDARY_NAMES
 from ..grid import diagonals, manhattan, rotated
-from .encoding import Encoding, count
+from .encoding import Encoding, at_most, count, exactly
 
 TRUE = z3.BoolVal(True)
 
@@ -92,20 +92,29 @@ def one_step_towards(e: Encoding):
     """A min-max node m, a robot r not on m and a step of r that shortens d(r, m), as a second
     configuration over the same box (the step stays in the bounding box of r and m).
 
+    A step changes one coordinate by 1, so it shortens d(r, m) iff m lies strictly beyond r in
+    that direction (a step +x from v shortens iff m_x > v_x); with m chosen by one-hot
+    Booleans that is one "some m in the columns beyond" test per cell and direction.
+
     Returns (formula, sel_m, enc2): sel_m[v] says m = v; enc2 encodes R' (one robot moved)."""
     sel_m = {v: e.fresh_bool(f"m_{v[0]}_{v[1]}") for v in e.nodes}
     src = {v: e.fresh_bool(f"src_{v[0]}_{v[1]}") for v in e.nodes}
     dirs = [e.fresh_bool(f"dir{j}") for j in range(4)]
-    parts = [z3.PbEq([(b, 1) for b in sel_m.values()], 1),
-             z3.PbEq([(b, 1) for b in src.values()], 1),
-             z3.PbEq([(b, 1) for b in dirs], 1)]
+    parts = [exactly(sel_m.values(), 1), exactly(src.values(), 1), exactly(dirs, 1)]
+    # beyond[(axis, sign)][a]: m's coordinate on axis is > a (sign +1) or < a (sign -1)
+    beyond = {}
+    for axis in (0, 1):
+        line = [_any(sel_m[v] for v in e.nodes if v[axis] == a) for a in range(e.B)]
+        for sign in (1, -1):
+            beyond[(axis, sign)] = [_any(line[b] for b in range(e.B) if (b - a) * sign > 0) for a in range(e.B)]
     for v in e.nodes:
         parts.append(z3.Implies(sel_m[v], e.mm(v)))
         parts.append(z3.Implies(src[v], z3.And(e.r[v], z3.Not(sel_m[v]))))
         for j, (dx, dy) in enumerate(_DIRS):
             d = (v[0] + dx, v[1] + dy)
-            ok = [sel_m[m] for m in e.nodes if e.in_box(d) and manhattan(d, m) < manhattan(v, m)]
-            parts.append(z3.Implies(z3.And(src[v], dirs[j]), _any(ok)))
+            axis, sign = (0, dx) if dx else (1, dy)
+            ok = beyond[(axis, sign)][v[axis]] if e.in_box(d) else z3.BoolVal(False)
+            parts.append(z3.Implies(z3.And(src[v], dirs[j]), ok))
     dst = {v: [] for v in e.nodes}
     for v in e.nodes:
         for j, (dx, dy) in enumerate(_DIRS):
@@ -134,10 +143,7 @@ def definition10(e: Encoding):
     """The nodes lying in every MED (literal MEDs) form the node set of a box in (u, w)."""
     P = e.B
     region = [(x, y) for x in range(-P, e.B + P) for y in range(-P, e.B + P)]
-    s = e.med_size()
-    inter = {v: e.define_bool(f"inter_{v[0]}_{v[1]}",
-                              _all(z3.Implies(e.med(c), s >= manhattan(v, c)) for c in e.nodes))
-             for v in region}
+    inter = {v: e.define_bool(f"inter_{v[0]}_{v[1]}", e.in_every_med(v)) for v in region}
     ulo = e.set_min(inter, lambda v: rotated(v)[0], "Iulo")
     uhi = e.set_max(inter, lambda v: rotated(v)[0], "Iuhi")
     wlo = e.set_min(inter, lambda v: rotated(v)[1], "Iwlo")
@@ -184,8 +190,8 @@ def lemma3(e):
     B = e.B
     out = []
     for a in range(B):
-        out.append(z3.PbLe([(e.mm((a, y)), 1) for y in range(B)], 2))
-        out.append(z3.PbLe([(e.mm((x, a)), 1) for x in range(B)], 2))
+        out.append(at_most([e.mm((a, y)) for y in range(B)], 2))
+        out.append(at_most([e.mm((x, a)) for x in range(B)], 2))
     return TRUE, z3.And(out)
 
 
@@ -414,7 +420,7 @@ def remark_i3_fourcycle(e):
     diag = _reflections(e, ("diagonal", "anti-diagonal"))
     hyp = z3.And(_any(e.single_reflection(phi) for phi, _ in diag), e.gm_class("four-cycle"))
     concl = _any(z3.And(e.single_reflection(phi),
-                        z3.PbEq([(e.mm(v), 1) for v in e.nodes if phi(v) == v] or [(z3.BoolVal(False), 1)], 2))
+                        exactly([e.mm(v) for v in e.nodes if phi(v) == v], 2))
                  for phi, _ in diag)
     return hyp, concl
 
@@ -431,6 +437,34 @@ def remark_i1_hv(e):
 
 def remark_i1_rot(e):
     return z3.And(e.n_minmax() == 1, e.has_rotation()), _all_four(e)
+
+
+# ---------------------------------------------------------------------------------------
+# Entries that depend on R only through its rotated extremes
+# ---------------------------------------------------------------------------------------
+EXTENTS_ONLY = frozenset({
+    "observation 1", "definition 10", "lemma 1", "lemma 2", "lemma 3", "lemma 4", "lemma 11", "lemma 11/b",
+    "lemma 12", "lemma 13", "corollary 1", "lemma 14", "lemma 15", "theorem 1",
+})
+"""Entries whose hypothesis and conclusion (or witness) are functions of the four rotated
+extremes of the robots, umin/umax of u = x + y and wmin/wmax of w = x - y: they speak only of
+eccentricities, enclosing diamonds, V_M and G_M, and the eccentricity of a node v is
+max(u_v - umin, umax - u_v, w_v - wmin, wmax - w_v) (Manhattan distance is the larger of the
+differences in u and w).  tests/test_smt_claims.py checks the tag on sample configurations."""
+
+
+def robots_needed(claim_id: str, lo: int, hi: int) -> int | None:
+    """The largest number of robots worth searching for an entry of :data:`EXTENTS_ONLY`
+    (None for the others).
+
+    A configuration R with n robots, lo <= n <= hi, has a subset R' with the same extremes and
+    at most 4 robots (one attaining each extreme); adding back robots of R (they lie within the
+    extremes) gives subsets with every count from |R'| to n, all with the same extremes.  So
+    some subset with the same extremes has between lo and max(lo, 4) robots: searching lo ..
+    min(hi, max(lo, 4)) robots meets every case of lo .. hi.  It is still inside the box."""
+    if claim_id in EXTENTS_ONLY:
+        return max(lo, 4)
+    return None
 
 
 ENCODERS: dict[str, Callable] = {

@@ -20,11 +20,14 @@ reference (the tests compare the two on fixed configurations).
 
 from __future__ import annotations
 
+import time
 from functools import lru_cache
 from itertools import combinations
 
 import z3
 
+from .. import interrupts
+from .backends import CapReached
 from ..definitions import BOUNDARY_NAMES
 from ..grid import IDENTITY, SYMMETRIES, Node, diagonals, manhattan, neighbours, rotated
 from ..symmetry import Automorphism, is_partitive
@@ -39,12 +42,17 @@ _CORNER_OF_PAIR = {
 
 
 def _memo(fn):
-    """Cache a method's result per encoding instance and arguments."""
+    """Cache a method's result per encoding instance and arguments.  Each new entry is also
+    the place where a build that runs past its time cap stops (``deadline``) and where an
+    interrupt swallowed earlier is raised again."""
 
     def wrapper(self, *args):
         key = (fn.__name__,) + args
         cache = self._cache
         if key not in cache:
+            if self.deadline is not None and time.monotonic() > self.deadline:
+                raise CapReached("time", "the time cap ran out while building the encoding")
+            interrupts.checkpoint()
             cache[key] = fn(self, *args)
         return cache[key]
 
@@ -60,6 +68,44 @@ def b2i(b):
 def count(bs) -> z3.ArithRef:
     bs = list(bs)
     return z3.Sum([b2i(b) for b in bs]) if bs else z3.IntVal(0)
+
+
+# Cardinality constraints in standard SMT-LIB (a sum of 0/1 terms compared with a constant),
+# not z3's pseudo-Boolean extension, so that cvc5 reads the same formulas (backends.smtlib).
+def at_most(bs, k: int):
+    """At most k of the Booleans ``bs`` are true."""
+    bs = list(bs)
+    if k >= len(bs):
+        return z3.BoolVal(True)
+    if k < 0:
+        return z3.BoolVal(False)
+    if k == 0:
+        return z3.And([z3.Not(b) for b in bs])
+    return count(bs) <= k
+
+
+def at_least(bs, k: int):
+    """At least k of the Booleans ``bs`` are true."""
+    bs = list(bs)
+    if k <= 0:
+        return z3.BoolVal(True)
+    if k > len(bs):
+        return z3.BoolVal(False)
+    if k == 1:
+        return z3.Or(bs)
+    return count(bs) >= k
+
+
+def exactly(bs, k: int):
+    """Exactly k of the Booleans ``bs`` are true."""
+    bs = list(bs)
+    if k < 0 or k > len(bs):
+        return z3.BoolVal(False)
+    if k == 0:
+        return z3.And([z3.Not(b) for b in bs]) if bs else z3.BoolVal(True)
+    if k == len(bs):
+        return z3.And(bs)
+    return count(bs) == k
 
 
 @lru_cache(maxsize=None)
@@ -80,6 +126,7 @@ class Encoding:
     """
 
     mode = "literal"
+    deadline: float | None = None  # time.monotonic() past which building stops (CapReached)
 
     def __init__(self, box: int, cells: dict | None = None, prefix: str = "r", anchor: bool = True,
                  constraints: list | None = None):
@@ -145,10 +192,10 @@ class Encoding:
 
     def robots_between(self, lo: int, hi: int | None):
         """lo <= n <= hi, as pseudo-Boolean constraints."""
-        lits = [(b, 1) for b in self.r.values()]
-        out = [z3.PbGe(lits, lo)] if lo > 0 else []
+        cells = list(self.r.values())
+        out = [at_least(cells, lo)] if lo > 0 else []
         if hi is not None:
-            out.append(z3.PbLe(lits, hi))
+            out.append(at_most(cells, hi))
         return z3.And(out) if out else z3.BoolVal(True)
 
     # -- Section 2: MER ------------------------------------------------------------------------
@@ -250,6 +297,13 @@ class Encoding:
         if not self.in_box(c):
             return z3.BoolVal(False)
         return self.define_bool(f"med_{c[0]}_{c[1]}", self.is_enclosing_diamond(c, self.med_size()))
+
+    @_memo
+    def in_every_med(self, v: Node):
+        """v lies in every minimal enclosing diamond (Definition 10's intersection), node v of
+        any position (also outside the box)."""
+        s = self.med_size()
+        return z3.And([z3.Implies(self.med(c), s >= manhattan(v, c)) for c in self.nodes])
 
     # -- Definition 5: perimeter and boundaries of the diamond M_v = (v, k) -------------------------
     @_memo
@@ -417,13 +471,13 @@ class Encoding:
         nb = self.gm_neighbours(v)
         if not nb:
             return z3.BoolVal(d == 0)
-        return z3.PbEq([(b, 1) for b in nb], d)
+        return exactly(nb, d)
 
     def degree_at_most(self, v: Node, d: int):
         nb = self.gm_neighbours(v)
         if not nb:
             return z3.BoolVal(True)
-        return z3.PbLe([(b, 1) for b in nb], d)
+        return at_most(nb, d)
 
     @_memo
     def n_edges(self) -> z3.ArithRef:
@@ -513,7 +567,7 @@ class Encoding:
         for v in self.nodes:
             ps = [par[(v, w)] for w in neighbours(v) if self.in_box(w)]
             root = self.component_root(v)
-            self.constraints.append(z3.Implies(z3.And(self.mm(v), z3.Not(root)), z3.PbEq([(p, 1) for p in ps], 1)))
+            self.constraints.append(z3.Implies(z3.And(self.mm(v), z3.Not(root)), exactly(ps, 1)))
             self.constraints.append(z3.Implies(z3.Or(z3.Not(self.mm(v)), root), z3.And([z3.Not(p) for p in ps])))
         sub = {v: self.fresh_bool(f"sub_{v[0]}_{v[1]}") for v in self.nodes}
         cyc = {v: self.fresh_bool(f"cyc_{v[0]}_{v[1]}") for v in self.nodes}
@@ -559,14 +613,13 @@ class Encoding:
         B = self.B
         lines = []
         for a in range(B):
-            lines.append(z3.PbLe([(self.mm((a, y)), 1) for y in range(B)], 1))
-            lines.append(z3.PbLe([(self.mm((x, a)), 1) for x in range(B)], 1))
+            lines.append(at_most([self.mm((a, y)) for y in range(B)], 1))
+            lines.append(at_most([self.mm((x, a)) for x in range(B)], 1))
         diag = []
         for v in self.nodes:
             ds = self.diag_count(v)
             if ds:
-                diag.append(z3.Implies(self.mm(v), z3.And(z3.PbGe([(b, 1) for b in ds], 1),
-                                                          z3.PbLe([(b, 1) for b in ds], 2))))
+                diag.append(z3.Implies(self.mm(v), z3.And(at_least(ds, 1), at_most(ds, 2))))
             else:
                 diag.append(z3.Not(self.mm(v)))
         return self.define_bool("dstep", z3.And(self.n_minmax() >= 2, z3.And(lines), z3.And(diag)))
@@ -791,8 +844,8 @@ class Encoding:
         for W in range(self.B):
             for H in range(self.B):
                 frames, _ = self._frame_strings(W, H)
-                keys = [(self.key_frame(W, H, j), 1) for j in range(len(frames))]
-                opts.append(z3.And(self.mer_is(W, H), z3.PbEq(keys, 1)))
+                keys = [self.key_frame(W, H, j) for j in range(len(frames))]
+                opts.append(z3.And(self.mer_is(W, H), exactly(keys, 1)))
         return z3.Or(opts)
 
     @_memo
@@ -848,7 +901,9 @@ class Encoding:
 
     def sub(self, cells: dict, prefix: str) -> "Encoding":
         """A second configuration over the same box (same encoding class, shared constraints)."""
-        return type(self)(self.B, cells=cells, prefix=prefix, anchor=False, constraints=self.constraints)
+        e = type(self)(self.B, cells=cells, prefix=prefix, anchor=False, constraints=self.constraints)
+        e.deadline = self.deadline
+        return e
 
     # -- decoding --------------------------------------------------------------------------------------
     def decode(self, model) -> list[Node]:

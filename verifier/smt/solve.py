@@ -1,20 +1,33 @@
-"""Solving a claim's encoding with z3 and turning the answer into a :class:`Verdict`.
+"""Solving a claim's encoding with z3 and/or cvc5 and turning the answer into a :class:`Verdict`.
 
-Three separate steps, each testable alone:
+Separate steps, each testable alone:
 
 * :func:`build` -- the encoding of the box and the claim's formulas (no solver involved);
 * :func:`check_smt` -- the queries: for a universal claim ``hypothesis AND NOT conclusion``
   (sat: counterexample; unsat: then ``hypothesis`` alone, sat: holds, unsat: vacuous); for an
-  existential claim the witness formula (sat: witness, unsat: no-witness).  ``unknown`` or a
-  timeout gives the verdict ``unknown``, never ``holds``;
+  existential claim the witness formula (sat: witness, unsat: no-witness).  A cap reached or a
+  solver's ``unknown`` gives the verdict ``unknown``, never ``holds``;
 * :func:`decode` and :func:`confirm` -- a model becomes a :class:`Configuration`, which the plain
   Python predicates of the registry must confirm, else :class:`EncodingBug` is raised.
 
-A counterexample (or witness) is then made small: fewest robots first (ask for exactly n
-robots, n upwards from the least allowed, until sat), then the smallest side of the MER with
-that many robots (sides upwards).  Each step is a
-query under the same time budget; if the budget runs out the smallest one found is reported
-with a note that minimality was not established.
+Caps (issue 14).  Every check runs under a time cap (``timeout`` seconds for one claim and one
+solver: building the encoding, every query and the shrinking together) and a memory cap
+(``memory`` megabytes for the process; see :mod:`verifier.smt.backends` for what each solver's
+limit bounds).  Reaching one is the verdict ``unknown`` with ``detail["cap"]`` = ``time`` or
+``memory`` and the cap's value; the caps in force are in ``Verdict.caps``.
+
+Shrinking.  A counterexample (or witness) is then made small: fewest robots first (ask for
+exactly n robots, n upwards from the least allowed, until sat), then the smallest side of the
+MER with that many robots (sides upwards), incrementally on the same solver.  The shrinking is
+under the same caps: when one stops it, the smallest configuration found so far is reported,
+marked not proven minimal (``Verdict.minimality["proven"] = False`` with ``stopped_by``).
+
+Solvers.  ``solver="z3"`` or ``"cvc5"`` (the same formulas, printed as SMT-LIB 2 for cvc5), or
+``"both"``: the encoding is built once and checked by each solver in turn; two decided
+verdicts that differ (or two proven-smallest counterexamples of different sizes) raise
+:class:`SolverDisagreement` naming the claim, the box and both answers.
+
+Interrupts.  Ctrl-C raises :class:`KeyboardInterrupt` out of :func:`check_smt` (never a verdict).
 """
 
 from __future__ import annotations
@@ -25,13 +38,21 @@ from typing import Callable
 
 import z3
 
+from .. import interrupts
 from ..config import Configuration
 from ..registry import Claim
-from ..verdict import EncodingBug, Verdict
-from .claims import ENCODERS
+from ..verdict import EncodingBug, SolverDisagreement, Verdict
+from .backends import Answer, CapReached, Z3MemoryCap, is_out_of_memory, make_backend
+from .claims import ENCODERS, robots_needed
+from .encoding import exactly
 from .fast import make_encoding
 
 DEFAULT_ENCODING = "fast"
+DEFAULT_TIMEOUT = 180.0
+"""Seconds for one claim and one solver (building, queries, shrinking), unless --timeout says otherwise."""
+DEFAULT_MEMORY = 4096
+"""Megabytes for the process while it checks a claim, unless --memory says otherwise."""
+SOLVER_CHOICES = ("z3", "cvc5", "both")
 
 
 @dataclass
@@ -43,11 +64,13 @@ class Built:
     witness: object  # existential
 
 
-def build(claim: Claim, box: int, encoding: str = DEFAULT_ENCODING) -> Built:
-    """The encoding of ``claim`` over a ``box`` x ``box`` grid (formulas only)."""
+def build(claim: Claim, box: int, encoding: str = DEFAULT_ENCODING, deadline: float | None = None) -> Built:
+    """The encoding of ``claim`` over a ``box`` x ``box`` grid (formulas only).  ``deadline``
+    (a ``time.monotonic()`` value) stops a build that runs past the time cap (CapReached)."""
     if claim.id not in ENCODERS:
         raise KeyError(f"no SMT encoding for {claim.id!r}")
     enc = make_encoding(box, encoding)
+    enc.deadline = deadline
     out = ENCODERS[claim.id](enc)
     if claim.kind == "existential":
         return Built(enc, claim.kind, None, None, out)
@@ -55,12 +78,12 @@ def build(claim: Claim, box: int, encoding: str = DEFAULT_ENCODING) -> Built:
     return Built(enc, claim.kind, hyp, concl, None)
 
 
-def decode(enc, model) -> Configuration:
-    """The configuration of a model: one robot on each cell whose Boolean is true."""
-    return Configuration(enc.decode(model))
+def decode(enc, backend) -> Configuration:
+    """The configuration of the backend's model: one robot on each cell whose Boolean is true."""
+    return Configuration(sorted(backend.true_keys(enc.r)))
 
 
-def confirm(claim: Claim, R: Configuration):
+def confirm(claim: Claim, R: Configuration, solver: str = "z3"):
     """Re-check a solver's answer with the registry's Python predicates.
 
     Returns the witness description for an existential claim (None for a universal one);
@@ -68,11 +91,11 @@ def confirm(claim: Claim, R: Configuration):
     if claim.kind == "existential":
         w = claim.witness(R)
         if w is None:
-            raise EncodingBug(f"{claim.id}: z3 found a witness {R.robots()} that the Python check rejects")
+            raise EncodingBug(f"{claim.id}: {solver} found a witness {R.robots()} that the Python check rejects")
         return w
     if not claim.is_counterexample(R):
         raise EncodingBug(
-            f"{claim.id}: z3 found a counterexample {R.robots()} that the Python check does not confirm "
+            f"{claim.id}: {solver} found a counterexample {R.robots()} that the Python check does not confirm "
             f"(hypothesis={bool(claim.hypothesis(R))}, conclusion={bool(claim.conclusion(R))})"
         )
     return None
@@ -90,23 +113,20 @@ def _robot_range(claim: Claim, box: int, robots) -> tuple[int, int]:
     return max(lo, claim.min_robots, 1), min(hi, box * box)
 
 
-class _Budget:
+class Budget:
+    """The time cap of one check: seconds left, and a deadline for the encoder."""
+
     def __init__(self, timeout: float | None):
+        self.timeout = timeout
         self.start = time.monotonic()
         self.deadline = None if timeout is None else self.start + timeout
 
-    def check(self, solver: z3.Solver, *assumptions, share: float = 1.0) -> z3.CheckSatResult:
-        """solver.check within the time left (``share`` of it: the shrinking queries take half,
-        so that a hard robot-count query leaves time for the MER side)."""
-        if self.deadline is not None:
-            left = self.deadline - time.monotonic()
-            if left <= 0:
-                return z3.unknown
-            solver.set("timeout", max(1, int(left * share * 1000)))
-        return solver.check(*assumptions)
-
-    def elapsed(self) -> float:
-        return time.monotonic() - self.start
+    def left(self, share: float = 1.0) -> float | None:
+        """Seconds left (``share`` of them: a robot-count shrinking query takes half, so that a
+        hard one leaves time for the MER side); None when there is no cap."""
+        if self.deadline is None:
+            return None
+        return (self.deadline - time.monotonic()) * share
 
 
 def _side(R: Configuration) -> int:
@@ -115,132 +135,244 @@ def _side(R: Configuration) -> int:
     return max(max(xs) - min(xs), max(ys) - min(ys)) + 1
 
 
-def _minimise(enc, solver, budget, claim, R, decoder, notes, lo, info=None):
+def _minimise(enc, backend, budget, claim, R, decoder, notes, lo, info, say):
     """Fewest robots, then the smallest MER side at that count (the MER is anchored, so side s
     means the cells [0, s-1]^2).  Both searches go upwards from the smallest candidate, so the
     first satisfiable query gives the minimum; the queries below it are unsat (small counts
-    and small sub-boxes are the cheap ones)."""
-    lits = [(b, 1) for b in enc.r.values()]
+    and small sub-boxes are the cheap ones).  A cap ends the shrinking: the best so far is
+    kept and marked not proven minimal."""
+    cells = list(enc.r.values())
     best = R
     minimal = True
+    stopped = None
     for n in range(lo, R.n):
-        solver.push()
-        solver.add(z3.PbEq(lits, n))
-        res = budget.check(solver, share=0.5)
-        if res == z3.sat:
-            best = decoder(enc, solver.model())
-            confirm(claim, best)
-        solver.pop()
-        if res == z3.sat:
+        say(f"{backend.name}: shrinking, {n} robots?")
+        backend.push()
+        backend.add(exactly(cells, n))
+        ans = backend.check(budget.left(0.5))
+        if ans.status == "sat":
+            best = decoder(enc, backend)
+            confirm(claim, best, backend.name)
+        backend.pop()
+        if ans.status == "sat":
             break
-        if res == z3.unknown:  # undecided: try the next count (smaller than R's, if found)
+        if ans.status == "unknown":  # undecided: try the next count (smaller than R's, if found)
             minimal = False
+            if ans.cap is not None:
+                stopped = ans.cap
+                break
     count_minimal = minimal
     side = _side(best)
     # then the smallest side at the robot count reached (even if that count is not proven least)
     first = 1
     while first * first < best.n:
         first += 1
-    for s in range(first, side):
-        solver.push()
-        solver.add(z3.PbEq(lits, best.n))
-        solver.add(z3.And([z3.Not(b) for v, b in enc.r.items() if v[0] >= s or v[1] >= s]))
-        res = budget.check(solver)
-        if res == z3.sat:
-            cand = decoder(enc, solver.model())
-            confirm(claim, cand)
+    for s in range(first, side) if stopped is None else ():
+        say(f"{backend.name}: shrinking, {best.n} robots in a side-{s} box?")
+        backend.push()
+        backend.add(exactly(cells, best.n))
+        backend.add(z3.And([z3.Not(b) for v, b in enc.r.items() if v[0] >= s or v[1] >= s]))
+        ans = backend.check(budget.left())
+        if ans.status == "sat":
+            cand = decoder(enc, backend)
+            confirm(claim, cand, backend.name)
             best = cand
-        solver.pop()
-        if res == z3.unknown:
+        backend.pop()
+        if ans.status == "unknown":
             minimal = False
-        if res != z3.unsat:
+            stopped = ans.cap
+        if ans.status != "unsat":
             break
     side = _side(best)
-    notes.append(
-        f"smallest found: {best.n} robots, MER side {side}"
-        + ("" if minimal else " (minimality not established: time budget)")
-    )
+    why = f"{stopped} cap" if stopped else "a solver's unknown"
+    notes.append(f"smallest found: {best.n} robots, MER side {side}"
+                 + ("" if minimal else f" (minimality not established: shrinking stopped by the {why})"))
     if not count_minimal:
-        notes.append(f"fewer than {best.n} robots: not decided within the time budget")
-    if info is not None:
-        info.update(n=best.n, mer_side=side, proven=minimal)
+        notes.append(f"fewer than {best.n} robots: not decided ({why})")
+    info.update(n=best.n, mer_side=side, proven=minimal)
+    if not minimal:
+        info["stopped_by"] = why
     return best
+
+
+def _unknown_detail(ans: Answer, caps: dict, query: str) -> dict:
+    d = {"reason": ans.reason or "unknown", "cap": ans.cap, "query": query}
+    if ans.cap == "time":
+        d["reason"] = f"time cap of {caps['timeout_s']:g} s reached ({ans.reason})"
+    elif ans.cap == "memory":
+        d["reason"] = f"memory cap of {caps['memory_mb']} MB reached ({ans.reason})"
+    return d
+
+
+def _check_one(claim, box, b: Built, lo, hi, budget, caps, solver_name, minimise, decoder, notes, say) -> dict:
+    """The queries of one claim on one solver; returns the fields of the Verdict."""
+    enc = b.enc
+    backend = make_backend(solver_name, caps["memory_mb"])
+    shrink: dict = {}
+    try:
+        say(f"{solver_name}: loading the encoding")
+        backend.add(*enc.constraints)
+        backend.add(enc.robots_between(lo, hi))
+        if claim.kind == "existential":
+            backend.add(b.witness)
+            say(f"{solver_name}: looking for a witness")
+            ans = backend.check(budget.left())
+            if ans.status == "unknown":
+                return dict(verdict="unknown", detail=_unknown_detail(ans, caps, "witness"))
+            if ans.status == "unsat":
+                return dict(verdict="no-witness")
+            R = decoder(enc, backend)
+            confirm(claim, R, solver_name)
+            if minimise:
+                R = _minimise(enc, backend, budget, claim, R, decoder, notes, lo, shrink, say)
+            return dict(verdict="witness", counterexample=R, detail=confirm(claim, R, solver_name),
+                        minimality=shrink or None)
+        backend.push()
+        backend.add(b.hypothesis, z3.Not(b.conclusion))
+        say(f"{solver_name}: looking for a counterexample")
+        ans = backend.check(budget.left())
+        if ans.status == "unknown":
+            return dict(verdict="unknown", detail=_unknown_detail(ans, caps, "counterexample"))
+        if ans.status == "sat":
+            R = decoder(enc, backend)
+            confirm(claim, R, solver_name)
+            if minimise:
+                R = _minimise(enc, backend, budget, claim, R, decoder, notes, lo, shrink, say)
+            return dict(verdict="counterexample", counterexample=R, minimality=shrink or None)
+        backend.pop()
+        backend.add(b.hypothesis)
+        say(f"{solver_name}: no counterexample; is the hypothesis ever met?")
+        ans = backend.check(budget.left())
+        if ans.status == "unknown":
+            d = _unknown_detail(ans, caps, "vacuity")
+            d["reason"] = "no counterexample; vacuity query: " + d["reason"]
+            return dict(verdict="unknown", detail=d)
+        return dict(verdict="vacuous" if ans.status == "unsat" else "holds")
+    finally:
+        backend.close()
 
 
 def check_smt(
     claim: Claim,
     box: int,
     robots=None,
-    timeout: float | None = None,
+    timeout: float | None = DEFAULT_TIMEOUT,
     encoding: str = DEFAULT_ENCODING,
     minimise: bool = True,
     decoder: Callable | None = None,
+    memory: float | None = DEFAULT_MEMORY,
+    solver: str = "z3",
+    progress: Callable[[str], None] | None = None,
 ) -> Verdict:
-    """Check ``claim`` in the ``box`` x ``box`` grid with z3.
+    """Check ``claim`` in the ``box`` x ``box`` grid with z3, cvc5 or both.
 
     ``robots``: None (any number), an int, or an inclusive (lo, hi) range; ``claim.min_robots``
-    is always honoured.  ``timeout``: seconds for all the solver queries together (None: no
-    limit; building the encoding is not counted, ``Verdict.seconds`` counts everything).
-    ``encoding``: ``fast`` (rotated coordinates for k and V_M) or ``literal``.  ``decoder`` is a
-    test hook replacing :func:`decode`.
+    is always honoured.  ``timeout``: seconds for one solver's whole check (None: no limit);
+    ``memory``: megabytes for the process (None: no limit).  ``encoding``: ``fast`` (rotated
+    coordinates) or ``literal``.  ``progress(text)`` is told each stage.  ``decoder`` is a test
+    hook replacing :func:`decode`.
     """
+    if solver not in SOLVER_CHOICES:
+        raise ValueError(f"unknown solver {solver!r}; choose one of {', '.join(SOLVER_CHOICES)}")
+    if solver == "both":
+        return _check_both(claim, box, robots, timeout, encoding, minimise, decoder, memory, progress)
+    return _check(claim, box, robots, timeout, encoding, minimise, decoder, memory, solver, progress)
+
+
+def _check(claim, box, robots, timeout, encoding, minimise, decoder, memory, solver, progress,
+           built: Built | None = None) -> Verdict:
     decoder = decoder or decode
+    say = progress or (lambda text: None)
     t0 = time.monotonic()
-    budget = _Budget(timeout)
+    budget = Budget(timeout)
+    caps = {"timeout_s": timeout, "memory_mb": memory}
     lo, hi = _robot_range(claim, box, robots)
     notes = [f"encoding: {encoding}", "configurations: robots on distinct nodes, MER anchored at the origin"]
+    fields: dict = {}
 
-    shrink: dict = {}
-
-    def verdict(v, R=None, detail=None):
-        return Verdict(claim=claim.id, box=box, method="smt", verdict=v, seconds=time.monotonic() - t0,
-                       counterexample=R, detail=detail, robots=(lo, hi), notes=notes,
-                       minimality=dict(shrink) if shrink else None)
+    def verdict():
+        return Verdict(claim=claim.id, box=box, method="smt", verdict=fields.pop("verdict"),
+                       seconds=time.monotonic() - t0, robots=(lo, hi), notes=notes, solver=solver, caps=caps,
+                       **fields)
 
     if lo > hi:
         notes.append(f"no robot count in range: the box holds at most {box * box} robots")
-        return verdict("no-witness" if claim.kind == "existential" else "vacuous")
+        fields["verdict"] = "no-witness" if claim.kind == "existential" else "vacuous"
+        return verdict()
+    need = robots_needed(claim.id, lo, hi)
+    if need is not None and need < hi:
+        notes.append(f"searched {lo}-{need} robots: this claim depends on R only through its rotated extremes, "
+                     f"which {need} of its robots always realise (so larger sets add no case)")
+    qhi = hi if need is None else min(hi, need)
+    with Z3MemoryCap(memory):
+        try:
+            b = built
+            if b is None:
+                say("building the encoding")
+                b = build(claim, box, encoding, deadline=budget.deadline)
+            interrupts.checkpoint()
+            fields.update(_check_one(claim, box, b, lo, qhi, budget, caps, solver, minimise, decoder, notes, say))
+        except CapReached as exc:
+            fields.update(verdict="unknown", detail=_unknown_detail(Answer("unknown", str(exc), exc.cap), caps, "build"))
+        except (z3.Z3Exception, MemoryError) as exc:
+            if not is_out_of_memory(exc):
+                raise
+            fields.update(verdict="unknown", detail=_unknown_detail(Answer("unknown", str(exc), "memory"), caps, "build"))
+    d = fields.get("detail")
+    if fields["verdict"] == "unknown" and isinstance(d, dict):
+        notes.append(f"{solver}: {d['reason']}")
+    return verdict()
 
-    b = build(claim, box, encoding)
-    enc = b.enc
-    budget = _Budget(timeout)  # the time limit is for solving; building is not counted
-    bounds = enc.robots_between(lo, hi)
-    solver = z3.Solver()
-    solver.add(*enc.constraints)
-    solver.add(bounds)
 
-    if claim.kind == "existential":
-        solver.add(b.witness)
-        res = budget.check(solver)
-        if res == z3.unknown:
-            notes.append(f"z3: {solver.reason_unknown()}")
-            return verdict("unknown", detail=solver.reason_unknown())
-        if res == z3.unsat:
-            return verdict("no-witness")
-        R = decoder(enc, solver.model())
-        confirm(claim, R)
-        if minimise:
-            R = _minimise(enc, solver, budget, claim, R, decoder, notes, lo, shrink)
-        return verdict("witness", R, detail=confirm(claim, R))
+def _short(v: Verdict) -> dict:
+    return {"verdict": v.verdict, "seconds": round(v.seconds, 3),
+            "counterexample": [list(p) for p in v.counterexample.robots()] if v.counterexample else None,
+            "minimality": v.minimality, "detail": v.detail}
 
-    solver.push()
-    solver.add(b.hypothesis, z3.Not(b.conclusion))
-    res = budget.check(solver)
-    if res == z3.unknown:
-        notes.append(f"z3: {solver.reason_unknown()}")
-        return verdict("unknown", detail=solver.reason_unknown())
-    if res == z3.sat:
-        R = decoder(enc, solver.model())
-        confirm(claim, R)
-        if minimise:
-            R = _minimise(enc, solver, budget, claim, R, decoder, notes, lo, shrink)
-        return verdict("counterexample", R)
-    solver.pop()
-    solver.add(b.hypothesis)
-    res = budget.check(solver)
-    if res == z3.unknown:
-        notes.append(f"z3 (vacuity query): {solver.reason_unknown()}")
-        return verdict("unknown", detail="no counterexample; vacuity query: " + solver.reason_unknown())
-    if res == z3.unsat:
-        return verdict("vacuous")
-    return verdict("holds")
+
+def compare_solvers(claim: Claim, box: int, vz: Verdict, vc: Verdict) -> None:
+    """Raise SolverDisagreement when z3 and cvc5 decide differently (or both prove smallest
+    counterexamples of different sizes)."""
+    if "unknown" in (vz.verdict, vc.verdict):
+        return
+    if vz.verdict != vc.verdict:
+        raise SolverDisagreement(f"{claim.id} box {box}: z3 says {vz.verdict!r}, cvc5 says {vc.verdict!r}")
+    mz, mc = vz.minimality or {}, vc.minimality or {}
+    if mz.get("proven") and mc.get("proven") and (mz.get("n"), mz.get("mer_side")) != (mc.get("n"), mc.get("mer_side")):
+        raise SolverDisagreement(
+            f"{claim.id} box {box}: both find a {vz.verdict} but the proven smallest differ: z3 {mz.get('n')} robots "
+            f"side {mz.get('mer_side')}, cvc5 {mc.get('n')} robots side {mc.get('mer_side')}")
+
+
+def _check_both(claim, box, robots, timeout, encoding, minimise, decoder, memory, progress) -> Verdict:
+    """The same encoding checked by z3 and by cvc5 (each under the caps); they must agree."""
+    t0 = time.monotonic()
+    lo, hi = _robot_range(claim, box, robots)
+    built = None
+    if lo <= hi:
+        budget = Budget(timeout)
+        try:
+            with Z3MemoryCap(memory):
+                (progress or (lambda t: None))("building the encoding")
+                built = build(claim, box, encoding, deadline=budget.deadline)
+        except CapReached:
+            built = None  # each solver run then reports the cap itself
+    vz = _check(claim, box, robots, timeout, encoding, minimise, decoder, memory, "z3", progress, built)
+    vc = _check(claim, box, robots, timeout, encoding, minimise, decoder, memory, "cvc5", progress, built)
+    compare_solvers(claim, box, vz, vc)
+    decided = vz if vz.verdict != "unknown" or vc.verdict == "unknown" else vc
+    notes = list(decided.notes)
+    if vz.verdict == "unknown" and vc.verdict != "unknown":
+        notes.append("z3 answered unknown; verdict from cvc5 alone")
+    elif vc.verdict == "unknown" and vz.verdict != "unknown":
+        notes.append("cvc5 answered unknown; verdict from z3 alone")
+    elif "unknown" not in (vz.verdict, vc.verdict):
+        notes.append("z3 and cvc5 agree")
+    detail = {"z3": _short(vz), "cvc5": _short(vc)}
+    if isinstance(decided.detail, dict):
+        detail.update({k: v for k, v in decided.detail.items() if k not in ("z3", "cvc5")})
+    elif decided.detail is not None:
+        detail["witness"] = decided.detail
+    return Verdict(claim=claim.id, box=box, method="smt", verdict=decided.verdict, seconds=time.monotonic() - t0,
+                   counterexample=decided.counterexample, detail=detail, robots=decided.robots, notes=notes,
+                   minimality=decided.minimality, solver="both", caps=decided.caps)

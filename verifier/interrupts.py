@@ -1,0 +1,69 @@
+"""Ctrl-C (SIGINT): an interrupt stops the command and never becomes a verdict.
+
+Two things can lose an interrupt in a Python program that calls z3:
+
+* z3 catches SIGINT itself while it solves and answers ``unknown`` with the reason
+  "interrupted from keyboard" (the z3 backend of :mod:`verifier.smt.backends` turns that
+  answer back into :class:`KeyboardInterrupt`, see :func:`raise_now`);
+* Python raises :class:`KeyboardInterrupt` at the next bytecode, and when that is inside a
+  destructor (a z3 object's ``__del__``) the exception is printed ("Exception ignored in
+  ...") and dropped: the program goes on as if nothing happened.
+
+So :func:`install` (done by the command line, once) replaces the SIGINT handler by one that
+remembers the signal before raising, and :func:`checkpoint` -- called by the checkers between
+solver queries and inside enumeration loops -- raises :class:`KeyboardInterrupt` again when
+an interrupt was seen.  Library code never turns a :class:`KeyboardInterrupt` into a verdict;
+the command line reports it in one line and exits with :data:`EXIT_STATUS`.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+
+EXIT_STATUS = 130
+"""The exit status of a command stopped by SIGINT (128 + the signal's number, as shells do)."""
+
+_seen = threading.Event()
+
+
+class Interrupted(KeyboardInterrupt):
+    """An interrupt with a one-line account of what was kept (e.g. the partial-results file)."""
+
+    def __init__(self, message: str = ""):
+        super().__init__(message)
+        self.message = message
+
+
+def _handler(signum, frame):
+    _seen.set()
+    raise KeyboardInterrupt
+
+
+def install() -> None:
+    """Remember every SIGINT (then raise KeyboardInterrupt as Python's own handler does).
+    Only the main thread can install a handler; elsewhere this does nothing."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, _handler)
+
+
+def raise_now() -> None:
+    """An interrupt reached us in another form (z3's "interrupted from keyboard"): remember it
+    and raise KeyboardInterrupt."""
+    _seen.set()
+    raise KeyboardInterrupt
+
+
+def checkpoint() -> None:
+    """Raise KeyboardInterrupt if an interrupt was seen (and perhaps swallowed) before."""
+    if _seen.is_set():
+        raise KeyboardInterrupt
+
+
+def seen() -> bool:
+    return _seen.is_set()
+
+
+def reset() -> None:
+    """Forget a remembered interrupt (tests that simulate one in-process)."""
+    _seen.clear()
