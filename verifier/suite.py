@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
+from .checkers import DEFAULT_MEMORY
 from .config import Configuration
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -125,7 +126,8 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
     method = bound.get("method", "smt")
     timeout = bound.get("timeout")
     robots = bound.get("robots")
-    v = check(claim, bound["box"], method=method, robots=robots, timeout=timeout)
+    memory = bound.get("memory", DEFAULT_MEMORY)
+    v = check(claim, bound["box"], method=method, robots=robots, timeout=timeout, memory=memory)
     fields = {"box": bound["box"], "method": v.method, "verdict": v.verdict, "seconds": round(v.seconds, 3),
               "robots": list(v.robots) if v.robots else None}
     extra = []
@@ -140,6 +142,14 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
                 raise AssertionError(
                     f"{entry.id}: enum says {ve.verdict} and smt says {vs.verdict} at box {enum_box}"
                 )
+    solver_box = bound.get("solver_box")
+    if solver_box:
+        # z3 and cvc5 on the same formulas; a disagreement raises SolverDisagreement (an
+        # AssertionError: the suite stops loudly, it is a bug of an encoding or a solver)
+        vb = check(claim, solver_box, method="smt", robots=robots, timeout=timeout, memory=memory, solver="both")
+        d = vb.detail if isinstance(vb.detail, dict) else {}
+        extra.append({"box": solver_box, "method": "z3 and cvc5", "verdict": vb.verdict, "seconds": round(vb.seconds, 3),
+                      "z3": (d.get("z3") or {}).get("verdict"), "cvc5": (d.get("cvc5") or {}).get("verdict")})
     if extra:
         fields["cross_checks"] = extra
     return fields, v.counterexample, v.detail
@@ -230,40 +240,51 @@ def run_suite(
     for e in entries:
         if e.family == "algorithm":
             groups.setdefault(_algo_key(bound_for(prof, "algorithm", e.id)), []).append(e.id)
-    for e in entries:
-        bound = bound_for(prof, e.family, e.id)
-        t0 = time.time()
-        try:
-            if e.family == "configuration":
-                fields, cex, detail = run_configuration_claim(e, bound)
-            else:
-                fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
-        except KeyboardInterrupt:
-            raise
-        except AssertionError:
-            raise
-        except Exception as exc:  # a claim that cannot be run is reported, never "holds"
-            fields = {"box": bound.get("box"), "method": bound.get("method", "?"), "verdict": "unknown",
-                      "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
-            cex, detail = None, None
-        rec = {"id": e.id, "profile": profile, "family": e.family, "section": e.section,
-               "statement": e.statement, "reading": e.reading, "counterexample": None, **fields}
-        rec["counterexample"] = None
-        if out is not None and cex is not None:
-            rec["counterexample"] = export_counterexample(e, cex, detail, out, profile)
-        if isinstance(cex, Configuration):
-            rec["counterexample_robots"] = [[x, y] for x, y in cex.robots()]
-        records.append(rec)
-        if on_record:
-            on_record(rec)
+    try:
+        for e in entries:
+            records.append(_run_entry(e, prof, profile, out, batch, groups))
+            if out is not None:
+                _write_partial(out, profile, records)
+            if on_record:
+                on_record(records[-1])
+    except KeyboardInterrupt:
+        # keep what was finished (the file the command names), then stop: never a verdict
         if out is not None:
             _write_partial(out, profile, records)
+        raise
     return records
+
+
+def _run_entry(e: SuiteClaim, prof: dict, profile: str, out: Path | None, batch: dict, groups: dict) -> dict:
+    """Check one entry at its bound and make its record (counterexample files written)."""
+    bound = bound_for(prof, e.family, e.id)
+    t0 = time.time()
+    try:
+        if e.family == "configuration":
+            fields, cex, detail = run_configuration_claim(e, bound)
+        else:
+            fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
+    except (KeyboardInterrupt, AssertionError):
+        raise
+    except Exception as exc:  # a claim that cannot be run is reported, never "holds"
+        fields = {"box": bound.get("box"), "method": bound.get("method", "?"), "verdict": "unknown",
+                  "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
+        cex, detail = None, None
+    rec = {"id": e.id, "profile": profile, "family": e.family, "section": e.section,
+           "statement": e.statement, "reading": e.reading, "counterexample": None, **fields}
+    if out is not None and cex is not None:
+        rec["counterexample"] = export_counterexample(e, cex, detail, out, profile)
+    if isinstance(cex, Configuration):
+        rec["counterexample_robots"] = [[x, y] for x, y in cex.robots()]
+    return rec
 
 
 def _write_partial(out: Path, profile: str, records: list[dict]) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    (out / f".partial-{profile}.json").write_text(json.dumps(records, indent=1, sort_keys=True))
+    path = out / f".partial-{profile}.json"
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(records, indent=1, sort_keys=True))
+    os.replace(tmp, path)  # atomic: an interrupt never leaves half a file
 
 
 # ---------------------------------------------------------------------------------------

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import select
 import subprocess
 import sys
@@ -110,6 +111,11 @@ class Z3MemoryCap:
         return False
 
 
+def _text(exc: BaseException) -> str:
+    v = getattr(exc, "value", None)
+    return v.decode(errors="replace") if isinstance(v, bytes) else str(exc)
+
+
 def is_out_of_memory(exc: BaseException) -> bool:
     return isinstance(exc, MemoryError) or (isinstance(exc, z3.Z3Exception) and "out of memory" in str(exc))
 
@@ -155,20 +161,26 @@ class Z3Backend:
             self.solver.set("timeout", max(1, int(seconds * 1000)))
         if self.memory_mb is not None:
             self.solver.set("max_memory", z3_memory_budget(self.memory_mb))
+        t0 = time.monotonic()
         try:
             res = self.solver.check()
         except z3.Z3Exception as exc:
             if is_out_of_memory(exc):
-                return Answer("unknown", str(exc), "memory")
+                return Answer("unknown", _text(exc), "memory")
             raise
         if res == z3.sat:
             return Answer("sat")
         if res == z3.unsat:
             return Answer("unsat")
         reason = self.solver.reason_unknown()
-        if "interrupted from keyboard" in reason:
+        if "interrupted from keyboard" in reason or interrupts.seen():
             interrupts.raise_now()
-        return Answer("unknown", reason, classify_z3_reason(reason))
+        cap = classify_z3_reason(reason)
+        if reason == "canceled" and (seconds is None or time.monotonic() - t0 < 0.9 * seconds - 0.5):
+            # nothing of ours cancels a check early: z3 caught a SIGINT outside check() (its
+            # handler is installed by other calls too) and cancelled this one
+            interrupts.raise_now()
+        return Answer("unknown", reason, cap)
 
     def true_keys(self, bools: dict) -> list:
         """The keys of ``bools`` (key -> z3 Bool constant) that the last model makes true."""
@@ -184,11 +196,9 @@ class Z3Backend:
 # ---------------------------------------------------------------------------------------
 def smtlib(formulas, declared: set[str]) -> str:
     """The SMT-LIB 2 text asserting ``formulas``: z3's own printer (with its sharing of common
-    subterms), without the declarations of the symbols in ``declared`` (which is updated).
-
-    The encodings avoid z3's pseudo-Boolean extensions (``pbeq``, ``at-most``) so that the text
-    is standard SMT-LIB (:func:`verifier.smt.encoding.at_most` and friends); a leftover one is an
-    error here rather than a parse error in cvc5."""
+    subterms), without the declarations of the symbols in ``declared`` (which is updated), and
+    with z3's pseudo-Boolean constraints (``(_ pbeq k c1 .. cn)``, ``at-most``, ...) written as
+    the standard sums of 0/1 terms they stand for (:func:`portable_pb`)."""
     s = z3.Solver()
     s.add(*formulas)
     out = []
@@ -199,11 +209,71 @@ def smtlib(formulas, declared: set[str]) -> str:
                 continue
             declared.add(name)
         out.append(line)
-    text = "\n".join(out)
-    for ext in ("(_ pbeq", "(_ pble", "(_ pbge", "(_ at-most", "(_ at-least"):
-        if ext in text:
-            raise ValueError(f"z3-only construct {ext!r} in an exported formula")
-    return text
+    return portable_pb("\n".join(out))
+
+
+_PB_OPS = {"pbeq": "=", "pble": "<=", "pbge": ">=", "at-most": "<=", "at-least": ">="}
+_PB_HEAD = re.compile(r"\(\(_\s+(?:pbeq|pble|pbge|at-most|at-least)\s")
+
+
+def _sexpr_end(text: str, i: int) -> int:
+    """The index just after the s-expression (or atom) that starts at ``text[i]``."""
+    if text[i] != "(":
+        j = i
+        while j < len(text) and text[j] not in " \t\n()":
+            j += 1
+        return j
+    depth = 0
+    j = i
+    while True:
+        ch = text[j]
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+            if depth == 0:
+                return j + 1
+        elif ch == "|":  # a quoted symbol
+            j = text.index("|", j + 1)
+        j += 1
+
+
+def portable_pb(text: str) -> str:
+    """Rewrite every pseudo-Boolean application of z3's printer as standard SMT-LIB:
+    ``((_ pbeq k c1 .. cn) a1 .. an)`` -> ``(= (+ (ite a1 c1 0) .. (ite an cn 0)) k)``, and
+    ``pble`` / ``pbge`` / ``at-most`` / ``at-least`` with ``<=`` / ``>=`` (unit coefficients for
+    the last two)."""
+    out = []
+    i = 0
+    while True:
+        m = _PB_HEAD.search(text, i)
+        if m is None:
+            out.append(text[i:])
+            return "".join(out)
+        j = m.start()
+        out.append(text[i:j])
+        end = _sexpr_end(text, j)
+        out.append(_rewrite_pb(text[j:end]))
+        i = end
+
+
+def _rewrite_pb(app: str) -> str:
+    head_end = app.index(")") + 1  # "((_ name k c1 ..)" has no nested parentheses
+    _, name, k, *coeffs = app[2:head_end - 1].split()
+    args = []
+    p = head_end
+    while True:
+        while app[p] in " \t\n":
+            p += 1
+        if app[p] == ")":
+            break
+        e = _sexpr_end(app, p)
+        args.append(portable_pb(app[p:e]))
+        p = e
+    coeffs = coeffs or ["1"] * len(args)
+    terms = [f"(ite {a} {c} 0)" for a, c in zip(args, coeffs)]
+    total = terms[0] if len(terms) == 1 else f"(+ {' '.join(terms)})"
+    return f"({_PB_OPS[name]} {total} {k})"
 
 
 # ---------------------------------------------------------------------------------------
@@ -227,6 +297,8 @@ class Cvc5Backend:
             raise SolverUnavailable("cvc5 is not installed (pip install cvc5)")
         self.memory_mb = memory_mb
         self.declared: set[str] = set()
+        self.pending: list[str] = []
+        self.logic: str | None = None
         self.dead: Answer | None = None  # set once the worker is gone: every later check answers it
         cmd = [sys.executable, "-m", "verifier.smt.cvc5_worker", str(int(memory_mb) if memory_mb else 0)]
         env = dict(os.environ)
@@ -235,7 +307,10 @@ class Cvc5Backend:
         self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                      env=env, text=True, bufsize=1)
         hello = self._call(None, 60.0)
-        if hello.get("error") or not hello.get("ready"):
+        if hello.get("memory_error") or (hello.get("died") and hello.get("memory")):
+            self._kill()  # too little memory even to load cvc5: every check answers the cap
+            self.dead = Answer("unknown", f"cvc5 cannot start under the memory cap of {memory_mb} MB", "memory")
+        elif hello.get("error") or not hello.get("ready"):
             self._kill()
             raise SolverUnavailable(f"the cvc5 worker did not start: {hello.get('error') or hello}")
 
@@ -302,8 +377,19 @@ class Cvc5Backend:
         return self.dead
 
     def _script(self, text: str) -> None:
-        if self.dead is not None:
+        self.pending.append(text)
+
+    def _flush(self) -> None:
+        """Send the text added since the last check.  Before the first check the logic is set
+        from it: cvc5 is much faster told QF_LIA (Booleans and integers) than ALL, and only the
+        frame strings of Section 2 bring bit-vectors (QF_BVLIA)."""
+        if self.dead is not None or not self.pending:
             return
+        text = "\n".join(self.pending)
+        self.pending = []
+        if self.logic is None:
+            self.logic = "QF_BVLIA" if re.search(r"BitVec|#b[01]|\(concat |\(bvu", text) else "QF_LIA"
+            text = f"(set-logic {self.logic})\n" + text
         self._gone(self._call({"op": "script", "text": text}, None), None)
 
     # -- the backend interface ---------------------------------------------------------------
@@ -319,6 +405,7 @@ class Cvc5Backend:
 
     def check(self, seconds: float | None) -> Answer:
         interrupts.checkpoint()
+        self._flush()
         if self.dead is not None:
             return self.dead
         if seconds is not None and seconds <= 0:
@@ -337,6 +424,8 @@ class Cvc5Backend:
 
     def true_keys(self, bools: dict) -> list:
         names = {k: str(b) for k, b in bools.items()}
+        if self.pending:
+            raise RuntimeError("cvc5: a model asked for after new assertions")
         reply = self._call({"op": "values", "names": sorted(set(names.values()))}, 600.0)
         if self._gone(reply, None) is not None or "values" not in reply:
             raise RuntimeError(f"cvc5 gave no model: {reply}")

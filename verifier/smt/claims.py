@@ -72,9 +72,7 @@ def observation6(e: Encoding):
                     continue
                 e.equal_key_strings_give_automorphism(W, H)
                 axis = [(x, y) for x in range(W + 1) for y in range(H + 1) if phi((x, y)) == (x, y)]
-                views = [e.view_index(W, H, v) for v in axis]
-                distinct = _all(views[i] != views[j] for i in range(len(views)) for j in range(i + 1, len(views)))
-                opts.append(z3.And(e.single_reflection(phi), e.mer_is(W, H), distinct))
+                opts.append(z3.And(e.single_reflection(phi), e.mer_is(W, H), e.views_distinct(W, H, axis)))
     return hyp, _any(opts)
 
 
@@ -144,13 +142,12 @@ def definition10(e: Encoding):
     P = e.B
     region = [(x, y) for x in range(-P, e.B + P) for y in range(-P, e.B + P)]
     inter = {v: e.define_bool(f"inter_{v[0]}_{v[1]}", e.in_every_med(v)) for v in region}
-    ulo = e.set_min(inter, lambda v: rotated(v)[0], "Iulo")
-    uhi = e.set_max(inter, lambda v: rotated(v)[0], "Iuhi")
-    wlo = e.set_min(inter, lambda v: rotated(v)[1], "Iwlo")
-    whi = e.set_max(inter, lambda v: rotated(v)[1], "Iwhi")
+    ulo, uhi = e.extreme(inter, "u", "lo", "Iulo"), e.extreme(inter, "u", "hi", "Iuhi")
+    wlo, whi = e.extreme(inter, "w", "lo", "Iwlo"), e.extreme(inter, "w", "hi", "Iwhi")
     nonempty = _any(inter.values())
-    full = _all(z3.Implies(z3.And(ulo <= rotated(v)[0], rotated(v)[0] <= uhi,
-                                  wlo <= rotated(v)[1], rotated(v)[1] <= whi), inter[v]) for v in region)
+    within = {v: z3.And(e.reaches("Iulo", rotated(v)[0]), e.reaches("Iuhi", rotated(v)[0]),
+                        e.reaches("Iwlo", rotated(v)[1]), e.reaches("Iwhi", rotated(v)[1])) for v in region}
+    full = _all(z3.Implies(within[v], inter[v]) for v in region)
     return TRUE, z3.And(nonempty, full)
 
 
@@ -451,6 +448,11 @@ extremes of the robots, umin/umax of u = x + y and wmin/wmax of w = x - y: they 
 eccentricities, enclosing diamonds, V_M and G_M, and the eccentricity of a node v is
 max(u_v - umin, umax - u_v, w_v - wmin, wmax - w_v) (Manhattan distance is the larger of the
 differences in u and w).  tests/test_smt_claims.py checks the tag on sample configurations."""
+
+
+SYMMETRY_BREAKING = frozenset({"observation 5", "observation 6"})
+"""Entries whose search keeps only the lexicographically largest of the 8 images of a
+configuration (:meth:`verifier.smt.fast.FastEncoding.lex_leader`; the rotated encoding only)."""
 
 
 def robots_needed(claim_id: str, lo: int, hi: int) -> int | None:

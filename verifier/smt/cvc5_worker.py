@@ -2,7 +2,8 @@
 
 Reads one JSON request per line on stdin and answers one JSON line on stdout:
 
-* ``{"op": "script", "text": SMT-LIB}`` -- declarations, assertions, ``(push 1)``, ``(pop 1)``;
+* ``{"op": "script", "text": SMT-LIB}`` -- ``(set-logic ..)`` first, then declarations,
+  assertions, ``(push 1)``, ``(pop 1)``;
 * ``{"op": "check", "ms": N}`` -- check-sat with cvc5's ``tlimit-per`` = N ms (0: no limit):
   ``{"status": "sat" | "unsat" | "unknown", "reason": ...}``;
 * ``{"op": "values", "names": [...]}`` -- the model's value of the named Boolean constants;
@@ -47,13 +48,16 @@ def main(argv: list[str]) -> int:
         solver = cvc5.Solver(tm)
         solver.setOption("produce-models", "true")
         solver.setOption("incremental", "true")
-        solver.setLogic("ALL")
         symbols = cvc5.SymbolManager(tm)
     except MemoryError:
         reply({"memory_error": True})
         return 1
-    except Exception as exc:  # e.g. cvc5 missing
-        reply({"error": f"{type(exc).__name__}: {exc}"})
+    except Exception as exc:  # e.g. cvc5 missing; a library that cannot be mapped: no address space left
+        msg = f"{type(exc).__name__}: {exc}"
+        if "failed to map segment" in msg or "Cannot allocate memory" in msg:
+            reply({"memory_error": True})
+        else:
+            reply({"error": msg})
         return 1
     reply({"ready": True})
     for line in sys.stdin:

@@ -70,8 +70,8 @@ def count(bs) -> z3.ArithRef:
     return z3.Sum([b2i(b) for b in bs]) if bs else z3.IntVal(0)
 
 
-# Cardinality constraints in standard SMT-LIB (a sum of 0/1 terms compared with a constant),
-# not z3's pseudo-Boolean extension, so that cvc5 reads the same formulas (backends.smtlib).
+# Cardinality constraints: z3's pseudo-Boolean constraints (z3 propagates them much better than
+# sums of 0/1 terms); backends.smtlib prints them as such sums for cvc5.
 def at_most(bs, k: int):
     """At most k of the Booleans ``bs`` are true."""
     bs = list(bs)
@@ -81,7 +81,7 @@ def at_most(bs, k: int):
         return z3.BoolVal(False)
     if k == 0:
         return z3.And([z3.Not(b) for b in bs])
-    return count(bs) <= k
+    return z3.PbLe([(b, 1) for b in bs], k)
 
 
 def at_least(bs, k: int):
@@ -93,7 +93,7 @@ def at_least(bs, k: int):
         return z3.BoolVal(False)
     if k == 1:
         return z3.Or(bs)
-    return count(bs) >= k
+    return z3.PbGe([(b, 1) for b in bs], k)
 
 
 def exactly(bs, k: int):
@@ -105,7 +105,7 @@ def exactly(bs, k: int):
         return z3.And([z3.Not(b) for b in bs]) if bs else z3.BoolVal(True)
     if k == len(bs):
         return z3.And(bs)
-    return count(bs) == k
+    return z3.PbEq([(b, 1) for b in bs], k)
 
 
 @lru_cache(maxsize=None)
@@ -183,6 +183,20 @@ class Encoding:
         self.constraints.append(z3.Implies(z3.Or(list(sel.values())),
                                            z3.Or([z3.And(s, m == val(v)) for v, s in sel.items()])))
         return m
+
+    def extreme(self, sel: dict, coord: str, end: str, name: str) -> z3.ArithRef:
+        """min (end 'lo') / max ('hi') of u = x + y (coord 'u') or w = x - y ('w') over the nodes v
+        with sel[v] (defined when some node is selected)."""
+        i = 0 if coord == "u" else 1
+        f = self.set_min if end == "lo" else self.set_max
+        e = f(sel, lambda v: rotated(v)[i], name)
+        self._cache[("_extreme", name)] = (e, end)
+        return e
+
+    def reaches(self, name: str, t: int):
+        """For the extreme ``name`` (made by :meth:`extreme`): min <= t ('lo') or max >= t ('hi')."""
+        e, end = self._cache[("_extreme", name)]
+        return e <= t if end == "lo" else e >= t
 
     # -- robot counts -------------------------------------------------------------------------
     @_memo
@@ -403,18 +417,12 @@ class Encoding:
     @_memo
     def robot_extent(self, coord: str, end: str) -> z3.ArithRef:
         """min/max of u = x + y (coord 'u') or w = x - y (coord 'w') over the robots."""
-        i = 0 if coord == "u" else 1
-        sel = {v: self.r[v] for v in self.nodes}
-        f = self.set_min if end == "lo" else self.set_max
-        return f(sel, lambda v: rotated(v)[i], f"R{coord}{end}")
+        return self.extreme({v: self.r[v] for v in self.nodes}, coord, end, f"R{coord}{end}")
 
     @_memo
     def vm_extent(self, coord: str, end: str) -> z3.ArithRef:
         """min/max of u or w over the min-max nodes."""
-        i = 0 if coord == "u" else 1
-        sel = {v: self.mm(v) for v in self.nodes}
-        f = self.set_min if end == "lo" else self.set_max
-        return f(sel, lambda v: rotated(v)[i], f"V{coord}{end}")
+        return self.extreme({v: self.mm(v) for v in self.nodes}, coord, end, f"V{coord}{end}")
 
     def ir_bound(self, name: str) -> z3.ArithRef:
         """A bound of IR(R) (Definition 10): [max u_c - k, min u_c + k] x [max w_c - k, min w_c + k]
@@ -884,6 +892,11 @@ class Encoding:
             z3.And([z3.Implies(s, m <= frames[j][2][v]) for j, s in sel.items()]),
             z3.Or([z3.And(s, m == frames[j][2][v]) for j, s in sel.items()]))))
         return m
+
+    def views_distinct(self, W: int, H: int, nodes) -> z3.BoolRef:
+        """Given MER = [0,W]x[0,H]: the nodes have pairwise different views (first components)."""
+        views = [self.view_index(W, H, v) for v in nodes]
+        return z3.And([views[i] != views[j] for i in range(len(views)) for j in range(i + 1, len(views))] or [True])
 
     # -- helpers for claims ------------------------------------------------------------------------------
     def nearest_neighbours_to_boundary(self, c: Node, name: str) -> list[Node]:

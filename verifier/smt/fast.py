@@ -67,32 +67,55 @@ class FastEncoding(Encoding):
     mode = "fast"
 
     # -- rotated extremes: eccentricity, radius, V_M ---------------------------------------------
-    @_memo
-    def _extent_values(self, coord: str, end: str):
-        """The extreme as one-hot Booleans over its possible values (diagonal lines of the box):
-        ``is_[a]`` iff some robot lies on the line coord = a and none beyond it."""
+    def _onehot_extreme(self, sel: dict, coord: str, end: str, name: str):
+        """The extreme of u (or w) over the nodes v with ``sel[v]``, as one-hot Booleans over its
+        possible values (diagonal lines): ``is_[a]`` iff a selected node lies on the line
+        coord = a and none beyond it."""
         i = 0 if coord == "u" else 1
-        vals = sorted({rotated(v)[i] for v in self.nodes}, reverse=(end == "hi"))  # the far end first
-        line = {a: z3.Or([self.r[v] for v in self.nodes if rotated(v)[i] == a]) for a in vals}
-        is_, beyond = {}, z3.BoolVal(False)
-        for a in vals:  # from the far end inwards
-            is_[a] = self.define_bool(f"E{coord}{end}{a}", z3.And(line[a], z3.Not(beyond)))
-            beyond = z3.Or(beyond, line[a])
+        vals = sorted({rotated(v)[i] for v in sel}, reverse=(end == "hi"))  # the far end first
+        line = {a: [] for a in vals}
+        for v, b in sel.items():
+            line[rotated(v)[i]].append(b)
+        is_, reach, beyond = {}, {}, z3.BoolVal(False)
+        for a in vals:
+            on = z3.Or(line[a])
+            is_[a] = self.define_bool(f"{name}{a}", z3.And(on, z3.Not(beyond)))
+            beyond = self.define_bool(f"{name}b{a}", z3.Or(beyond, on))
+            reach[a] = beyond
+        self._cache[("_reach", name)] = (reach, vals)
         return is_
+
+    def reaches(self, name: str, t: int):
+        """For the extreme ``name`` (made by :meth:`extreme`): min <= t (a 'lo' extreme) or
+        max >= t ('hi'), as a Boolean: some selected node lies at t or beyond."""
+        reach, vals = self._cache[("_reach", name)]
+        if t in reach:
+            return reach[t]
+        lo_end = vals[0] < vals[-1]  # ascending: a 'lo' extreme
+        beyond = [a for a in vals if (a <= t if lo_end else a >= t)]
+        return reach[max(beyond) if lo_end else min(beyond)] if beyond else z3.BoolVal(False)
+
+    def extreme(self, sel: dict, coord: str, end: str, name: str) -> z3.ArithRef:
+        """min / max of u or w over the selected nodes (defined when some node is selected),
+        through one-hot values: the solver reasons on Booleans, not on N inequalities."""
+        is_ = self._onehot_extreme(sel, coord, end, name)
+        self._cache[("_onehot", name)] = is_
+        e = self.fresh_int(name)
+        self.constraints.append(z3.And([z3.Implies(b, e == a) for a, b in is_.items()]))
+        return e
 
     @_memo
     def robot_extent(self, coord: str, end: str) -> z3.ArithRef:
-        """min/max of u = x + y or w = x - y over the robots, from the one-hot values."""
-        is_ = self._extent_values(coord, end)
-        e = self.fresh_int(f"R{coord}{end}")
-        self.constraints.append(z3.And([z3.Implies(b, e == a) for a, b in is_.items()]))
-        self.constraints.append(z3.Or(list(is_.values())))
+        """min/max of u = x + y or w = x - y over the robots (R is never empty)."""
+        e = self.extreme(self.r, coord, end, f"R{coord}{end}")
+        self.constraints.append(z3.Or(list(self._cache[("_onehot", f"R{coord}{end}")].values())))
         return e
 
     @_memo
     def extent_odd(self, coord: str, end: str):
         """The extreme is odd."""
-        return z3.Or([b for a, b in self._extent_values(coord, end).items() if a % 2])
+        self.robot_extent(coord, end)
+        return z3.Or([b for a, b in self._cache[("_onehot", f"R{coord}{end}")].items() if a % 2])
 
     def _ext(self):
         return (self.robot_extent("u", "lo"), self.robot_extent("u", "hi"),
@@ -151,10 +174,7 @@ class FastEncoding(Encoding):
     @_memo
     def med_centre_extent(self, coord: str, end: str):
         """min/max of u or w over the centres of the MEDs."""
-        i = 0 if coord == "u" else 1
-        sel = {c: self.med(c) for c in self.nodes}
-        f = self.set_min if end == "lo" else self.set_max
-        return f(sel, lambda c: rotated(c)[i], f"M{coord}{end}")
+        return self.extreme({c: self.med(c) for c in self.nodes}, coord, end, f"M{coord}{end}")
 
     @_memo
     def in_every_med(self, v: Node):
@@ -246,12 +266,38 @@ class FastEncoding(Encoding):
         raise ValueError(g_name)
 
     @_memo
-    def invariant(self, g_name: str):
-        """R is invariant under the member of g that maps its MER onto itself (R = T_g)."""
-        if g_name == "rot270":  # phi(R) = R iff phi^-1(R) = R, and rot270 = rot90^-1
-            return self.invariant("rot90")
+    def _invariant(self, g_name: str):
         T = self.image(g_name)
         return self.define_bool(f"inv_{g_name}", z3.And([self.r[v] == T[v] for v in self.nodes]))
+
+    def invariant(self, g_name: str):
+        """R is invariant under the member of g that maps its MER onto itself (R = T_g)."""
+        self._invariance_facts()
+        return self._invariant(g_name)
+
+    @_memo
+    def _invariance_facts(self):
+        """Implied constraints (facts about the encoded objects, not assumptions): an
+        automorphism maps the set of robots onto itself, so it maps the robots' rotated
+        extremes onto each other.  In (u, w) the members of the point symmetries for the MER
+        [0, W] x [0, H] act as flip_x: (u, w) -> (W - w, W - u); flip_y: (H + w, u - H);
+        rot180: (W + H - u, W - H - w); diag: (u, -w); anti (W = H): (2W - u, w);
+        rot90 (W = H): (W + w, W - u) and rot270 its inverse.  Stated so that the solver need not
+        rediscover them cell by cell."""
+        umin, umax, wmin, wmax = self._ext()
+        W, H = self._side_value(0), self._side_value(1)
+        facts = {
+            "flip_x": z3.And(umin == W - wmax, umax == W - wmin),
+            "flip_y": z3.And(umin == H + wmin, umax == H + wmax),
+            "rot180": z3.And(umin + umax == W + H, wmin + wmax == W - H),
+            "diag": wmin == -wmax,
+            "anti": z3.And(W == H, umin + umax == 2 * W),
+            "rot90": z3.And(W == H, umin == W + wmin, umax == W + wmax),
+            "rot270": z3.And(W == H, umin == W - wmax, umax == W - wmin),
+        }
+        for g, f in facts.items():
+            self.constraints.append(z3.Implies(self._invariant(g), f))
+        return True
 
     _NONTRIVIAL = tuple(g.name for g in SYMMETRIES if g is not IDENTITY)
     _ROTATIONS = ("rot90", "rot180", "rot270")
@@ -338,6 +384,19 @@ class FastEncoding(Encoding):
                      z3.And(self.invariant("rot180"), z3.Or(odd_w, odd_h)),
                      z3.And(z3.Or(self.invariant("rot90"), self.invariant("rot270")), odd_w))
 
+    # -- symmetry breaking -------------------------------------------------------------------------
+    @_memo
+    def lex_leader(self):
+        """R's MER is at least as wide as high and R is the largest of its images T_g with that
+        shape (padded to the box, read column by column as the frame strings are): the identity
+        frame is then a key frame.  Every image of a configuration is a configuration with the
+        same answers to every registered claim (tests/test_smt_claims.py checks the invariance of
+        the Python predicates under the 8 symmetries), and the images of R that are at least as
+        wide as high are the same set for each of them, so one of them has this property: a
+        search may keep only it (up to 8 times fewer configurations, the verdict unchanged)."""
+        return z3.And(self.admissible("id"), *[z3.Implies(self.admissible(g.name), self.string_geq("id", g.name))
+                                               for g in SYMMETRIES if g is not IDENTITY])
+
     # -- frame strings, key frames and views ----------------------------------------------------------
     @_memo
     def admissible(self, g_name: str):
@@ -351,17 +410,34 @@ class FastEncoding(Encoding):
         self.constraints.append(z3.And([z3.Implies(self.side_is(axis, a), v == a) for a in range(self.B)]))
         return v
 
-    @_memo
-    def _padded_string(self, g_name: str):
+    def _padded_cells(self, g_name: str) -> list:
+        """The image T_g padded to the box, in string order (column by column, upwards)."""
         T = self.image(g_name)
-        bits = [z3.If(T[(x, y)], z3.BitVecVal(1, 1), z3.BitVecVal(0, 1)) for x in range(self.B) for y in range(self.B)]
-        return bits[0] if len(bits) == 1 else z3.Concat(*bits)
+        return [T[(x, y)] for x in range(self.B) for y in range(self.B)]
+
+    @_memo
+    def _equal_prefix(self, a: str, b: str) -> list:
+        """E[i]: the padded strings of frames a and b agree on their first i cells (a < b)."""
+        sa, sb = self._padded_cells(a), self._padded_cells(b)
+        E = [z3.BoolVal(True)]
+        for i, (p, q) in enumerate(zip(sa, sb)):
+            E.append(self.define_bool(f"eq_{a}_{b}_{i}", z3.And(E[-1], p == q)))
+        return E
+
+    @_memo
+    def string_geq(self, a: str, b: str):
+        """The padded string of frame a is lexicographically >= that of frame b (a Boolean
+        comparator: equal, or equal up to a cell where a has a robot and b none)."""
+        if a == b:
+            return z3.BoolVal(True)
+        E = self._equal_prefix(*sorted((a, b)))
+        sa, sb = self._padded_cells(a), self._padded_cells(b)
+        return self.define_bool(f"geq_{a}_{b}", z3.Or(E[-1], *[z3.And(E[i], sa[i], z3.Not(sb[i])) for i in range(len(sa))]))
 
     @_memo
     def frame_key(self, g_name: str):
         """Frame g is a key frame: admissible, and its string is the largest of the admissible ones."""
-        s = self._padded_string(g_name)
-        geq = [z3.Implies(self.admissible(h), z3.UGE(s, self._padded_string(h))) for h in (g.name for g in SYMMETRIES)
+        geq = [z3.Implies(self.admissible(h), self.string_geq(g_name, h)) for h in (g.name for g in SYMMETRIES)
                if h != g_name]
         return self.define_bool(f"key_{g_name}", z3.And(self.admissible(g_name), *geq))
 
@@ -371,6 +447,13 @@ class FastEncoding(Encoding):
         keys = [self.frame_key(n) for n in names]
         # implied: finitely many strings have a maximum, so some frame is a key frame
         self.constraints.append(z3.Or(keys))
+        # implied: two key frames carry equal strings, cell by cell (antisymmetry of >=), stated
+        # so that the solver need not rediscover it through the comparators
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                Ta, Tb = self.image(a), self.image(b)
+                self.constraints.append(z3.Implies(z3.And(self.frame_key(a), self.frame_key(b)),
+                                                   z3.And([Ta[v] == Tb[v] for v in self.nodes])))
         return True
 
     def key_frame(self, W: int, H: int, j: int):
@@ -406,6 +489,32 @@ class FastEncoding(Encoding):
                 self.constraints.append(z3.Implies(z3.And(self.frame_key(gi.name), self.frame_key(gj.name)),
                                                    self.invariant(g.name)))
         return True
+
+
+    def views_distinct(self, W: int, H: int, nodes) -> z3.BoolRef:
+        """Given MER = [0,W]x[0,H]: the nodes have pairwise different views, without integer
+        views.  In each frame the index of a node is a constant and different nodes have
+        different indices, so two views (least index over the key frames) coincide iff some
+        key frames g, g' give v and v' the same index c and no key frame gives either a
+        smaller one; the pairs (g, v), (g', v') with equal constant indices are found here."""
+        self._key_frames_defined()
+        frames = self._frames(W, H)
+        by_index: dict[int, list] = {}
+        for g, _, idx in frames:
+            for v in nodes:
+                by_index.setdefault(idx[v], []).append((g.name, v))
+
+        def least(gname, v, c):  # frame gname gives v its least index c among the key frames
+            return z3.And(self.frame_key(gname), *[z3.Not(self.frame_key(h.name)) for h, _, idx in frames
+                                                    if idx[v] < c])
+
+        clashes = []
+        for c, hits in by_index.items():
+            for i, (g1, v1) in enumerate(hits):
+                for g2, v2 in hits[i + 1:]:
+                    if v1 != v2:
+                        clashes.append(z3.And(least(g1, v1, c), least(g2, v2, c)))
+        return z3.Not(z3.Or(clashes)) if clashes else z3.BoolVal(True)
 
 
 def make_encoding(box: int, mode: str = "fast", **kw) -> Encoding:

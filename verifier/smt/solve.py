@@ -42,8 +42,8 @@ from .. import interrupts
 from ..config import Configuration
 from ..registry import Claim
 from ..verdict import EncodingBug, SolverDisagreement, Verdict
-from .backends import Answer, CapReached, Z3MemoryCap, is_out_of_memory, make_backend
-from .claims import ENCODERS, robots_needed
+from .backends import Answer, CapReached, Z3MemoryCap, _text, is_out_of_memory, make_backend
+from .claims import ENCODERS, SYMMETRY_BREAKING, robots_needed
 from .encoding import exactly
 from .fast import make_encoding
 
@@ -72,6 +72,8 @@ def build(claim: Claim, box: int, encoding: str = DEFAULT_ENCODING, deadline: fl
     enc = make_encoding(box, encoding)
     enc.deadline = deadline
     out = ENCODERS[claim.id](enc)
+    if hasattr(enc, "lex_leader") and claim.id in SYMMETRY_BREAKING:
+        enc.constraints.append(enc.lex_leader())
     if claim.kind == "existential":
         return Built(enc, claim.kind, None, None, out)
     hyp, concl = out
@@ -317,7 +319,7 @@ def _check(claim, box, robots, timeout, encoding, minimise, decoder, memory, sol
         except (z3.Z3Exception, MemoryError) as exc:
             if not is_out_of_memory(exc):
                 raise
-            fields.update(verdict="unknown", detail=_unknown_detail(Answer("unknown", str(exc), "memory"), caps, "build"))
+            fields.update(verdict="unknown", detail=_unknown_detail(Answer("unknown", _text(exc), "memory"), caps, "build"))
     d = fields.get("detail")
     if fields["verdict"] == "unknown" and isinstance(d, dict):
         notes.append(f"{solver}: {d['reason']}")
