@@ -7,6 +7,7 @@ import sys
 
 import click
 
+from . import interrupts
 from .config import ConfigError, Configuration, parse_config
 
 
@@ -39,8 +40,11 @@ class OneLineErrors(click.Group):
 
     def main(self, *args, **kwargs):
         kwargs["standalone_mode"] = False
+        interrupts.install()
         try:
             rv = super().main(*args, **kwargs)
+        except KeyboardInterrupt as exc:  # raised outside click's own handling
+            _interrupted(exc)
         except click.UsageError as exc:
             hint = f" (see 'verify {exc.ctx.command_path.split(' ', 1)[1]} --help')" if exc.ctx and " " in exc.ctx.command_path else ""
             click.echo(f"Error: {exc.format_message()}{hint}", err=True)
@@ -48,12 +52,21 @@ class OneLineErrors(click.Group):
         except click.ClickException as exc:
             exc.show()
             sys.exit(exc.exit_code)
-        except click.Abort:
+        except click.Abort as exc:
+            if isinstance(exc.__cause__, KeyboardInterrupt):
+                _interrupted(exc.__cause__)
             click.echo("Aborted!", err=True)
             sys.exit(1)
         if isinstance(rv, int):  # --help / --version end with click's Exit code
             sys.exit(rv)
         return rv
+
+
+def _interrupted(exc: KeyboardInterrupt) -> None:
+    """Ctrl-C: one line saying what was kept, exit status 130 (never a verdict)."""
+    msg = getattr(exc, "message", "") or "nothing was written"
+    click.echo(f"Interrupted (Ctrl-C): {msg}.", err=True)
+    sys.exit(interrupts.EXIT_STATUS)
 
 
 @click.group(cls=OneLineErrors, context_settings={"help_option_names": ["-h", "--help"]})

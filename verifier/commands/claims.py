@@ -18,13 +18,14 @@ from pathlib import Path
 import click
 
 from ..analysis import picture
-from ..checkers import (MAX_BOX, METHODS, MethodDisagreement, SMTUnavailable, check, mer_side,
-                        robot_range)
+from ..checkers import (DEFAULT_MEMORY, DEFAULT_TIMEOUT, MAX_BOX, METHODS, SOLVERS, MethodDisagreement,
+                        SMTUnavailable, check, mer_side, robot_range)
 from ..config import Configuration
 from ..definitions import gm_class, minmax_nodes
 from ..registry import Claim, UnknownClaim, all_claims, get_claim
 from ..symmetry import automorphisms
-from ..verdict import EncodingBug, Verdict
+from ..interrupts import Interrupted
+from ..verdict import EncodingBug, SolverDisagreement, Verdict
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
 SECTION_TITLES = {
@@ -109,14 +110,20 @@ def slug(claim_id: str) -> str:
     return re.sub(r"[^a-z0-9.]+", "-", claim_id.lower()).strip("-")
 
 
-def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bool) -> Verdict:
+def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bool, solver: str = "z3",
+              memory=DEFAULT_MEMORY) -> Verdict:
     """check() with its library errors turned into CLI errors."""
     try:
-        return check(claim, box, method=method, robots=robots, timeout=timeout, progress=progress)
+        return check(claim, box, method=method, robots=robots, timeout=timeout, progress=progress, solver=solver,
+                     memory=memory)
     except SMTUnavailable as exc:
         raise UserError(f"{exc}; use --method enum") from None
-    except (MethodDisagreement, EncodingBug) as exc:
+    except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
         raise CheckerBug(str(exc)) from None
+    except RuntimeError as exc:  # a solver that cannot be started (cvc5 missing)
+        if "cvc5" in str(exc):
+            raise UserError(str(exc)) from None
+        raise
 
 
 # ---------------------------------------------------------------------------------------
@@ -281,15 +288,28 @@ def show_verdict(claim: Claim, v: Verdict) -> None:
         click.echo(f"  ({LEGEND})")
 
 
+def _cap_options(f):
+    """--timeout, --memory and --solver (shared by `verify CLAIM` and `verify claims`)."""
+    f = click.option("--solver", type=click.Choice(SOLVERS), default="z3", show_default=True,
+                     help="SMT solver: z3, cvc5, or both on the same formulas (they must agree).")(f)
+    f = click.option("--memory", type=click.IntRange(min=1), default=DEFAULT_MEMORY, show_default=True, metavar="MB",
+                     help="Memory cap of a solver's check, in megabytes; past it the verdict is 'unknown' "
+                          "(the JSON names the cap).")(f)
+    f = click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=DEFAULT_TIMEOUT,
+                     show_default=True, metavar="S",
+                     help="Time cap in seconds of one claim's check by one solver (building, every query, the "
+                          "shrinking) and of an enumeration; past it the verdict is 'unknown' (the JSON names the cap).")(f)
+    return f
+
+
 def _claim_options(f):
     f = click.option("--export", "export_dir", type=click.Path(file_okay=False), default=None,
                      help="Write the counterexample / witness as JSON and SVG into DIR.")(f)
     f = click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")(f)
-    f = click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
-                     help="Seconds for the solver (all its queries) or for the whole enumeration; then 'unknown'.")(f)
+    f = _cap_options(f)
     f = click.option("--robots", default=None, metavar="N|A-B", help="Number of robots, or an inclusive range.")(f)
     f = click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True,
-                     help="smt (z3), enum (every configuration up to symmetry), or both (must agree).")(f)
+                     help="smt (the solver of --solver), enum (every configuration up to symmetry), or both (must agree).")(f)
     f = click.option("--box", type=int, default=None,
                      help="Side of the box (nodes); default 7, or 4 for the algorithm's claims.")(f)
     f = click.option("--scheduler", type=click.Choice(["async", "ssync", "fsync"]), default="async", show_default=True,
@@ -364,7 +384,8 @@ def make_claim_command(word: str) -> click.Command:
     @click.command(name=word)
     @click.argument("number")
     @_claim_options
-    def command(number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers):
+    def command(number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
+                memory):
         from specs.claims_algorithm import ALGORITHM_CLAIMS
 
         cid = " ".join(f"{word} {number}".lower().split())
@@ -379,7 +400,7 @@ def make_claim_command(word: str) -> click.Command:
         rng = parse_robots(robots)
         validate_box(box, rng)
         validate_enum_size([claim], box, method, rng)
-        v = run_check(claim, box, method, rng, timeout, progress=not as_json)
+        v = run_check(claim, box, method, rng, timeout, progress=not as_json, solver=solver, memory=memory)
         path = write_counterexample(v, claim, Path(export_dir)) if export_dir else None
         if as_json:
             out = v.to_json()
@@ -569,15 +590,14 @@ def rerender(out: Path) -> int:
 @click.option("--box", type=int, default=None, help="Run every entry at this box and write the results.")
 @click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True)
 @click.option("--robots", default=None, metavar="N|A-B", help="Number of robots, or an inclusive range.")
-@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
-              help="Seconds per entry: for the solver (all its queries) or for the enumeration.")
+@_cap_options
 @click.option("--only", "only", multiple=True, metavar="ID",
               help="Run only these entries (repeatable), e.g. --only 'lemma 12'.")
 @click.option("--render-only", is_flag=True, help="Only rewrite the explanations and claims-by-box.md from claims-by-box.json.")
 @click.option("--resume", is_flag=True, help="Skip the entries this run (same method, box, robots) already decided.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default="results", show_default=True,
               help="Directory of claims-by-box.json, claims-by-box.md and counterexamples/.")
-def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
+def claims(box, method, robots, only, render_only, resume, out_dir, timeout, memory, solver):
     """List every registered claim, or (with --box) check them all and write the results.
 
     Results are merged into OUT/claims-by-box.json and OUT/claims-by-box.md after every entry (a record
@@ -620,35 +640,35 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir):
         click.echo(f"resuming {run}: {len(done)} entries already done, {len(selected)} to go")
     failures = []
     t0 = time.monotonic()
-    for i, c in enumerate(selected, 1):
-        lo, hi = robot_range(c, box, rng)
-        if lo > hi:
-            click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} skipped: needs at least {c.min_robots} robots, "
-                       f"the bound allows {rng[1] if rng else box * box}")
-            continue
-        try:
+    written = 0
+    c = None
+    try:
+        for i, c in enumerate(selected, 1):
+            lo, hi = robot_range(c, box, rng)
+            if lo > hi:
+                click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} skipped: needs at least {c.min_robots} robots, "
+                           f"the bound allows {rng[1] if rng else box * box}")
+                continue
             try:
-                v = check(c, box, method=method, robots=rng, timeout=timeout, progress=True)
+                v = check(c, box, method=method, robots=rng, timeout=timeout, progress=True, solver=solver,
+                          memory=memory)
                 err = None
-            except (MethodDisagreement, EncodingBug) as exc:
+            except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
                 err = str(exc)
-                lo, hi = robot_range(c, box, rng)
                 v = Verdict(claim=c.id, box=box, method=method, verdict="unknown", seconds=0.0,
                             robots=(lo, hi), detail={"reason": f"checker error: {err}"})
                 failures.append(err)
                 click.secho(f"CHECKER DISAGREEMENT / ENCODING BUG: {err}", fg="red", bold=True, err=True)
-        except KeyboardInterrupt:
-            click.echo(f"interrupted at {c.id}; {i - 1} entries written to {out}", err=True)
-            break
-        cx = write_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
-        rec = record_of(c, v, run, rng, cx)
-        rec["error"] = err
-        merge_record(rec, out)
-        mark = "" if v.verdict == "holds" else "  <--"
-        click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
-        if isinstance(v.detail, dict) and v.detail.get("interrupted"):
-            click.echo(f"interrupted at {c.id}; {i} entries written to {out}", err=True)
-            break
+            cx = write_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
+            rec = record_of(c, v, run, rng, cx)
+            rec["error"] = err
+            merge_record(rec, out)
+            written += 1
+            mark = "" if v.verdict == "holds" else "  <--"
+            click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
+    except KeyboardInterrupt:
+        raise Interrupted(f"stopped at {c.id if c else 'the start'}; the {written} entries checked before it "
+                          f"are in {out / RUNS_JSON}") from None
     click.echo(f"wrote {out / RUNS_JSON} and {out / RUNS_MD} ({time.monotonic() - t0:.1f} s)")
     if failures:
         raise CheckerBug(f"{len(failures)} entries: " + " | ".join(failures))

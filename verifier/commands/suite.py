@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from ..cli import UserError
+from ..interrupts import Interrupted
 from ..suite import (
     DEFAULT_BOUNDS,
     DEFAULT_RESULTS,
@@ -57,8 +58,10 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
         except SuiteError as exc:
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:
-            raise UserError("interrupted: finished claims are kept in "
-                            f"{Path(results_dir) / ('.partial-' + profile + '.json')}") from None
+            if out_dir is None:
+                raise Interrupted("nothing was written (--check)") from None
+            raise Interrupted("the claims finished before it are kept in "
+                              f"{Path(results_dir) / ('.partial-' + profile + '.json')}") from None
     if check_file:
         diffs = compare(committed, records, profile)
         if only:
