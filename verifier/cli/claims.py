@@ -1,0 +1,330 @@
+"""``verify lemma 12 --box 9`` (and theorem / corollary / observation / definition / remark)
+and ``verify claims [--box B]``: check the registered claims in a bounded box.
+
+Exit status: 0 whatever the verdict; 2 for bad input (one line); 3 when the two methods
+disagree or an SMT model is not confirmed by the Python definitions (a loud error naming
+both verdicts: a bug of one of the checkers, never a verdict).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import click
+
+from ..paper.analysis import picture
+from ..claims.dispatch import (DEFAULT_MEMORY, DEFAULT_TIMEOUT, MAX_BOX, METHODS, SOLVERS, MethodDisagreement,
+                               SMTUnavailable, check, mer_side, robot_range)
+from ..paper.configuration import Configuration
+from ..claims.registry import Claim, UnknownClaim
+from ..claims.verdict import EncodingBug, SolverDisagreement, Verdict
+from ..claims.interrupts import Interrupted
+from ..report.catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim
+from ..report.results import (LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
+                              rerender_box, run_label, write_box_counterexample, write_trace_files)
+from .params import SCHEDULER, CheckerBug, UserError, parse_robots
+
+KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
+
+
+# ---------------------------------------------------------------------------------------
+# option parsing
+# ---------------------------------------------------------------------------------------
+def validate_box(box: int, robots: tuple[int, int] | None) -> None:
+    if box < 1 or box > MAX_BOX:
+        raise UserError(f"bad --box {box}: use a side between 1 and {MAX_BOX}")
+    if robots is not None and robots[0] > box * box:
+        raise UserError(f"bad --robots {robots[0]}-{robots[1]}: a {box}x{box} box holds at most {box * box} robots")
+
+
+ENUM_SCAN_LIMIT = 10**9
+"""An enumeration that would look at more subsets than this is refused (it cannot finish)."""
+
+
+def validate_enum_size(claims: list[Claim], box: int, method: str, robots) -> None:
+    if method != "enum":
+        return
+    from ..paper import enumeration as en
+
+    worst = 0
+    for c in claims:
+        lo, hi = robot_range(c, box, robots)
+        if lo <= hi:
+            worst = max(worst, en.total_to_scan(box, lo, hi))
+    if worst > ENUM_SCAN_LIMIT:
+        raise UserError(f"enumeration at box {box} would look at {worst:.2e} sets; give a smaller --robots range "
+                        f"or use --method smt")
+
+
+def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bool, solver: str = "z3",
+              memory=DEFAULT_MEMORY) -> Verdict:
+    """check() with its library errors turned into CLI errors."""
+    try:
+        return check(claim, box, method=method, robots=robots, timeout=timeout, progress=progress, solver=solver,
+                     memory=memory)
+    except SMTUnavailable as exc:
+        raise UserError(f"{exc}; use --method enum") from None
+    except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
+        raise CheckerBug(str(exc)) from None
+    except RuntimeError as exc:  # a solver that cannot be started (cvc5 missing)
+        if "cvc5" in str(exc):
+            raise UserError(str(exc)) from None
+        raise
+
+
+def ascii_picture(R: Configuration) -> str:
+    return picture(R)
+
+
+# ---------------------------------------------------------------------------------------
+# one claim
+# ---------------------------------------------------------------------------------------
+def show_verdict(claim: Claim, v: Verdict) -> None:
+    click.echo(f"{claim.id}  (Section {claim.section}, {claim.kind})")
+    click.echo(f"statement: {claim.statement}")
+    click.echo(f"reading:   {claim.reading}")
+    for n in claim.notes:
+        click.echo(f"note:      {n}")
+    if claim.alternatives:
+        click.echo(f"other readings: {', '.join(claim.alternatives)}")
+    lo, hi = v.robots or (0, 0)
+    click.echo(f"bound:     box {v.box}x{v.box}, {lo}-{hi} robots on distinct nodes, method {v.method}")
+    extra = []
+    if v.configurations is not None:
+        extra.append(f"{v.configurations} configurations examined")
+    if v.hypothesis_met is not None:
+        extra.append(f"hypothesis met by {v.hypothesis_met}")
+    click.echo(f"verdict:   {v.verdict.upper()}  ({v.seconds:.2f} s{'; ' + ', '.join(extra) if extra else ''})")
+    d = v.detail if isinstance(v.detail, dict) else {}
+    if "enum" in d and "smt" in d:
+        click.echo(f"methods:   enum {d['enum']['verdict']} ({d['enum']['seconds']:.2f} s), "
+                   f"smt {d['smt']['verdict']} ({d['smt']['seconds']:.2f} s)"
+                   + ("" if "unknown" in (d['enum']['verdict'], d['smt']['verdict']) else ": they agree"))
+    for n in v.notes:
+        click.echo(f"note:      {n}")
+    if v.verdict == "unknown" and d.get("reason"):
+        click.echo(f"why:       {d['reason']}")
+    if v.counterexample is not None:
+        R = v.counterexample
+        what = "counterexample" if v.verdict == "counterexample" else "witness"
+        click.echo(f"{what}: {R.n} robots, MER side {mer_side(R)}"
+                   + (f" ({d['minimality']})" if d.get("minimality") else ""))
+        click.echo(f"robots:    {' '.join(f'{x},{y}' for x, y in R.robots())}")
+        if d.get("witness") is not None:
+            click.echo(f"witness:   {json.dumps(d['witness'], default=str)}")
+        click.echo(f"           {describe(R)}")
+        click.echo("")
+        click.echo(ascii_picture(R))
+        click.echo(f"  ({LEGEND})")
+
+
+def _cap_options(f):
+    """--timeout, --memory and --solver (shared by `verify CLAIM` and `verify claims`)."""
+    f = click.option("--solver", type=click.Choice(SOLVERS), default="z3", show_default=True,
+                     help="SMT solver: z3, cvc5, or both on the same formulas (they must agree).")(f)
+    f = click.option("--memory", type=click.IntRange(min=1), default=DEFAULT_MEMORY, show_default=True, metavar="MB",
+                     help="Memory cap of a solver's check, in megabytes; past it the verdict is 'unknown' "
+                          "(the JSON names the cap).")(f)
+    f = click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=DEFAULT_TIMEOUT,
+                     show_default=True, metavar="S",
+                     help="Time cap in seconds of one claim's check by one solver (building, every query, the "
+                          "shrinking) and of an enumeration; past it the verdict is 'unknown' (the JSON names the cap).")(f)
+    return f
+
+
+def _claim_options(f):
+    f = click.option("--export", "export_dir", type=click.Path(file_okay=False), default=None,
+                     help="Write the counterexample / witness as JSON and SVG into DIR.")(f)
+    f = click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")(f)
+    f = _cap_options(f)
+    f = click.option("--robots", default=None, metavar="N|A-B", help="Number of robots, or an inclusive range.")(f)
+    f = click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True,
+                     help="smt (the solver of --solver), enum (every configuration up to symmetry), or both (must agree).")(f)
+    f = click.option("--box", type=int, default=None,
+                     help="Side of the box (nodes); default 7, or 4 for the algorithm's claims.")(f)
+    f = click.option("--scheduler", type=SCHEDULER, default="async", show_default=True,
+                     help="Algorithm claims (Lemmas 25-41, Theorem 3): the scheduler.")(f)
+    f = click.option("--model", "model_name", default="gathering", show_default=True,
+                     help="Algorithm claims: the model under verification (models/registry.py).")(f)
+    f = click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+                     help="Algorithm claims: worker processes.")(f)
+    return f
+
+
+def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir) -> None:
+    """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
+    configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
+    from ..modelcheck.sweep import check_algorithm_claim
+
+    claim = algorithm_claim(cid)
+    box = 4 if box is None else box
+    rng = parse_robots(robots)
+    if rng is not None and rng[0] != rng[1]:
+        raise UserError("an algorithm claim takes a single number of robots (--robots 9)")
+    n = rng[0] if rng else claim.min_robots
+    if box < 1 or n < 1 or n > box * box:
+        raise UserError(f"impossible bound: {n} robots on distinct nodes in a {box}x{box} box")
+    try:
+        from models.registry import load_model
+
+        load_model(model_name, {})
+    except Exception as exc:  # unknown model name
+        raise UserError(f"cannot load model {model_name!r}: {exc}") from None
+    res = check_algorithm_claim(claim, robots=n, box=box, scheduler=scheduler, model=model_name, workers=workers)
+    path = None
+    if export_dir and res.get("trace"):
+        path = write_trace_files(cid, res["trace"], Path(export_dir))
+    if as_json:
+        out = {"claim": cid, "box": box, "method": "model-checker", "verdict": res["verdict"],
+               "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name,
+               "configurations": res["configurations"], "matching": res["matching"], "states": res["states"],
+               "counterexample": ({"robots": res["counterexample"]["robots"], "message": res["counterexample"]["message"],
+                                   "trace": res["trace"]} if res["counterexample"] else None),
+               "statement": claim.statement, "reading": claim.reading, "exported": path}
+        click.echo(json.dumps(out, sort_keys=True, default=str))
+        return
+    click.echo(f"{cid}: {claim.statement}")
+    click.echo(f"reading:   {claim.reading}")
+    click.echo(f"concerns:  {claim.concerns}; {n} robots in a {box}x{box} box, {scheduler}, model {model_name}")
+    click.echo(f"checked:   {res['matching']} of {res['configurations']} initial configurations, {res['states']} states")
+    click.echo(f"verdict:   {res['verdict']}  ({res['seconds']:.2f} s)")
+    if res["counterexample"]:
+        R = Configuration([tuple(p) for p in res["counterexample"]["robots"]])
+        click.echo(f"initial configuration: {' '.join(f'{x},{y}' for x, y in R.robots())}")
+        click.echo(ascii_picture(R))
+        click.echo(f"violation: {res['counterexample']['message']} "
+                   f"({len(res['trace']['events'])} events; confirmed by replay)")
+    if path:
+        click.echo(f"exported:  {path} (and .svg, .tikz; verify replay {path})")
+
+
+def make_claim_command(word: str) -> click.Command:
+    @click.command(name=word)
+    @click.argument("number")
+    @_claim_options
+    def command(number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
+                memory):
+        cid = " ".join(f"{word} {number}".lower().split())
+        if is_algorithm_claim(cid):
+            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir)
+            return
+        box = 7 if box is None else box
+        try:
+            claim = get_claim(f"{word} {number}")
+        except UnknownClaim:
+            raise UserError(f"unknown claim '{word} {number}'; 'verify claims' lists the registered ones") from None
+        rng = parse_robots(robots)
+        validate_box(box, rng)
+        validate_enum_size([claim], box, method, rng)
+        v = run_check(claim, box, method, rng, timeout, progress=not as_json, solver=solver, memory=memory)
+        path = write_box_counterexample(v, claim, Path(export_dir)) if export_dir else None
+        if as_json:
+            out = v.to_json()
+            out["statement"] = claim.statement
+            out["reading"] = claim.reading
+            out["exported"] = path
+            click.echo(json.dumps(out, sort_keys=True, default=str))
+            return
+        show_verdict(claim, v)
+        if path:
+            click.echo(f"exported:  {path} (and .svg)")
+
+    command.__doc__ = (f"Check {word} NUMBER of the paper in a bounded box.\n\nNUMBER as the paper "
+                       f"numbers it ('12', '2.1'), with a reading suffix ('23/b') or a remark name "
+                       f"('i4-shape'); 'verify claims' lists them.")
+    command.help = command.__doc__
+    return command
+
+
+CLAIM_COMMANDS = [make_claim_command(w) for w in KIND_WORDS]
+
+
+# ---------------------------------------------------------------------------------------
+# every claim
+# ---------------------------------------------------------------------------------------
+@click.command(name="claims")
+@click.option("--box", type=int, default=None, help="Run every entry at this box and write the results.")
+@click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True)
+@click.option("--robots", default=None, metavar="N|A-B", help="Number of robots, or an inclusive range.")
+@_cap_options
+@click.option("--only", "only", multiple=True, metavar="ID",
+              help="Run only these entries (repeatable), e.g. --only 'lemma 12'.")
+@click.option("--render-only", is_flag=True, help="Only rewrite the explanations and claims-by-box.md from claims-by-box.json.")
+@click.option("--resume", is_flag=True, help="Skip the entries this run (same method, box, robots) already decided.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default="results", show_default=True,
+              help="Directory of claims-by-box.json, claims-by-box.md and counterexamples/.")
+def claims(box, method, robots, only, render_only, resume, out_dir, timeout, memory, solver):
+    """List every registered claim, or (with --box) check them all and write the results.
+
+    Results are merged into OUT/claims-by-box.json and OUT/claims-by-box.md after every entry (a record
+    per claim and run; an interrupted run keeps what is done), counterexamples go to
+    OUT/counterexamples/."""
+    registry = all_claims()
+    if render_only:
+        n = rerender_box(Path(out_dir))
+        click.echo(f"rewrote {n} records' explanations and {Path(out_dir) / RUNS_MD}")
+        return
+    if box is None:
+        for c in registry.values():
+            click.echo(f"{c.id:32s} {c.statement}")
+        for c in algorithm_claims().values():
+            click.echo(f"{c.id:32s} {c.statement} [model checker]")
+        return
+    rng = parse_robots(robots)
+    validate_box(box, rng)
+    selected = list(registry.values())
+    if only:
+        try:
+            selected = [get_claim(i) for i in only]
+        except UnknownClaim as exc:
+            raise UserError(str(exc.args[0])) from None
+    validate_enum_size(selected, box, method, rng)
+    if method in ("smt", "both"):
+        from ..claims.dispatch import smt_available
+
+        if not smt_available():
+            raise UserError("the SMT checker (verifier.claims.smt) is not available; use --method enum")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    run = run_label(method, box, rng)
+    if resume:
+        done = {r["claim"] for r in read_records(out / RUNS_JSON)
+                if r["run"] == run and r["verdict"] != "unknown" and not r.get("error")}
+        selected = [c for c in selected if c.id not in done]
+        click.echo(f"resuming {run}: {len(done)} entries already done, {len(selected)} to go")
+    failures = []
+    t0 = time.monotonic()
+    written = 0
+    c = None
+    try:
+        for i, c in enumerate(selected, 1):
+            lo, hi = robot_range(c, box, rng)
+            if lo > hi:
+                click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} skipped: needs at least {c.min_robots} robots, "
+                           f"the bound allows {rng[1] if rng else box * box}")
+                continue
+            try:
+                v = check(c, box, method=method, robots=rng, timeout=timeout, progress=True, solver=solver,
+                          memory=memory)
+                err = None
+            except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
+                err = str(exc)
+                v = Verdict(claim=c.id, box=box, method=method, verdict="unknown", seconds=0.0,
+                            robots=(lo, hi), detail={"reason": f"checker error: {err}"})
+                failures.append(err)
+                click.secho(f"CHECKER DISAGREEMENT / ENCODING BUG: {err}", fg="red", bold=True, err=True)
+            cx = write_box_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
+            rec = box_record(c, v, run, rng, cx)
+            rec["error"] = err
+            merge_box_record(rec, out)
+            written += 1
+            mark = "" if v.verdict == "holds" else "  <--"
+            click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
+    except KeyboardInterrupt:
+        raise Interrupted(f"stopped at {c.id if c else 'the start'}; the {written} entries checked before it "
+                          f"are in {out / RUNS_JSON}") from None
+    click.echo(f"wrote {out / RUNS_JSON} and {out / RUNS_MD} ({time.monotonic() - t0:.1f} s)")
+    if failures:
+        raise CheckerBug(f"{len(failures)} entries: " + " | ".join(failures))
