@@ -9,6 +9,7 @@ import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claims, claim_properties
+from .output import ProgressBar
 from .params import CONFIG, SCHEDULER, UserError
 from ..paper.configuration import Configuration, render_ascii
 
@@ -34,7 +35,9 @@ def _properties(text: str | None):
 
 
 def _write_export(directory: str, stem: str, trace: dict) -> str:
+    """Write the trace as DIR/STEM.json, its ASCII frames (.txt) and its page (.html)."""
     from ..modelcheck.trace import render_trace
+    from ..report.html import trace_page
 
     os.makedirs(directory, exist_ok=True)
     path = os.path.join(directory, f"{stem}.json")
@@ -43,6 +46,8 @@ def _write_export(directory: str, stem: str, trace: dict) -> str:
         fh.write("\n")
     with open(os.path.join(directory, f"{stem}.txt"), "w", encoding="utf-8") as fh:
         fh.write(render_trace(trace) + "\n")
+    with open(os.path.join(directory, f"{stem}.html"), "w", encoding="utf-8") as fh:
+        fh.write(trace_page(trace))
     return path
 
 
@@ -62,7 +67,8 @@ def _check_distinct(config: Configuration):
 @click.option("--u-scope", type=click.Choice(["all", "distinct", "quiescent"]), default="all", show_default=True,
               help="Which reachable configurations the never-U property applies to.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-@click.option("--export", "export_dir", default=None, metavar="DIR", help="Write each violation's trace (JSON + ASCII).")
+@click.option("--export", "export_dir", default=None, metavar="DIR",
+              help="Write each violation's trace (JSON, ASCII, and an HTML page to step through).")
 @click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
 def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
             export_dir, show_trace):
@@ -160,7 +166,7 @@ def replay_cmd(trace_file, as_json, quiet):
 def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
                   export_dir, export_all, as_json):
     """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from ..modelcheck.sweep import render_report, render_table, sweep
 
@@ -170,9 +176,9 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     from models.registry import parse_options
 
     opts = parse_options(option_pairs)
-    prog = Progress(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
-                    transient=False, disable=as_json)
+    prog = ProgressBar(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                       TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
+                       transient=False, enabled=not as_json)
     state = {"viol": 0, "states": 0}
 
     def progress(total, done_before):
@@ -220,8 +226,6 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
 @click.option("--export", "export_dir", default=None, metavar="DIR")
 def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_pairs, max_steps, as_json, export_dir):
     """Random fair schedules from CONFIG (or random configurations: --robots N --box B)."""
-    from rich.progress import Progress
-
     from ..modelcheck.simulate import simulate
 
     if config is None and (robots is None or box is None):
@@ -231,7 +235,7 @@ def simulate_cmd(config, runs, seed, robots, box, scheduler, model_name, option_
     if config is None and robots > box * box:
         raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
     model, opts = _model(model_name, option_pairs)
-    with Progress(disable=as_json, transient=True) as prog:
+    with ProgressBar(enabled=not as_json, transient=True) as prog:
         task = prog.add_task("runs", total=runs)
         outs = simulate(model, scheduler, runs, seed, config, robots, box, max_steps, model_name, opts,
                         progress=lambda: prog.update(task, advance=1))
