@@ -1,12 +1,17 @@
-"""Seconds per registry entry for the z3 checker at several box sizes (benchmark, not a test).
+"""Seconds and peak memory per registry entry for the SMT checker at several box sizes
+(benchmark, not a test).
 
-    .venv/bin/python benchmarks/bench_smt.py --boxes 4 5 7 9 --cap 60 --out results/smt_bench.json
+    .venv/bin/python benchmarks/bench_smt.py --boxes 9 11 13 15 17 21 --timeout 60 --memory 4096
+    .venv/bin/python benchmarks/bench_smt.py --boxes 7 --solver both --out results/smt_solvers.json
 
-Each (entry, box) is one call of :func:`verifier.claims.smt.check_smt` with ``timeout=cap`` (solver
-time; building the encoding is extra and included in the seconds reported).  Results are
-written after every entry, and a rerun skips the pairs already in the output file, so the
-run can be interrupted (Ctrl-C) without losing work.  The 1-minute load average is recorded
-with each row, since the machine is shared.
+Each (entry, box) is one ``verify CLAIM --box B --json`` run in a process of its own (so that
+its peak resident memory, ``ru_maxrss``, is its own) under the given caps: ``--timeout`` seconds
+for the whole check of one solver (building, queries, shrinking) and ``--memory`` megabytes.  A
+row records the verdict, the seconds of the check, the peak memory, the cap that stopped it (if
+any) and whether a counterexample was proven smallest; with ``--solver both`` also each
+solver's verdict and time.  Results are written after every row, and a rerun skips the rows
+already in the output file, so the run can be interrupted (Ctrl-C) without losing work.  The
+1-minute load average is recorded with each row, since the machine is shared.
 """
 
 from __future__ import annotations
@@ -14,10 +19,28 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import subprocess
+import sys
 import time
 
-from verifier.report.catalogue import all_claims
-from verifier.claims.smt import check_smt
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+
+from verifier.report.catalogue import all_claims  # noqa: E402
+
+# the child: one check, then its verdict and its own peak memory as one JSON line
+_CHILD = """
+import json, resource, sys, time
+from verifier.claims.dispatch import check
+from verifier.report.catalogue import get_claim
+cid, box, timeout, memory, solver = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+t = time.monotonic()
+v = check(get_claim(cid), box, method="smt", timeout=timeout, memory=memory, solver=solver)
+out = v.to_json()
+out["wall"] = time.monotonic() - t
+out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(json.dumps(out, default=str))
+"""
 
 
 def _load(path):
@@ -31,63 +54,114 @@ def _save(path, data):
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
         json.dump(data, f, indent=1, sort_keys=True)
+        f.write("\n")
     os.replace(tmp, path)
 
 
-def write_markdown(data, path):
+def run_row(cid: str, box: int, timeout: float, memory: int, solver: str) -> dict:
+    load = os.getloadavg()[0]
+    t = time.monotonic()
+    proc = subprocess.run([sys.executable, "-c", _CHILD, cid, str(box), str(timeout), str(memory), solver],
+                          capture_output=True, text=True, cwd=ROOT, timeout=2 * timeout + 120,
+                          env=dict(os.environ, PYTHONPATH=ROOT))
+    row = {"claim": cid, "box": box, "solver": solver, "load": round(load, 2), "timeout_s": timeout,
+           "memory_mb": memory}
+    if proc.returncode != 0:
+        tail = " ".join(proc.stderr.strip().splitlines()[-2:])[-300:]
+        row.update(verdict="error", seconds=round(time.monotonic() - t, 2), error=tail)
+        return row
+    v = json.loads(proc.stdout.strip().splitlines()[-1])
+    d = v.get("detail") if isinstance(v.get("detail"), dict) else {}
+    row.update(verdict=v["verdict"], seconds=round(v["seconds"], 2), maxrss_mb=round(v["maxrss_mb"]),
+               cap=d.get("cap"), robots=len(v["counterexample"]["robots"]) if v.get("counterexample") else None,
+               minimal=(v.get("minimality") or {}).get("proven"))
+    if solver == "both":
+        row["z3"] = (d.get("z3") or {}).get("verdict")
+        row["cvc5"] = (d.get("cvc5") or {}).get("verdict")
+        row["z3_seconds"] = (d.get("z3") or {}).get("seconds")
+        row["cvc5_seconds"] = (d.get("cvc5") or {}).get("seconds")
+    return row
+
+
+def _cell(r: dict) -> str:
+    if r["verdict"] == "error":
+        return "error"
+    c = f"{r['verdict']} {r['seconds']:.1f}s"
+    if r.get("cap"):
+        c += f" ({r['cap']} cap)"
+    if r.get("robots"):
+        c += f", {r['robots']} robots" + ("" if r.get("minimal") else " (not proven smallest)")
+    return c
+
+
+def write_markdown(data: dict, path: str) -> None:
     rows = data["rows"]
     boxes = sorted({r["box"] for r in rows})
     ids = list(all_claims())
     by = {(r["claim"], r["box"]): r for r in rows}
-    lines = ["# z3 checker: seconds per entry", "",
-             f"encoding `{data.get('encoding', 'fast')}`, solver cap {data.get('cap')} s per entry "
-             "(build time extra, included); load = 1-minute load average at the start of the entry "
-             "(2 cores, shared).", "",
-             "| claim | " + " | ".join(f"box {b}" for b in boxes) + " |",
-             "|---|" + "---|" * len(boxes)]
-    for cid in ids:
-        cells = []
+    both = any(r.get("solver") == "both" for r in rows)
+    lines = ["# SMT checker: seconds per entry" + (" (z3 and cvc5 on the same formulas)" if both else ""), "",
+             "Generated by `benchmarks/bench_smt.py`. Each cell is one `verify CLAIM --box B --json` in a "
+             "process of its own, under a time cap of T seconds for the whole check of a solver (building, "
+             "queries, shrinking) and a memory cap of M MB; the time includes building the encoding and "
+             "shrinking a counterexample; `peak` is the process's peak resident memory. Caps, load average "
+             "(2 cores, shared) and peak memory of every cell are in the JSON file beside this one.", ""]
+    caps = sorted({(r["box"], r["timeout_s"], r["memory_mb"]) for r in rows})
+    lines.append("Caps per box: " + "; ".join(f"box {b}: {t:g} s, {m} MB" for b, t, m in caps) + ".")
+    lines.append("")
+    if both:
+        lines += ["| claim | box | z3 | cvc5 | agree | seconds (z3 / cvc5) | peak MB |", "|---|---|---|---|---|---|---|"]
+        for cid in ids:
+            for b in boxes:
+                r = by.get((cid, b))
+                if r is None:
+                    continue
+                agree = "yes" if r.get("z3") == r.get("cvc5") else ("-" if "unknown" in (r.get("z3"), r.get("cvc5")) else "NO")
+                lines.append(f"| {cid} | {b} | {r.get('z3')} | {r.get('cvc5')} | {agree} | "
+                             f"{r.get('z3_seconds')} / {r.get('cvc5_seconds')} | {r.get('maxrss_mb')} |")
+    else:
+        lines += ["| claim | " + " | ".join(f"box {b}" for b in boxes) + " | peak MB (largest box) |",
+                  "|---|" + "---|" * (len(boxes) + 1)]
+        for cid in ids:
+            cells = []
+            for b in boxes:
+                r = by.get((cid, b))
+                cells.append("" if r is None else _cell(r))
+            done = [by[(cid, b)] for b in boxes if (cid, b) in by]
+            peak = str(done[-1].get("maxrss_mb", "")) if done else ""
+            lines.append(f"| {cid} | " + " | ".join(cells) + f" | {peak} |")
         for b in boxes:
-            r = by.get((cid, b))
-            if r is None:
-                cells.append("")
-                continue
-            c = f"{r['verdict']} {r['seconds']:.1f}s"
-            if r.get("robots"):
-                c += f" ({len(r['robots'])} robots)"
-            cells.append(c)
-        lines.append(f"| {cid} | " + " | ".join(cells) + " |")
+            slow = [(r["claim"], r["seconds"], r["verdict"]) for r in rows if r["box"] == b and
+                    (r["seconds"] > 60 or r["verdict"] in ("unknown", "error"))]
+            if slow:
+                lines += ["", f"Box {b}, entries over 60 s or undecided: "
+                          + "; ".join(f"{c} ({v}, {s:.0f} s)" for c, s, v in slow) + "."]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--boxes", type=int, nargs="+", default=[4, 5, 7, 9])
-    ap.add_argument("--cap", type=float, default=60.0)
-    ap.add_argument("--encoding", default="fast")
+    ap.add_argument("--boxes", type=int, nargs="+", default=[9, 11, 13, 15, 17, 21])
+    ap.add_argument("--timeout", type=float, default=60.0, help="time cap per entry and solver (seconds)")
+    ap.add_argument("--memory", type=int, default=4096, help="memory cap (MB)")
+    ap.add_argument("--solver", default="z3", choices=("z3", "cvc5", "both"))
     ap.add_argument("--claims", nargs="*", default=None)
-    ap.add_argument("--out", default="results/smt_bench.json")
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "smt_bench.json"))
     args = ap.parse_args()
     data = _load(args.out)
-    data["cap"], data["encoding"] = args.cap, args.encoding
     done = {(r["claim"], r["box"]) for r in data["rows"]}
     ids = args.claims or list(all_claims())
     for box in args.boxes:
         for cid in ids:
             if (cid, box) in done:
                 continue
-            load = os.getloadavg()[0]
-            t = time.monotonic()
-            v = check_smt(all_claims()[cid], box, timeout=args.cap, encoding=args.encoding)
-            row = {"claim": cid, "box": box, "verdict": v.verdict, "seconds": round(time.monotonic() - t, 2),
-                   "load": round(load, 2),
-                   "robots": [list(p) for p in v.counterexample.robots()] if v.counterexample else None,
-                   "notes": v.notes}
+            row = run_row(cid, box, args.timeout, args.memory, args.solver)
             data["rows"].append(row)
             _save(args.out, data)
             write_markdown(data, os.path.splitext(args.out)[0] + ".md")
-            print(f"box {box:2d} {cid:30s} {v.verdict:14s} {row['seconds']:7.2f}s load {load:.1f}", flush=True)
+            print(f"box {box:2d} {cid:30s} {row['verdict']:14s} {row['seconds']:7.2f}s "
+                  f"{row.get('maxrss_mb', '')} MB load {row['load']:.1f}", flush=True)
 
 
 if __name__ == "__main__":

@@ -44,7 +44,7 @@ from ..registry import Claim
 from ..verdict import EncodingBug, SolverDisagreement, Verdict
 from .backends import Answer, CapReached, Z3MemoryCap, _text, is_out_of_memory, make_backend
 from .encoders import ENCODERS, SYMMETRY_BREAKING, robots_needed
-from .encoding import exactly
+from .encoding import at_most, exactly
 from .rotated import make_encoding
 
 DEFAULT_ENCODING = "fast"
@@ -139,57 +139,59 @@ def _side(R: Configuration) -> int:
 
 def _minimise(enc, backend, budget, claim, R, decoder, notes, lo, info, say):
     """Fewest robots, then the smallest MER side at that count (the MER is anchored, so side s
-    means the cells [0, s-1]^2).  Both searches go upwards from the smallest candidate, so the
-    first satisfiable query gives the minimum; the queries below it are unsat (small counts
-    and small sub-boxes are the cheap ones).  A cap ends the shrinking: the best so far is
-    kept and marked not proven minimal."""
+    means the cells [0, s-1]^2), incrementally on the same solver.
+
+    Both searches go downwards: ask for one with fewer robots than the best so far (at most
+    n - 1), and keep each answer, until the solver says unsat -- that proves the minimum -- or
+    cannot decide.  Satisfiable queries are the easy ones, so a shrinking cut short by a cap
+    still ends near the minimum; the best so far is kept and marked not proven minimal.  The
+    robot count takes half of the time left, the MER side the rest."""
     cells = list(enc.r.values())
     best = R
-    minimal = True
     stopped = None
-    for n in range(lo, R.n):
-        say(f"{backend.name}: shrinking, {n} robots?")
+    count_proven = side_proven = False
+    while best.n > lo:
+        say(f"{backend.name}: shrinking, at most {best.n - 1} robots?")
         backend.push()
-        backend.add(exactly(cells, n))
+        backend.add(at_most(cells, best.n - 1))
         ans = backend.check(budget.left(0.5))
         if ans.status == "sat":
-            best = decoder(enc, backend)
-            confirm(claim, best, backend.name)
+            cand = decoder(enc, backend)
+            confirm(claim, cand, backend.name)
         backend.pop()
-        if ans.status == "sat":
+        if ans.status != "sat":
+            count_proven = ans.status == "unsat"
+            stopped = ans.cap if ans.status == "unknown" else None
             break
-        if ans.status == "unknown":  # undecided: try the next count (smaller than R's, if found)
-            minimal = False
-            if ans.cap is not None:
-                stopped = ans.cap
-                break
-    count_minimal = minimal
+        best = cand
+    else:
+        count_proven = True  # already the least count allowed
     side = _side(best)
-    # then the smallest side at the robot count reached (even if that count is not proven least)
     first = 1
     while first * first < best.n:
         first += 1
-    for s in range(first, side) if stopped is None else ():
-        say(f"{backend.name}: shrinking, {best.n} robots in a side-{s} box?")
+    while side > first and not (stopped == "memory"):
+        say(f"{backend.name}: shrinking, {best.n} robots in a side-{side - 1} box?")
         backend.push()
         backend.add(exactly(cells, best.n))
-        backend.add(z3.And([z3.Not(b) for v, b in enc.r.items() if v[0] >= s or v[1] >= s]))
+        backend.add(z3.And([z3.Not(b) for v, b in enc.r.items() if v[0] >= side - 1 or v[1] >= side - 1]))
         ans = backend.check(budget.left())
         if ans.status == "sat":
             cand = decoder(enc, backend)
             confirm(claim, cand, backend.name)
-            best = cand
         backend.pop()
-        if ans.status == "unknown":
-            minimal = False
-            stopped = ans.cap
-        if ans.status != "unsat":
+        if ans.status != "sat":
+            side_proven = ans.status == "unsat"
+            stopped = stopped or (ans.cap if ans.status == "unknown" else None)
             break
-    side = _side(best)
+        best, side = cand, _side(cand)
+    else:
+        side_proven = True  # the least side that holds that many robots
+    minimal = count_proven and side_proven
     why = f"{stopped} cap" if stopped else "a solver's unknown"
     notes.append(f"smallest found: {best.n} robots, MER side {side}"
                  + ("" if minimal else f" (minimality not established: shrinking stopped by the {why})"))
-    if not count_minimal:
+    if not count_proven:
         notes.append(f"fewer than {best.n} robots: not decided ({why})")
     info.update(n=best.n, mer_side=side, proven=minimal)
     if not minimal:
