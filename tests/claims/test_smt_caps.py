@@ -261,3 +261,50 @@ def test_a_real_time_cap_is_still_unknown_exit_0(tmp_path):
     assert proc.returncode == 0, err
     d = json.loads(out)
     assert d["verdict"] == "unknown" and d["detail"]["cap"] == "time"
+
+
+# ---------------------------------------------------------------------------------------
+# progress of a single long check (issue 18, item 11)
+# ---------------------------------------------------------------------------------------
+def _run_on_pty(args, stdout_is_tty: bool = True) -> tuple[str, str]:
+    """Run verify with stderr (and stdout, unless told otherwise) on a pseudo-terminal; return
+    (what the terminal showed, what the stdout pipe got)."""
+    import pty
+    import select
+
+    master, slave = pty.openpty()
+    env = dict(os.environ, PYTHONPATH=str(ROOT), COLUMNS="120", TERM="xterm")
+    proc = subprocess.Popen(VERIFY + list(args), stdin=slave, stdout=slave if stdout_is_tty else subprocess.PIPE,
+                            stderr=slave, env=env, cwd=ROOT)
+    os.close(slave)
+    seen = b""
+    while True:
+        r, _, _ = select.select([master], [], [], 0.2)
+        if r:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:
+                break
+            if not chunk:
+                break
+            seen += chunk
+        elif proc.poll() is not None:
+            break
+    piped = proc.stdout.read().decode() if not stdout_is_tty else ""
+    proc.wait(timeout=30)
+    os.close(master)
+    return seen.decode(errors="replace"), piped
+
+
+def test_a_long_single_check_shows_progress_on_a_terminal_only():
+    args = ["lemma", "24", "--box", "15", "--timeout", "5"]
+    shown, _ = _run_on_pty(args)
+    assert "lemma 24 box 15 (z3)" in shown and "looking for a counterexample" in shown
+    assert "verdict:" in shown  # and the verdict after it
+    # stdout into a pipe: no status line on the terminal (stderr), the verdict in the pipe
+    shown, piped = _run_on_pty(args, stdout_is_tty=False)
+    assert "looking for a counterexample" not in shown and "verdict:" in piped
+    # --json on a terminal: only the JSON object
+    shown, _ = _run_on_pty(args + ["--json"])
+    assert "looking for a counterexample" not in shown
+    assert json.loads(shown.strip())["verdict"] == "unknown"

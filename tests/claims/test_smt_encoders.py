@@ -142,3 +142,69 @@ def test_every_registry_entry_agrees_with_brute_force_at_box_3():
         if got.verdict != expected:
             disagreements.append((cid, expected, got.verdict))
     assert not disagreements
+
+
+# -- the facts the rotated encoding's reductions rest on, checked on the Python predicates -------
+def _answer(claim: Claim, R: Configuration):
+    if claim.kind == "existential":
+        return claim.witness(R) is not None
+    h = bool(claim.hypothesis(R))
+    return (h, bool(claim.conclusion(R)) if h else None)
+
+
+def _samples(n: int, box: int, seed: int, symmetric_every: int = 3) -> list[Configuration]:
+    """Random configurations of a box, every third one closed under a point symmetry about
+    the box's centre (so that the symmetric claims have hypotheses to meet)."""
+    import random
+
+    from verifier.paper.grid import SYMMETRIES
+
+    rng = random.Random(seed)
+    cells = [(x, y) for x in range(box) for y in range(box)]
+    out = []
+    for i in range(n):
+        S = set(rng.sample(cells, rng.randint(1, 6)))
+        if i % symmetric_every == 0:
+            g = SYMMETRIES[1 + i % 7]
+            c = box - 1
+            S |= {((g((2 * x - c, 2 * y - c))[0] + c) // 2, (g((2 * x - c, 2 * y - c))[1] + c) // 2) for x, y in S}
+        out.append(Configuration(sorted(S)).normalized())
+    return out
+
+
+def test_every_claim_is_invariant_under_the_grid_symmetries():
+    """Symmetry breaking (FastEncoding.lex_leader: keep the largest of the 8 images) is sound
+    only if no claim can tell a configuration from its images: the registry's predicates give
+    the same answers on R and on g(R) for the 8 point symmetries g."""
+    from verifier.paper.grid import SYMMETRIES
+
+    for R in _samples(14, 5, seed=21):
+        for cid, claim in all_claims().items():
+            if R.n < claim.min_robots:
+                continue
+            want = _answer(claim, R)
+            for g in SYMMETRIES[1:]:
+                assert _answer(claim, R.map(g).normalized()) == want, (cid, R, g.name)
+
+
+def test_extents_only_claims_depend_only_on_the_rotated_extremes():
+    """robots_needed (search at most max(lo, 4) robots) rests on EXTENTS_ONLY: those claims
+    give the same answer on R and on any subset of R that keeps its four rotated extremes (one
+    robot for each extreme, plus any others of R)."""
+    import random
+
+    from verifier.claims.smt.encoders import EXTENTS_ONLY
+    from verifier.paper.grid import rotated
+
+    rng = random.Random(4)
+    for R in _samples(30, 6, seed=9, symmetric_every=4):
+        ext = set()
+        for i in (0, 1):
+            for pick in (min, max):
+                ext.add(pick(R.nodes, key=lambda v: (rotated(v)[i], v)))
+        rest = [v for v in R.nodes if v not in ext]
+        for sub in (sorted(ext), sorted(ext | set(rng.sample(rest, len(rest) // 2)))):
+            S = Configuration(sub)
+            for cid in EXTENTS_ONLY:
+                claim = all_claims()[cid]
+                assert _answer(claim, S) == _answer(claim, R), (cid, R, S)

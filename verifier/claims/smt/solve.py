@@ -137,6 +137,20 @@ def _side(R: Configuration) -> int:
     return max(max(xs) - min(xs), max(ys) - min(ys)) + 1
 
 
+def _ask(backend, extra: list, seconds, claim, enc, decoder):
+    """One shrinking query: the solver's answer with ``extra`` asserted (then retracted), and
+    the configuration of its model, re-checked, when it is sat."""
+    backend.push()
+    backend.add(*extra)
+    ans = backend.check(seconds)
+    cand = None
+    if ans.status == "sat":
+        cand = decoder(enc, backend)
+        confirm(claim, cand, backend.name)
+    backend.pop()
+    return ans, cand
+
+
 def _minimise(enc, backend, budget, claim, R, decoder, notes, lo, info, say):
     """Fewest robots, then the smallest MER side at that count (the MER is anchored, so side s
     means the cells [0, s-1]^2), incrementally on the same solver.
@@ -152,13 +166,7 @@ def _minimise(enc, backend, budget, claim, R, decoder, notes, lo, info, say):
     count_proven = side_proven = False
     while best.n > lo:
         say(f"{backend.name}: shrinking, at most {best.n - 1} robots?")
-        backend.push()
-        backend.add(at_most(cells, best.n - 1))
-        ans = backend.check(budget.left(0.5))
-        if ans.status == "sat":
-            cand = decoder(enc, backend)
-            confirm(claim, cand, backend.name)
-        backend.pop()
+        ans, cand = _ask(backend, [at_most(cells, best.n - 1)], budget.left(0.5), claim, enc, decoder)
         if ans.status != "sat":
             count_proven = ans.status == "unsat"
             stopped = ans.cap if ans.status == "unknown" else None
@@ -172,14 +180,8 @@ def _minimise(enc, backend, budget, claim, R, decoder, notes, lo, info, say):
         first += 1
     while side > first and not (stopped == "memory"):
         say(f"{backend.name}: shrinking, {best.n} robots in a side-{side - 1} box?")
-        backend.push()
-        backend.add(exactly(cells, best.n))
-        backend.add(z3.And([z3.Not(b) for v, b in enc.r.items() if v[0] >= side - 1 or v[1] >= side - 1]))
-        ans = backend.check(budget.left())
-        if ans.status == "sat":
-            cand = decoder(enc, backend)
-            confirm(claim, cand, backend.name)
-        backend.pop()
+        outside = z3.And([z3.Not(b) for v, b in enc.r.items() if v[0] >= side - 1 or v[1] >= side - 1])
+        ans, cand = _ask(backend, [exactly(cells, best.n), outside], budget.left(), claim, enc, decoder)
         if ans.status != "sat":
             side_proven = ans.status == "unsat"
             stopped = stopped or (ans.cap if ans.status == "unknown" else None)
