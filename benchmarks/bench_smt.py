@@ -1,7 +1,8 @@
 """Seconds and peak memory per registry entry for the SMT checker at several box sizes
 (benchmark, not a test).
 
-    .venv/bin/python benchmarks/bench_smt.py --boxes 9 11 13 15 17 21 --timeout 60 --memory 4096
+    .venv/bin/python benchmarks/bench_smt.py --boxes 15 --timeout 120 --memory 4096
+    .venv/bin/python benchmarks/bench_smt.py --boxes 9 11 13 17 21 --timeout 60 --memory 4096
     .venv/bin/python benchmarks/bench_smt.py --boxes 7 --solver both --out results/smt_solvers.json
 
 Each (entry, box) is one ``verify CLAIM --box B --json`` run in a process of its own (so that
@@ -108,6 +109,10 @@ def write_markdown(data: dict, path: str) -> None:
              "(2 cores, shared) and peak memory of every cell are in the JSON file beside this one.", ""]
     caps = sorted({(r["box"], r["timeout_s"], r["memory_mb"]) for r in rows})
     lines.append("Caps per box: " + "; ".join(f"box {b}: {t:g} s, {m} MB" for b, t, m in caps) + ".")
+    loads = {b: [r["load"] for r in rows if r["box"] == b] for b in boxes}
+    lines.append("1-minute load average while each box ran (other work shares the 2 cores; a load of 5 made "
+                 "some entries 2-8 times slower): "
+                 + "; ".join(f"box {b}: {min(v):.1f}-{max(v):.1f}" for b, v in loads.items() if v) + ".")
     lines.append("")
     if both:
         lines += ["| claim | box | z3 | cvc5 | agree | seconds (z3 / cvc5) | peak MB |", "|---|---|---|---|---|---|---|"]
