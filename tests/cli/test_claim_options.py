@@ -60,7 +60,7 @@ def test_help_lists_the_options_that_apply_first():
     algo = _sections(run("lemma", "37", "--help").output)
     assert [t.split(",")[0] for t, _ in algo] == ["Options for lemma 37", "Options of configuration claims (enumeration or z3)"]
     assert {"--scheduler", "--model", "--workers", "--box", "--robots"} <= set(algo[0][1])
-    assert algo[1][1] == ["--method", "--timeout"] and "refused for lemma 37" in algo[1][0]
+    assert algo[1][1] == ["--method", "--timeout", "--memory", "--solver"] and "refused for lemma 37" in algo[1][0]
     conf = _sections(run("lemma", "12", "--help").output)
     assert conf[0][0].startswith("Options for lemma 12, one of the configuration claims")
     assert {"--method", "--timeout", "--box"} <= set(conf[0][1]) and "--scheduler" not in conf[0][1]

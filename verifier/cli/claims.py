@@ -15,11 +15,12 @@ from pathlib import Path
 import click
 
 from ..paper.analysis import picture
-from ..claims.dispatch import (MAX_BOX, METHODS, MethodDisagreement, SMTUnavailable, check, mer_side,
-                        robot_range)
+from ..claims.dispatch import (DEFAULT_MEMORY, DEFAULT_TIMEOUT, MAX_BOX, METHODS, SOLVERS, MethodDisagreement,
+                               SMTUnavailable, check, mer_side, robot_range)
 from ..paper.configuration import Configuration
 from ..claims.registry import Claim, UnknownClaim
-from ..claims.verdict import EncodingBug, Verdict
+from ..claims.verdict import EncodingBug, SolverDisagreement, Verdict
+from ..claims.interrupts import Interrupted
 from ..report.catalogue import (algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim,
                                  unknown_claim_hint)
 from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
@@ -59,14 +60,20 @@ def validate_enum_size(claims: list[Claim], box: int, method: str, robots) -> No
                         f"or use --method smt")
 
 
-def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bool) -> Verdict:
+def run_check(claim: Claim, box: int, method: str, robots, timeout, progress: bool, solver: str = "z3",
+              memory=DEFAULT_MEMORY) -> Verdict:
     """check() with its library errors turned into CLI errors."""
     try:
-        return check(claim, box, method=method, robots=robots, timeout=timeout, progress=progress)
+        return check(claim, box, method=method, robots=robots, timeout=timeout, progress=progress, solver=solver,
+                     memory=memory)
     except SMTUnavailable as exc:
         raise UserError(f"{exc}; use --method enum") from None
-    except (MethodDisagreement, EncodingBug) as exc:
+    except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
         raise CheckerBug(str(exc)) from None
+    except RuntimeError as exc:  # a solver that cannot be started (cvc5 missing)
+        if "cvc5" in str(exc):
+            raise UserError(str(exc)) from None
+        raise
 
 
 def ascii_picture(R: Configuration) -> str:
@@ -117,6 +124,29 @@ def show_verdict(claim: Claim, v: Verdict) -> None:
         click.echo(f"  ({LEGEND})")
 
 
+def _cap_option_list() -> list:
+    """--timeout, --memory and --solver, in the order --help lists them (shared by
+    `verify CLAIM` and `verify claims`)."""
+    return [
+        click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=DEFAULT_TIMEOUT,
+                     show_default=True, metavar="S",
+                     help="Time cap in seconds of one claim's check by one solver (building, every query, the "
+                          "shrinking) and of an enumeration; past it the verdict is 'unknown' (the JSON names the cap)."),
+        click.option("--memory", type=click.IntRange(min=1), default=DEFAULT_MEMORY, show_default=True, metavar="MB",
+                     help="Memory cap of a solver's check, in megabytes; past it the verdict is 'unknown' "
+                          "(the JSON names the cap)."),
+        click.option("--solver", type=click.Choice(SOLVERS), default="z3", show_default=True,
+                     help="SMT solver: z3, cvc5, or both on the same formulas (they must agree)."),
+    ]
+
+
+def _cap_options(f):
+    """Apply :func:`_cap_option_list` to a command."""
+    for opt in reversed(_cap_option_list()):
+        f = opt(f)
+    return f
+
+
 def _claim_options(f):
     """The options of ``verify lemma N`` (and the other kinds), in the order --help lists them
     (decorators apply last first)."""
@@ -126,9 +156,8 @@ def _claim_options(f):
         click.option("--robots", default=None, metavar="N|A-B",
                      help="Number of robots, or an inclusive range (an algorithm claim takes one number)."),
         click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True,
-                     help="smt (z3), enum (every configuration up to symmetry), or both (must agree)."),
-        click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
-                     help="Seconds for the solver (all its queries) or for the whole enumeration; then 'unknown'."),
+                     help="smt (the solver of --solver), enum (every configuration up to symmetry), or both (must agree)."),
+        *_cap_option_list(),
         click.option("--scheduler", type=SCHEDULER, default="async", show_default=True, help="The scheduler."),
         click.option("--model", "model_name", default="gathering", show_default=True,
                      help="The model under verification (models/registry.py)."),
@@ -219,7 +248,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
 
 FAMILY_OPTIONS = {
-    "configuration": ("method", "timeout"),
+    "configuration": ("method", "timeout", "memory", "solver"),
     "algorithm": ("scheduler", "model_name", "workers"),
 }
 """The options that apply to one family of claims only (the others apply to both)."""
@@ -295,7 +324,8 @@ def make_claim_command(word: str) -> click.Command:
     @click.argument("number")
     @_claim_options
     @click.pass_context
-    def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers):
+    def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
+                memory):
         cid = " ".join(f"{word} {number}".lower().split())
         family = claim_family(cid)
         if family is None:
@@ -309,7 +339,7 @@ def make_claim_command(word: str) -> click.Command:
         rng = parse_robots(robots)
         validate_box(box, rng)
         validate_enum_size([claim], box, method, rng)
-        v = run_check(claim, box, method, rng, timeout, progress=not as_json)
+        v = run_check(claim, box, method, rng, timeout, progress=not as_json, solver=solver, memory=memory)
         path = write_box_counterexample(v, claim, Path(export_dir)) if export_dir else None
         if as_json:
             out = v.to_json()
@@ -341,8 +371,7 @@ CLAIM_COMMANDS = [make_claim_command(w) for w in KIND_WORDS]
 @click.option("--box", type=int, default=None, help="Run every entry at this box and write the results.")
 @click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True)
 @click.option("--robots", default=None, metavar="N|A-B", help="Number of robots, or an inclusive range.")
-@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=None,
-              help="Seconds per entry: for the solver (all its queries) or for the enumeration.")
+@_cap_options
 @click.option("--only", "only", multiple=True, metavar="ID",
               help="Run only these entries (repeatable), e.g. --only 'lemma 12'.")
 @click.option("--render-only", is_flag=True, help="Only rewrite the explanations and claims-by-box.md from claims-by-box.json.")
@@ -352,7 +381,7 @@ CLAIM_COMMANDS = [make_claim_command(w) for w in KIND_WORDS]
                    f"[default: ./{SCRATCH_DIR}].")
 @click.option("--write-results", is_flag=True,
               help="Write into the repository's committed results/ (what regenerates results/claims-by-box.*).")
-def claims(box, method, robots, timeout, only, render_only, resume, out_dir, write_results):
+def claims(box, method, robots, only, render_only, resume, out_dir, write_results, timeout, memory, solver):
     """List every registered claim, or (with --box) check them all and write the results.
 
     Results are merged into OUT/claims-by-box.json and OUT/claims-by-box.md after every entry (a record
@@ -404,35 +433,35 @@ def claims(box, method, robots, timeout, only, render_only, resume, out_dir, wri
         click.echo(f"resuming {run}: {len(done)} entries already done, {len(selected)} to go")
     failures = []
     t0 = time.monotonic()
-    for i, c in enumerate(selected, 1):
-        lo, hi = robot_range(c, box, rng)
-        if lo > hi:
-            click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} skipped: needs at least {c.min_robots} robots, "
-                       f"the bound allows {rng[1] if rng else box * box}")
-            continue
-        try:
+    written = 0
+    c = None
+    try:
+        for i, c in enumerate(selected, 1):
+            lo, hi = robot_range(c, box, rng)
+            if lo > hi:
+                click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} skipped: needs at least {c.min_robots} robots, "
+                           f"the bound allows {rng[1] if rng else box * box}")
+                continue
             try:
-                v = check(c, box, method=method, robots=rng, timeout=timeout, progress=True)
+                v = check(c, box, method=method, robots=rng, timeout=timeout, progress=True, solver=solver,
+                          memory=memory)
                 err = None
-            except (MethodDisagreement, EncodingBug) as exc:
+            except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
                 err = str(exc)
-                lo, hi = robot_range(c, box, rng)
                 v = Verdict(claim=c.id, box=box, method=method, verdict="unknown", seconds=0.0,
                             robots=(lo, hi), detail={"reason": f"checker error: {err}"})
                 failures.append(err)
                 click.secho(f"CHECKER DISAGREEMENT / ENCODING BUG: {err}", fg="red", bold=True, err=True)
-        except KeyboardInterrupt:
-            click.echo(f"interrupted at {c.id}; {i - 1} entries written to {out}", err=True)
-            break
-        cx = write_box_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
-        rec = box_record(c, v, run, rng, cx)
-        rec["error"] = err
-        merge_box_record(rec, out)
-        mark = "" if v.verdict == "holds" else "  <--"
-        click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
-        if isinstance(v.detail, dict) and v.detail.get("interrupted"):
-            click.echo(f"interrupted at {c.id}; {i} entries written to {out}", err=True)
-            break
+            cx = write_box_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
+            rec = box_record(c, v, run, rng, cx)
+            rec["error"] = err
+            merge_box_record(rec, out)
+            written += 1
+            mark = "" if v.verdict == "holds" else "  <--"
+            click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
+    except KeyboardInterrupt:
+        raise Interrupted(f"stopped at {c.id if c else 'the start'}; the {written} entries checked before it "
+                          f"are in {out / RUNS_JSON}") from None
     click.echo(f"wrote {out / RUNS_JSON} and {out / RUNS_MD} ({time.monotonic() - t0:.1f} s)")
     if failures:
         raise CheckerBug(f"{len(failures)} entries: " + " | ".join(failures))

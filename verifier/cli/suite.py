@@ -8,6 +8,7 @@ import click
 
 from .output import ProgressBar
 from .params import UserError
+from ..claims.interrupts import Interrupted
 from ..report.results import DEFAULT_RESULTS, partial_path, write_profile
 from ..report.suite import (
     DEFAULT_BOUNDS,
@@ -59,8 +60,9 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
         except SuiteError as exc:
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:
-            raise UserError("interrupted: finished claims are kept in "
-                            f"{partial_path(Path(results_dir), profile)}") from None
+            if out_dir is None:
+                raise Interrupted("nothing was written (--check)") from None
+            raise Interrupted(f"the claims finished before it are kept in {partial_path(Path(results_dir), profile)}") from None
     if check_file:
         diffs = compare(committed, records, profile)
         if only:

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
+from ..claims.dispatch import DEFAULT_MEMORY
 from ..paper.configuration import Configuration
 from .catalogue import algorithm_claim, algorithm_claims, all_claims, get_claim, unknown_claim_hint
 from .results import DEFAULT_RESULTS, ROOT, profile_record, write_partial, write_profile_counterexample
@@ -251,7 +252,8 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
     method = bound.get("method", "smt")
     timeout = bound.get("timeout")
     robots = bound.get("robots")
-    v = check(claim, bound["box"], method=method, robots=robots, timeout=timeout)
+    memory = bound.get("memory", DEFAULT_MEMORY)
+    v = check(claim, bound["box"], method=method, robots=robots, timeout=timeout, memory=memory)
     fields = {"box": bound["box"], "method": v.method, "verdict": v.verdict, "seconds": round(v.seconds, 3),
               "robots": list(v.robots) if v.robots else None}
     if v.counterexample is not None:
@@ -278,6 +280,14 @@ def run_configuration_claim(entry: SuiteClaim, bound: dict) -> tuple[dict, Confi
                 raise AssertionError(
                     f"{entry.id}: enum says {ve.verdict} and smt says {vs.verdict} at box {enum_box}"
                 )
+    solver_box = bound.get("solver_box")
+    if solver_box:
+        # z3 and cvc5 on the same formulas; a disagreement raises SolverDisagreement (an
+        # AssertionError: the suite stops loudly, it is a bug of an encoding or a solver)
+        vb = check(claim, solver_box, method="smt", robots=robots, timeout=timeout, memory=memory, solver="both")
+        d = vb.detail if isinstance(vb.detail, dict) else {}
+        extra.append({"box": solver_box, "method": "z3 and cvc5", "verdict": vb.verdict, "seconds": round(vb.seconds, 3),
+                      "z3": (d.get("z3") or {}).get("verdict"), "cvc5": (d.get("cvc5") or {}).get("verdict")})
     if extra:
         fields["cross_checks"] = extra
     return fields, v.counterexample, v.detail
@@ -369,38 +379,49 @@ def run_suite(
     for e in entries:
         if e.family == "algorithm":
             groups.setdefault(_algo_key(bound_for(prof, "algorithm", e.id)), []).append(e.id)
-    for e in entries:
-        bound = bound_for(prof, e.family, e.id)
-        t0 = time.time()
-        try:
-            if e.family == "configuration":
-                fields, cex, detail = run_configuration_claim(e, bound)
-            else:
-                fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
-        except KeyboardInterrupt:
-            raise
-        except AssertionError:
-            raise
-        except Exception as exc:  # a claim that cannot be run is reported, never "holds"
-            fields = {"box": bound.get("box"), "method": bound.get("method", "?"), "verdict": "unknown",
-                      "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
-            cex, detail = None, None
-        beside_trace = detail.pop("beside_trace", None) if isinstance(detail, dict) else None
-        cex_file = write_profile_counterexample(e, cex, detail, out, profile) if out is not None else None
-        if beside_trace is not None and out is not None:
-            b = fields["beside"]
-            b["counterexample"] = write_profile_counterexample(
-                SuiteClaim(b["claim"], e.section, b["statement"], b["reading"], e.family), beside_trace, None, out, profile)
-        rec = profile_record(e, profile, fields, cex, cex_file)
-        extras = [reread_extra_run(r) for r in extra_runs if r["claim"] == e.id]
-        if extras:
-            rec["extra_runs"] = extras
-        records.append(rec)
-        if on_record:
-            on_record(rec)
+    try:
+        for e in entries:
+            records.append(_run_entry(e, prof, profile, out, batch, groups, extra_runs))
+            if out is not None:
+                write_partial(out, profile, records)
+            if on_record:
+                on_record(records[-1])
+    except KeyboardInterrupt:
+        # keep what was finished (the file the command names), then stop: never a verdict
         if out is not None:
             write_partial(out, profile, records)
+        raise
     return records
+
+
+def _run_entry(e: SuiteClaim, prof: dict, profile: str, out: Path | None, batch: dict, groups: dict,
+               extra_runs: list[dict] = ()) -> dict:
+    """Check one entry at its bound and make its record (counterexample files written, the
+    liveness part's trace beside it, the committed runs at larger bounds re-read)."""
+    bound = bound_for(prof, e.family, e.id)
+    t0 = time.time()
+    try:
+        if e.family == "configuration":
+            fields, cex, detail = run_configuration_claim(e, bound)
+        else:
+            fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
+    except (KeyboardInterrupt, AssertionError):
+        raise
+    except Exception as exc:  # a claim that cannot be run is reported, never "holds"
+        fields = {"box": bound.get("box"), "method": bound.get("method", "?"), "verdict": "unknown",
+                  "seconds": round(time.time() - t0, 3), "error": f"{type(exc).__name__}: {exc}"}
+        cex, detail = None, None
+    beside_trace = detail.pop("beside_trace", None) if isinstance(detail, dict) else None
+    cex_file = write_profile_counterexample(e, cex, detail, out, profile) if out is not None else None
+    if beside_trace is not None and out is not None:
+        b = fields["beside"]
+        b["counterexample"] = write_profile_counterexample(
+            SuiteClaim(b["claim"], e.section, b["statement"], b["reading"], e.family), beside_trace, None, out, profile)
+    rec = profile_record(e, profile, fields, cex, cex_file)
+    extras = [reread_extra_run(r) for r in extra_runs if r["claim"] == e.id]
+    if extras:
+        rec["extra_runs"] = extras
+    return rec
 
 
 # ---------------------------------------------------------------------------------------
