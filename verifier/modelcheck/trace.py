@@ -107,7 +107,12 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
 
     ``claim`` names the algorithm claim the violation refutes (recorded in the trace);
     ``claim_properties`` maps claim ids to their checker properties, to re-check a violated claim's
-    property (the caller has them: this layer does not import ``specs/``)."""
+    property (the caller has them: this layer does not import ``specs/``).
+
+    The checker finds a violation in a canonical (reduced) state, so the nodes its message names
+    are in that state's coordinates.  The message is recomputed here on the rebuilt last state, in
+    C(0)'s coordinates, and written back to ``violation.message``: every message the tool prints
+    or stores then names nodes where the trace puts them (issue 18, item 1)."""
     from ..paper.definitions import radius
 
     oracle = oracle or Oracle(model)
@@ -203,6 +208,7 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
         message = prop.check(view, anchor)
         if not message:
             raise AssertionError(f"trace rebuild: the last state does not violate {violation.property}")
+        violation.message = message
     return {
         "format": FORMAT,
         "model": model_name,
