@@ -90,3 +90,21 @@ def parse_robots(text: str | None) -> tuple[int, int] | None:
     if lo > hi:
         raise UserError(f"bad --robots {text!r}: the range is empty ({lo} > {hi})")
     return lo, hi
+
+
+def cluster_option():
+    """``--cluster ADDRESS|local``: run the independent units on a Dask cluster."""
+    return click.option("--cluster", default=None, metavar="ADDRESS|local",
+                        help="Run on a Dask scheduler (tcp://HOST:8786) or, with 'local', on a LocalCluster of "
+                             "--workers processes (README 'On a cluster').")
+
+
+def open_executor(workers: int, cluster: str | None):
+    """The executor of ``--workers`` / ``--cluster`` (a one-line error when there is no cluster)."""
+    from ..modelcheck.cluster import ClusterError
+    from ..modelcheck.executors import make_executor
+
+    try:
+        return make_executor(workers, cluster)
+    except ClusterError as exc:
+        raise UserError(str(exc)) from None

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import json
 import os
+import time
 
 import click
 
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claim, algorithm_claims, claim_properties
 from .output import ProgressBar
-from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, export_option
+from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, cluster_option, export_option, open_executor
 from ..paper.configuration import Configuration, render_ascii
 
 
@@ -181,6 +182,7 @@ def replay_cmd(trace_file, as_json, quiet):
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
               help="A model option (repeatable); 'verify options' lists them.")
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
+@cluster_option()
 @click.option("--resume", is_flag=True, help="Skip the configurations already in the results file.")
 @click.option("--out", default=None,
               help=f"Results file (JSON lines) [default: ./{SCRATCH_DIR}/algorithm-MODEL-nN-bB-SCHEDULER.jsonl].")
@@ -189,7 +191,7 @@ def replay_cmd(trace_file, as_json, quiet):
 @export_option("traces: the first per class, property and kind (all with --export-all)")
 @click.option("--export-all", is_flag=True)
 @click.option("--json", "as_json", is_flag=True)
-def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
+def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, cluster, resume, out, max_states, report,
                   export_dir, export_all, as_json):
     """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
@@ -207,7 +209,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     prog = ProgressBar(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
                        transient=False, enabled=not as_json)
-    state = {"viol": 0, "states": 0}
+    state = {"viol": 0, "states": 0, "t0": time.perf_counter()}
 
     def progress(total, done_before):
         task = prog.add_task("configurations", total=total, completed=done_before, info="")
@@ -215,14 +217,16 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
         def advance(line):
             state["states"] += line.get("states", 0)
             state["viol"] += line.get("verdict") == "violation"
-            prog.update(task, advance=1, info=f"violations {state['viol']}, states {state['states']}")
+            rate = state["states"] / max(time.perf_counter() - state["t0"], 1e-9)
+            prog.update(task, advance=1, info=f"violations {state['viol']}, states {state['states']} ({rate:.0f}/s)")
 
         return advance
 
     try:
-        with prog:
+        with open_executor(workers, cluster) as executor, prog:
+            state["t0"] = time.perf_counter()
             summary = sweep(robots, box, scheduler, model_name, opts, workers, resume, out, max_states, progress,
-                            export=export_dir, export_all=export_all)
+                            export=export_dir, export_all=export_all, executor=executor)
     except KeyboardInterrupt:
         raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
     if report:

@@ -85,11 +85,47 @@ def _by_property(violations) -> dict:
     return out
 
 
-def _work(args):
-    pairs, = args
+def worker_init(model: str, options: dict, scheduler: str, max_states: int, **extra) -> dict:
+    """What configures a worker, as plain values (:mod:`.executors`): the keyword arguments of
+    :func:`_init_worker` (``extra`` passes new ones through, e.g. an engine), and the code
+    fingerprint a worker must share."""
+    from .executors import code_fingerprint
+
+    params = dict(model_name=model, options=dict(options or {}), scheduler=scheduler, max_states=max_states, **extra)
+    return {"params": params, "code": code_fingerprint()}
+
+
+_FORKED_CLAIMS: dict = {}
+"""Algorithm claims handed to forked local workers (a cluster gets them by name instead)."""
+
+
+def _ensure_worker(init: dict) -> None:
+    """Set up this worker for ``init`` unless it already is (a model is built once per run)."""
+    if _WORKER.get("init") == init:
+        return
+    claims = dict(_FORKED_CLAIMS)
+    spec = init.get("claim")
+    if spec and spec.get("source"):
+        from .executors import resolve
+
+        claims[spec["id"]] = resolve(spec["source"])(spec["id"])
+    _init_worker(export=None, claims=claims, **init["params"])
+    _WORKER["init"] = init
+
+
+def check_batch(init: dict, keys: list) -> list:
+    """Worker function of a sweep (:mod:`.executors`): one summary line per configuration key."""
     from ..paper.configuration import parse_config
 
-    return check_configuration(parse_config(pairs))
+    _ensure_worker(init)
+    return [check_configuration(parse_config(k)) for k in keys]
+
+
+def check_claim_batch(init: dict, keys: list) -> list:
+    """Worker function of an algorithm claim: ``init["claim"]`` names it (``id``, and
+    ``source``, a ``"module:function"`` mapping the id to the claim, for a cluster)."""
+    _ensure_worker(init)
+    return [_work_claim((k, init["claim"]["id"])) for k in keys]
 
 
 def _work_claim(args):
@@ -126,20 +162,23 @@ def read_done(path: str) -> dict:
 def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gathering", options: dict | None = None,
           workers: int = 1, resume: bool = False, out: str | None = None, max_states: int = 200_000,
           progress=None, on_line=None, limit: int | None = None, export: str | None = None,
-          export_all: bool = False) -> dict:
+          export_all: bool = False, executor=None, sample: int | None = None) -> dict:
     """Check every initial configuration; return the summary (see :func:`summarise`).
 
     ``progress(total, done_before)`` returns a callable advanced once per configuration.
     The results file holds one summary line per configuration (no traces).  With
     ``export``, traces are written there as JSON and ASCII: the first one (in enumeration
     order of completion) for each class, property and kind, or all of them with
-    ``export_all``.
+    ``export_all``.  ``executor`` (:mod:`.executors`; default: a local pool of ``workers``)
+    runs the batches, e.g. on a cluster (:mod:`.cluster`); this process alone writes the file.
     """
     options = dict(options or {})
     out = out or default_out(robots, box, scheduler, model)
     os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
     t0 = time.perf_counter()
     configs = initial_configurations(robots, box)
+    if sample is not None:  # every sample-th configuration in enumeration order (tests, estimates)
+        configs = configs[::sample]
     if limit is not None:
         configs = configs[:limit]
     enum_seconds = time.perf_counter() - t0
@@ -157,6 +196,7 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     advance = progress(len(configs), len(configs) - len(todo)) if progress else None
     lines = {k: v for k, v in done.items()}
     t1 = time.perf_counter()
+    written = set(done)
     with open(out, "a", encoding="utf-8") as fh:
         exported: set = set()
 
@@ -172,27 +212,26 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
             if on_line:
                 on_line(line)
 
-        if workers <= 1:
-            _init_worker(model, options, scheduler, max_states, None)
-            for R in todo:
-                record(check_configuration(R))
-        else:
-            import multiprocessing as mp
+        from .executors import LocalPool, batches
 
-            ctx = mp.get_context("fork")
-            with ctx.Pool(workers, initializer=_init_worker, initargs=(model, options, scheduler, max_states, None)) as pool:
-                try:
-                    for line in pool.imap_unordered(_work, [(config_key(R),) for R in todo], chunksize=1):
+        ex = executor or LocalPool(workers)
+        keys = [config_key(R) for R in todo]
+        results = ex.map(f"{__name__}:check_batch", worker_init(model, options, scheduler, max_states),
+                         batches(keys, ex.batch_size(len(keys))))
+        try:
+            for _, result in results:
+                for line in result:
+                    if line["config"] not in written:  # each configuration once, whatever the executor did
+                        written.add(line["config"])
                         record(line)
-                except KeyboardInterrupt:
-                    pool.terminate()
-                    raise
+        finally:
+            results.close()  # an interrupt cancels what is in flight
     wall = time.perf_counter() - t1
     keys = [config_key(R) for R in configs]
     summary = summarise([lines[k] for k in keys if k in lines], model_rules(model, options))
     summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options,
                    configurations=len(configs), enumeration_seconds=round(enum_seconds, 3),
-                   wall_seconds=round(wall, 3), out=out, resumed=len(done))
+                   wall_seconds=round(wall, 3), out=out, resumed=len(done), executor=ex.label)
     return summary
 
 
@@ -311,7 +350,7 @@ def render_report(summary: dict) -> str:
 # ---------------------------------------------------------------------------------------
 def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async", model="gathering",
                           options: dict | None = None, max_states: int = 200_000, progress=None,
-                          workers: int = 1) -> dict:
+                          workers: int = 1, executor=None, claim_source: str | None = None) -> dict:
     """Run the model checker on every initial configuration of the box meeting the claim's
     hypothesis; verdict ``holds`` | ``counterexample`` | ``vacuous`` | ``unknown``.
 
@@ -323,7 +362,9 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
     the first failing configuration in enumeration order (fewest robots, smallest box),
     with the shortest violating trace (replayed before it is reported).  ``workers > 1``
     (with a model name) spreads the configurations over processes; results are taken in
-    enumeration order, so the verdict and the counterexample do not depend on it.
+    enumeration order, so the verdict and the counterexample do not depend on it.  So does an
+    ``executor`` (:mod:`.executors`, e.g. a cluster), which gets the claim by name:
+    ``claim_source`` is a ``"module:function"`` that maps the claim's id to the claim on a worker.
     """
     from models.registry import load_model
 
@@ -335,7 +376,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
         model_name, mobj = model, load_model(model, options)
     else:
         model_name, mobj = getattr(model, "name", "model"), model
-    if not (workers > 1 and isinstance(model, str)):
+    if not ((workers > 1 or executor is not None) and isinstance(model, str)):
         res = check_algorithm_claims([claim], robots, box, scheduler, mobj if not isinstance(model, str) else model,
                                      options, max_states, progress)[cid]
         res["seconds"] = res.pop("batch_seconds")
@@ -345,15 +386,25 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
     matched = checked = states = 0
     unknown = 0
     counterexample = None
-    # parallel: the configurations of the claim spread over worker processes
-    import multiprocessing as mp
+    # parallel: the configurations of the claim spread over worker processes (or a cluster)
+    from .executors import LocalPool, batches
 
     matching = [R for R in configs if claim.hypothesis(R)]
     matched = len(matching)
     advance = progress(matched, 0) if progress else None
-    with mp.get_context("fork").Pool(workers, initializer=_init_worker,
-                                     initargs=(model, options, scheduler, max_states, None, {cid: claim})) as pool:
-        for R, line in zip(matching, pool.imap(_work_claim, [(config_key(R), cid) for R in matching])):
+    ex = executor or LocalPool(workers)
+    if claim_source is None and not isinstance(ex, LocalPool):
+        raise ValueError(f"{cid}: a cluster gets the claim by name: give claim_source ('module:function')")
+    init = worker_init(model, options, scheduler, max_states)
+    init["claim"] = {"id": cid, "source": claim_source}
+    if claim_source is None:
+        _FORKED_CLAIMS[cid] = claim  # handed over at the fork (a cluster needs claim_source)
+    size = ex.batch_size(matched)
+    results = ex.map(f"{__name__}:check_claim_batch", init, batches([config_key(R) for R in matching], size),
+                     ordered=True)
+    lines = (line for _, result in results for line in result)
+    try:
+        for R, line in zip(matching, lines):
             if advance:
                 advance(line)
             checked += 1
@@ -367,10 +418,11 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
                     raise AssertionError(f"{claim.id}: the counterexample trace does not replay: {rr.reason}")
                 counterexample = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0]["message"],
                                   "trace": bad[0], "replay": rr.reason}
-                pool.terminate()
                 break
             if line.get("verdict") == "unknown":
                 unknown += 1
+    finally:
+        results.close()  # what is left is cancelled (a local pool is terminated)
     if counterexample is not None:
         verdict = "counterexample"
     elif matched == 0:
