@@ -8,6 +8,7 @@ both verdicts: a bug of one of the checkers, never a verdict).
 
 from __future__ import annotations
 
+import itertools
 import json
 import time
 from pathlib import Path
@@ -26,7 +27,9 @@ from ..report.catalogue import (algorithm_claim, algorithm_claims, all_claims, g
 from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
                               rerender_box, run_label, write_box_counterexample, write_trace_files)
 from ..report.suite import trace_fails
-from .params import SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, export_option, parse_robots
+from ..report.cluster_runs import CLAIM_SOURCE, check_box_entry, claims_on_executor
+from .params import (SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, cluster_option, export_option, open_executor,
+                     parse_robots)
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
 
@@ -163,6 +166,7 @@ def _claim_options(f):
                      help="The model under verification (models/registry.py)."),
         click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
                      help="Worker processes."),
+        cluster_option(),
         click.option("--json", "as_json", is_flag=True, help="Print one JSON object."),
         export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)"),
     ]
@@ -171,7 +175,8 @@ def _claim_options(f):
     return f
 
 
-def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir) -> None:
+def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir,
+                          cluster: str | None = None) -> None:
     """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
     configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
     from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims
@@ -192,7 +197,12 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         raise UserError(f"cannot load model {model_name!r}: {exc}") from None
     beside = claim.liveness_claim()
     kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name)
-    if workers > 1 or beside is None:
+    if cluster:  # the configurations spread over the cluster, the claims sent by name
+        with open_executor(workers, cluster) as ex:
+            kw.update(executor=ex, claim_source=CLAIM_SOURCE)
+            res = check_algorithm_claim(claim, **kw)
+            res_b = check_algorithm_claim(beside, **kw) if beside is not None else None
+    elif workers > 1 or beside is None:
         res = check_algorithm_claim(claim, workers=workers, **kw)
         res_b = check_algorithm_claim(beside, workers=workers, **kw) if beside is not None else None
     else:  # the claim and its liveness part in one pass, as verify all does
@@ -249,7 +259,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
 FAMILY_OPTIONS = {
     "configuration": ("method", "timeout", "memory", "solver"),
-    "algorithm": ("scheduler", "model_name", "workers"),
+    "algorithm": ("scheduler", "model_name", "workers", "cluster"),
 }
 """The options that apply to one family of claims only (the others apply to both)."""
 
@@ -325,14 +335,14 @@ def make_claim_command(word: str) -> click.Command:
     @_claim_options
     @click.pass_context
     def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
-                memory):
+                memory, cluster):
         cid = " ".join(f"{word} {number}".lower().split())
         family = claim_family(cid)
         if family is None:
             raise UserError(unknown_claim_hint(cid))
         refuse_other_family(ctx, cid, family)
         if family == "algorithm":
-            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir)
+            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir, cluster)
             return
         box = 7 if box is None else box
         claim = get_claim(cid)
@@ -381,7 +391,11 @@ CLAIM_COMMANDS = [make_claim_command(w) for w in KIND_WORDS]
                    f"[default: ./{SCRATCH_DIR}].")
 @click.option("--write-results", is_flag=True,
               help="Write into the repository's committed results/ (what regenerates results/claims-by-box.*).")
-def claims(box, method, robots, only, render_only, resume, out_dir, write_results, timeout, memory, solver):
+@cluster_option()
+@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Worker processes of --cluster local.")
+def claims(box, method, robots, only, render_only, resume, out_dir, write_results, timeout, memory, solver, cluster,
+           workers):
     """List every registered claim, or (with --box) check them all and write the results.
 
     Results are merged into OUT/claims-by-box.json and OUT/claims-by-box.md after every entry (a record
@@ -390,6 +404,8 @@ def claims(box, method, robots, only, render_only, resume, out_dir, write_result
     an exploratory run never touches the committed results/."""
     if write_results and out_dir is not None:
         raise UserError("give --out DIR or --write-results, not both")
+    if workers > 1 and cluster != "local":
+        raise UserError("--workers K is the size of --cluster local here (the claims run one after another without it)")
     out_dir = str(DEFAULT_RESULTS) if write_results else (out_dir or SCRATCH_DIR)
     registry = all_claims()
     if render_only:
@@ -435,21 +451,23 @@ def claims(box, method, robots, only, render_only, resume, out_dir, write_result
     t0 = time.monotonic()
     written = 0
     c = None
+    runnable = [c for c in selected if robot_range(c, box, rng)[0] <= robot_range(c, box, rng)[1]]
+    position = {c.id: i for i, c in enumerate(selected, 1)}
+    executor = open_executor(workers, cluster) if cluster else None
+    if executor is not None:  # one task per claim; the verdicts come back as they are reached
+        outcomes = itertools.chain(((c, None, None) for c in selected if c not in runnable),
+                                   claims_on_executor(executor, runnable, box, method, rng, timeout, memory, solver))
+    else:
+        outcomes = ((c, *check_box_entry(c, box, method, rng, timeout, memory, solver, progress=True))
+                    if c in runnable else (c, None, None) for c in selected)
     try:
-        for i, c in enumerate(selected, 1):
-            lo, hi = robot_range(c, box, rng)
-            if lo > hi:
+        for c, v, err in outcomes:
+            i = position[c.id]
+            if v is None:
                 click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} skipped: needs at least {c.min_robots} robots, "
                            f"the bound allows {rng[1] if rng else box * box}")
                 continue
-            try:
-                v = check(c, box, method=method, robots=rng, timeout=timeout, progress=True, solver=solver,
-                          memory=memory)
-                err = None
-            except (MethodDisagreement, EncodingBug, SolverDisagreement) as exc:
-                err = str(exc)
-                v = Verdict(claim=c.id, box=box, method=method, verdict="unknown", seconds=0.0,
-                            robots=(lo, hi), detail={"reason": f"checker error: {err}"})
+            if err is not None:
                 failures.append(err)
                 click.secho(f"CHECKER DISAGREEMENT / ENCODING BUG: {err}", fg="red", bold=True, err=True)
             cx = write_box_counterexample(v, c, out / "counterexamples", rng) if v.counterexample is not None else None
@@ -462,6 +480,9 @@ def claims(box, method, robots, only, render_only, resume, out_dir, write_result
     except KeyboardInterrupt:
         raise Interrupted(f"stopped at {c.id if c else 'the start'}; the {written} entries checked before it "
                           f"are in {out / RUNS_JSON}") from None
+    finally:
+        if executor is not None:
+            executor.close()
     click.echo(f"wrote {out / RUNS_JSON} and {out / RUNS_MD} ({time.monotonic() - t0:.1f} s)")
     if failures:
         raise CheckerBug(f"{len(failures)} entries: " + " | ".join(failures))

@@ -101,8 +101,7 @@ def cluster_option():
 
 def open_executor(workers: int, cluster: str | None):
     """The executor of ``--workers`` / ``--cluster`` (a one-line error when there is no cluster)."""
-    from ..modelcheck.cluster import ClusterError
-    from ..modelcheck.executors import make_executor
+    from ..modelcheck.cluster import ClusterError, make_executor
 
     try:
         return make_executor(workers, cluster)

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import click
 
 from .output import ProgressBar
-from .params import UserError
+from .params import UserError, cluster_option, open_executor
+from ..report.cluster_runs import run_suite_on
 from ..claims.interrupts import Interrupted
 from ..report.results import DEFAULT_RESULTS, partial_path, write_profile
 from ..report.suite import (
@@ -30,7 +32,10 @@ from ..report.suite import (
 @click.option("--results", "results_dir", type=click.Path(file_okay=False), default=str(DEFAULT_RESULTS), show_default=True)
 @click.option("--only", multiple=True, help="Run only this claim id (repeatable), e.g. --only 'lemma 16'.")
 @click.option("--family", type=click.Choice(["all", "configuration", "algorithm"]), default="all", show_default=True)
-def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
+@cluster_option()
+@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Worker processes of --cluster local.")
+def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, cluster, workers):
     """Run the paper's claims as a regression suite and write results/ (claims.json,
     REPORT.md, counterexamples/)."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
@@ -43,7 +48,11 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
         entries = select_entries(families, only)
     except SuiteError as exc:
         raise UserError(str(exc)) from None
+    if workers > 1 and cluster != "local":
+        raise UserError("--workers K is the size of --cluster local here (the claims run one after another without it)")
     out_dir = None if check_file else Path(results_dir)
+    executor = open_executor(workers, cluster) if cluster else None
+    run = run_suite if executor is None else functools.partial(run_suite_on, executor)
     with ProgressBar(TextColumn("[bold]verify all[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
                      TimeElapsedColumn(), transient=True) as progress:
         task = progress.add_task(profile, total=len(entries))
@@ -56,13 +65,17 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
             progress.line(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}{more}")
 
         try:
-            records = run_suite(profile, bounds_file, out_dir, only=only or None, families=families, on_record=on_record)
+            records = run(profile=profile, bounds_path=bounds_file, out_dir=out_dir, only=only or None,
+                          families=families, on_record=on_record)
         except SuiteError as exc:
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:
             if out_dir is None:
                 raise Interrupted("nothing was written (--check)") from None
             raise Interrupted(f"the claims finished before it are kept in {partial_path(Path(results_dir), profile)}") from None
+        finally:
+            if executor is not None:
+                executor.close()
     if check_file:
         diffs = compare(committed, records, profile)
         if only:

@@ -25,7 +25,7 @@ from __future__ import annotations
 import logging
 import uuid
 
-from .executors import Executor, run_batch
+from .executors import Executor, LocalPool, run_batch
 
 TASK_OVERHEAD = 0.004
 """Seconds of scheduling and transfer per task on a 2-process LocalCluster of this machine
@@ -148,3 +148,10 @@ class DaskExecutor(Executor):
             except Exception:
                 pass
             self._cluster = None
+
+
+def make_executor(workers: int = 1, cluster: str | None = None) -> Executor:
+    """The executor of ``--workers K`` (a local pool) and ``--cluster ADDRESS|local``."""
+    if not cluster:
+        return LocalPool(workers)
+    return DaskExecutor(cluster, workers)

@@ -129,11 +129,3 @@ class LocalPool(Executor):
                 pool.terminate()
                 raise
 
-
-def make_executor(workers: int = 1, cluster: str | None = None) -> Executor:
-    """The executor of ``--workers K`` and ``--cluster ADDRESS|local``."""
-    if not cluster:
-        return LocalPool(workers)
-    from .cluster import DaskExecutor
-
-    return DaskExecutor(cluster, workers)

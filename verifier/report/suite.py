@@ -365,10 +365,14 @@ def run_suite(
     only: Iterable[str] | None = None,
     families: tuple[str, ...] = ("configuration", "algorithm"),
     on_record: Callable[[dict], None] | None = None,
+    plan: Callable | None = None,
 ) -> list[dict]:
     """Run every claim at the profile's bounds; returns the records (and writes them when
     ``out_dir`` is given: counterexample files as they are found, and a partial results
-    file after each claim so that an interrupted run keeps what it computed)."""
+    file after each claim so that an interrupted run keeps what it computed).  ``plan(entries,
+    prof, groups)`` yields ``(entry, outcome)`` computed elsewhere (a cluster:
+    :func:`verifier.report.cluster_runs.run_suite_on`); the records are the same, in the same
+    order, and only this process writes them."""
     prof = load_bounds(bounds_path, profile)
     extra_runs = load_extra_runs(bounds_path)
     entries = select_entries(families, only)
@@ -379,9 +383,13 @@ def run_suite(
     for e in entries:
         if e.family == "algorithm":
             groups.setdefault(_algo_key(bound_for(prof, "algorithm", e.id)), []).append(e.id)
+    if plan is not None:
+        work = ((e, _computed(outcome, batch)) for e, outcome in plan(entries, prof, groups))
+    else:
+        work = ((e, None) for e in entries)
     try:
-        for e in entries:
-            records.append(_run_entry(e, prof, profile, out, batch, groups, extra_runs))
+        for e, computed in work:
+            records.append(_run_entry(e, prof, profile, out, batch, groups, extra_runs, computed))
             if out is not None:
                 write_partial(out, profile, records)
             if on_record:
@@ -394,14 +402,30 @@ def run_suite(
     return records
 
 
+def _computed(outcome: tuple, batch: dict):
+    """What a task of ``plan`` (:func:`verifier.report.cluster_runs.suite_on_executor`) computed, as
+    :func:`_run_entry` takes it (an algorithm group's results go into ``batch``)."""
+    kind = outcome[0]
+    if kind == "bug":
+        raise AssertionError(outcome[1])
+    if kind == "batch":
+        batch[outcome[1]] = outcome[2]
+    if kind in ("batch", "cached"):
+        return None
+    return outcome[1] if kind == "done" else (outcome[1], None, None)
+
+
 def _run_entry(e: SuiteClaim, prof: dict, profile: str, out: Path | None, batch: dict, groups: dict,
-               extra_runs: list[dict] = ()) -> dict:
+               extra_runs: list[dict] = (), computed: tuple | None = None) -> dict:
     """Check one entry at its bound and make its record (counterexample files written, the
-    liveness part's trace beside it, the committed runs at larger bounds re-read)."""
+    liveness part's trace beside it, the committed runs at larger bounds re-read).
+    ``computed``: the entry's ``(fields, counterexample, detail)`` when a task computed them."""
     bound = bound_for(prof, e.family, e.id)
     t0 = time.time()
     try:
-        if e.family == "configuration":
+        if computed is not None:
+            fields, cex, detail = computed
+        elif e.family == "configuration":
             fields, cex, detail = run_configuration_claim(e, bound)
         else:
             fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
