@@ -103,7 +103,7 @@ def test_algorithm_claim_on_the_cluster(cluster):
     claim = algorithm_claim("lemma 26")
     kw = dict(robots=4, box=3)
     local = check_algorithm_claim(claim, **kw)
-    remote = check_algorithm_claim(claim, executor=cluster, claim_source="verifier.report.catalogue:algorithm_claim", **kw)
+    remote = check_algorithm_claim(claim, executor=cluster, claim_source=CLAIM_SOURCE, **kw)
     keys = ("verdict", "matching", "checked", "states", "counterexample")
     assert local["matching"] > 0
     assert {k: remote[k] for k in keys if k != "counterexample"} == {k: local[k] for k in keys if k != "counterexample"}

@@ -13,9 +13,24 @@ from __future__ import annotations
 
 from typing import Iterable, Iterator
 
-CLAIM_SOURCE = "verifier.report.catalogue:algorithm_claim"
+CLAIM_SOURCE = "verifier.report.cluster_runs:algorithm_claim_by_id"
 """How a worker finds an algorithm claim by its id (``claim_source`` of
 :func:`verifier.modelcheck.sweep.check_algorithm_claim`)."""
+
+
+def algorithm_claim_by_id(claim_id: str):
+    """The algorithm claim ``claim_id`` of the catalogue, or the liveness part checked beside
+    one (``lemma 27 gathering``)."""
+    from .catalogue import algorithm_claim, algorithm_claims
+
+    try:
+        return algorithm_claim(claim_id)
+    except KeyError:
+        for c in algorithm_claims().values():
+            beside = c.liveness_claim()
+            if beside is not None and beside.id == claim_id:
+                return beside
+        raise
 
 
 # ---------------------------------------------------------------------------------------
