@@ -99,6 +99,7 @@ def test_interrupted_client_resumes(cluster, reference, tmp_path):
 def test_algorithm_claim_on_the_cluster(cluster):
     from verifier.modelcheck.sweep import check_algorithm_claim
     from verifier.report.catalogue import algorithm_claim
+    from verifier.report.cluster_runs import CLAIM_SOURCE
 
     claim = algorithm_claim("lemma 26")
     kw = dict(robots=4, box=3)
