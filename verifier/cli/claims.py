@@ -8,7 +8,6 @@ both verdicts: a bug of one of the checkers, never a verdict).
 
 from __future__ import annotations
 
-import itertools
 import json
 import time
 from pathlib import Path
@@ -454,9 +453,9 @@ def claims(box, method, robots, only, render_only, resume, out_dir, write_result
     runnable = [c for c in selected if robot_range(c, box, rng)[0] <= robot_range(c, box, rng)[1]]
     position = {c.id: i for i, c in enumerate(selected, 1)}
     executor = open_executor(workers, cluster) if cluster else None
-    if executor is not None:  # one task per claim; the verdicts come back as they are reached
-        outcomes = itertools.chain(((c, None, None) for c in selected if c not in runnable),
-                                   claims_on_executor(executor, runnable, box, method, rng, timeout, memory, solver))
+    if executor is not None:  # one task per claim, the verdicts taken in the order of the claims
+        remote = claims_on_executor(executor, runnable, box, method, rng, timeout, memory, solver)
+        outcomes = (next(remote) if c in runnable else (c, None, None) for c in selected)
     else:
         outcomes = ((c, *check_box_entry(c, box, method, rng, timeout, memory, solver, progress=True))
                     if c in runnable else (c, None, None) for c in selected)

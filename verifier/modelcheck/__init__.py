@@ -5,7 +5,9 @@ Section 2 under ASYNC, SSYNC and FSYNC, the algorithm Gathering() of Section 4 (
 * :mod:`.engine`: the explicit-state model checker, its semantics and its properties;
 * :mod:`.trace`: counterexample traces (format, rendering) and their replay;
 * :mod:`.sweep`: every initial configuration of a box, and the algorithm claims over it;
-* :mod:`.simulate`: random fair schedules, for sizes beyond exhaustive search.
+* :mod:`.simulate`: random fair schedules, for sizes beyond exhaustive search;
+* :mod:`.executors`: where the batches of a sweep run (this process, a local pool), by name;
+* :mod:`.cluster`: the same on a Dask cluster (``--cluster ADDRESS|local``).
 
 Imports :mod:`verifier.paper` and ``models``.  The algorithm claims (``specs/``) are handed
 over as parameters by :mod:`verifier.report.catalogue`.

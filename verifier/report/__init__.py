@@ -10,7 +10,9 @@
 * :mod:`.ugaps`: the table of the configurations U misses (``verify u-gaps``, ``u-gaps.md``);
 * :mod:`.export`: SVG, TikZ and ASCII pictures of configurations and traces;
 * :mod:`.html`: one self-contained HTML page per counterexample, to step through a trace;
-* :mod:`.figures`: the paper's missing figures, from configurations that meet their captions.
+* :mod:`.figures`: the paper's missing figures, from configurations that meet their captions;
+* :mod:`.cluster_runs`: ``verify claims --box B`` and ``verify all`` with ``--cluster``, one
+  task per claim and bound, the claims sent by id.
 
 Not a formalisation of the paper itself.  Imports :mod:`verifier.paper`,
 :mod:`verifier.claims`, :mod:`verifier.modelcheck`, ``models`` and (in the catalogue alone)

@@ -62,12 +62,17 @@ def box_entries(init: dict, ids: list) -> list:
 
 def claims_on_executor(executor, claims: list, box: int, method: str, robots, timeout, memory,
                        solver: str) -> Iterator[tuple[object, object, str | None]]:
-    """``(claim, verdict, error)`` for each claim as its task finishes."""
+    """``(claim, verdict, error)`` for each claim, in the order of ``claims`` (deterministic
+    output), every claim a task of its own."""
     init = {"box": box, "method": method, "robots": list(robots) if robots else None, "timeout": timeout,
             "memory": memory, "solver": solver}
-    for i, result in executor.map(f"{__name__}:box_entries", init, [[c.id] for c in claims]):
-        v, err = result[0]
-        yield claims[i], v, err
+    results = executor.map(f"{__name__}:box_entries", init, [[c.id] for c in claims], ordered=True)
+    try:
+        for i, result in results:
+            v, err = result[0]
+            yield claims[i], v, err
+    finally:
+        results.close()
 
 
 # ---------------------------------------------------------------------------------------
