@@ -1,8 +1,10 @@
 """Sweeps on a Dask cluster (issue 12): scheduling overhead, batch size, the wall-time ratio of
 2 workers to 1, and what larger sweeps would cost.
 
-    flock /work/locks/heavy .venv/bin/python benchmarks/bench_cluster.py \\
-        --out results/checker/cluster [--skip-ratio] [--samples 40]
+    .venv/bin/python benchmarks/bench_cluster.py \\
+        --out results/checker/cluster [--skip-ratio] [--samples 40] [--parts overhead,ratio,costs]
+
+(``--parts``: what to measure again; the other parts are kept from an existing OUT.json.)
 
 Writes OUT.json and OUT.md:
 
@@ -64,6 +66,7 @@ def batch_sizes(ex: FixedBatches, sample: int = 10) -> list[dict]:
     rows = []
     for size in (1, 4, 16):
         ex.size = size
+        ex.client.restart()  # fresh workers: no cache of an earlier run helps a later one
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "s.jsonl")
             t0 = time.perf_counter()
@@ -169,17 +172,29 @@ def main() -> None:
     ap.add_argument("--out", default="results/checker/cluster")
     ap.add_argument("--samples", type=int, default=40)
     ap.add_argument("--skip-ratio", action="store_true")
+    ap.add_argument("--parts", default="overhead,ratio,costs",
+                    help="which parts to (re)measure; the others are kept from an existing OUT.json")
     a = ap.parse_args()
-    data = {"command": "python benchmarks/bench_cluster.py " + " ".join(sys.argv[1:]),
-            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+    parts = set(a.parts.split(","))
+    old = json.loads(Path(a.out + ".json").read_text()) if Path(a.out + ".json").exists() else {}
+    data = {**old, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
             "load_start": " ".join(f"{x:.2f}" for x in os.getloadavg())}
-    with FixedBatches("local", workers=2) as ex:
-        data["overhead"] = overhead(ex)
-        print(data["overhead"], flush=True)
-        data["batches"] = batch_sizes(ex)
-        print(data["batches"], flush=True)
-    data["ratio"] = None if a.skip_ratio else ratio()
-    data["costs"] = costs(a.samples)
+    data.setdefault("commands", {k: old["command"] for k in ("overhead", "ratio", "costs") if "command" in old})
+    cmd = "python benchmarks/bench_cluster.py " + " ".join(sys.argv[1:])
+    if "overhead" in parts:
+        with FixedBatches("local", workers=2) as ex:
+            data["overhead"] = overhead(ex)
+            print(data["overhead"], flush=True)
+            data["batches"] = batch_sizes(ex)
+            print(data["batches"], flush=True)
+        data["commands"]["overhead"] = cmd
+    if "ratio" in parts and not a.skip_ratio:
+        data["ratio"] = ratio()
+        data["commands"]["ratio"] = cmd
+    if "costs" in parts:
+        data["costs"] = costs(a.samples)
+        data["commands"]["costs"] = cmd
+    data["command"] = "; ".join(sorted(set(data["commands"].values())))
     data["load_end"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
     Path(a.out + ".json").write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
     Path(a.out + ".md").write_text(render(data))
