@@ -80,26 +80,38 @@ def batch_sizes(ex: FixedBatches, sample: int = 10) -> list[dict]:
     return rows
 
 
-def ratio() -> dict:
-    out = {}
-    for label, args in (("workers 2", ["--cluster", "local", "--workers", "2"]),
-                        ("workers 1", ["--cluster", "local", "--workers", "1"])):
-        with tempfile.TemporaryDirectory() as d:
-            cmd = [sys.executable, "-m", "verifier.cli", "algorithm", "--robots", "9", "--box", "4", *args,
-                   "--out", os.path.join(d, "r.jsonl"), "--json"]
-            t0 = time.perf_counter()
-            proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=True)
-            wall = time.perf_counter() - t0
-        s = json.loads(proc.stdout)
-        tot = s["table"][-1]
-        out[label] = {"command": "verify " + " ".join(cmd[3:-3]), "command_seconds": round(wall, 3),
-                      "sweep_wall_seconds": s["wall_seconds"], "configurations": s["configurations"],
-                      "states": tot["states"], "verified": tot["verified"], "violation": tot["violation"]}
-        print(label, out[label], flush=True)
-    a, b = out["workers 1"], out["workers 2"]
-    out["ratio_sweep"] = round(a["sweep_wall_seconds"] / b["sweep_wall_seconds"], 3)
-    out["ratio_command"] = round(a["command_seconds"] / b["command_seconds"], 3)
-    return out
+def ratio(repeat: int = 2) -> dict:
+    """The two commands alternately (2 workers, then 1, ``repeat`` times): wall time of the
+    whole command and of the sweep, CPU seconds of the command and all its processes (the
+    LocalCluster's workers are its children), and the load average before each."""
+    import resource
+
+    runs = {"workers 2": [], "workers 1": []}
+    for _ in range(repeat):
+        for label, args in (("workers 2", ["--cluster", "local", "--workers", "2"]),
+                            ("workers 1", ["--cluster", "local", "--workers", "1"])):
+            with tempfile.TemporaryDirectory() as d:
+                cmd = [sys.executable, "-m", "verifier.cli", "algorithm", "--robots", "9", "--box", "4", *args,
+                       "--out", os.path.join(d, "r.jsonl"), "--json"]
+                load = os.getloadavg()[0]
+                cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                t0 = time.perf_counter()
+                proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=True)
+                wall = time.perf_counter() - t0
+                cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            s = json.loads(proc.stdout)
+            tot = s["table"][-1]
+            runs[label].append({"command": "verify " + " ".join(cmd[3:-3]), "command_seconds": round(wall, 3),
+                                "sweep_wall_seconds": s["wall_seconds"], "configurations": s["configurations"],
+                                "states": tot["states"], "verified": tot["verified"], "violation": tot["violation"],
+                                "cpu_seconds": round(cpu1.ru_utime + cpu1.ru_stime - cpu0.ru_utime - cpu0.ru_stime, 1),
+                                "load_before": round(load, 2)})
+            print(label, runs[label][-1], flush=True)
+    one = sum(r["sweep_wall_seconds"] for r in runs["workers 1"])
+    two = sum(r["sweep_wall_seconds"] for r in runs["workers 2"])
+    one_c = sum(r["command_seconds"] for r in runs["workers 1"])
+    two_c = sum(r["command_seconds"] for r in runs["workers 2"])
+    return {"runs": runs, "ratio_sweep": round(one / two, 3), "ratio_command": round(one_c / two_c, 3)}
 
 
 def costs(samples: int, seed: int = 12) -> list[dict]:
@@ -146,15 +158,18 @@ def render(data: dict) -> str:
                      f"{r['overhead_fraction'] * 100:.1f}% |")
     if data.get("ratio"):
         r = data["ratio"]
-        lines += ["", "## Two workers against one (side by side in this run)", "",
-                  "| command | whole command s | sweep wall s | configurations | states | verified | violation |",
-                  "|---|---|---|---|---|---|---|"]
-        for k in ("workers 2", "workers 1"):
-            x = r[k]
-            lines.append(f"| `{x['command']}` | {x['command_seconds']} | {x['sweep_wall_seconds']} | "
-                         f"{x['configurations']} | {x['states']} | {x['verified']} | {x['violation']} |")
-        lines += ["", f"Ratio of wall times, `--workers 1` / `--workers 2`: {r['ratio_sweep']} for the sweep, "
-                      f"{r['ratio_command']} for the whole command (cluster start included)."]
+        lines += ["", "## Two workers against one (side by side in this run, alternately)", "",
+                  "| command | whole command s | sweep wall s | CPU s (all processes) | load before | configurations "
+                  "| states | verified | violation |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for i in range(len(r["runs"]["workers 2"])):
+            for k in ("workers 2", "workers 1"):
+                x = r["runs"][k][i]
+                lines.append(f"| `{x['command']}` | {x['command_seconds']} | {x['sweep_wall_seconds']} | "
+                             f"{x['cpu_seconds']} | {x['load_before']} | {x['configurations']} | {x['states']} | "
+                             f"{x['verified']} | {x['violation']} |")
+        lines += ["", f"Ratio of wall times (sums over the runs), `--workers 1` / `--workers 2`: {r['ratio_sweep']} "
+                      f"for the sweep, {r['ratio_command']} for the whole command (cluster start included)."]
     lines += ["", "## What larger sweeps would cost", "",
               "Configurations up to symmetry (Burnside); states and seconds per configuration: the mean over "
               "random configurations of that size checked in one process (state cap 200,000).", "",
