@@ -170,6 +170,11 @@ def render(data: dict) -> str:
                              f"{x['verified']} | {x['violation']} |")
         lines += ["", f"Ratio of wall times (sums over the runs), `--workers 1` / `--workers 2`: {r['ratio_sweep']} "
                       f"for the sweep, {r['ratio_command']} for the whole command (cluster start included)."]
+    if data.get("ratio_first_pair"):
+        f = data["ratio_first_pair"]
+        lines += ["", f"An earlier pair (2 workers first, then 1, no CPU seconds recorded): sweep wall "
+                      f"{f['workers 2']['sweep_wall_seconds']} s with 2 workers, {f['workers 1']['sweep_wall_seconds']} s "
+                      f"with 1, ratio {f['ratio_sweep']}."]
     lines += ["", "## What larger sweeps would cost", "",
               "Configurations up to symmetry (Burnside); states and seconds per configuration: the mean over "
               "random configurations of that size checked in one process (state cap 200,000).", "",

@@ -196,6 +196,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, clu
     """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
+    from ..modelcheck.cluster import ClusterError
     from ..modelcheck.sweep import render_report, render_table, sweep
 
     if robots > box * box:
@@ -229,6 +230,8 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, clu
                             export=export_dir, export_all=export_all, executor=executor)
     except KeyboardInterrupt:
         raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
+    except ClusterError as exc:
+        raise UserError(f"{exc}: rerun with --resume") from None
     if report:
         os.makedirs(os.path.dirname(report) or ".", exist_ok=True)
         with open(report, "w", encoding="utf-8") as fh:

@@ -92,7 +92,9 @@ class DaskExecutor(Executor):
         return max(1, min(BATCH, items // (8 * self.workers)))
 
     def map(self, fn, init, batch_list, ordered=False):
-        from distributed import as_completed
+        from concurrent.futures import CancelledError
+
+        from distributed import KilledWorker, as_completed
 
         batch_list = list(batch_list)
         tag = uuid.uuid4().hex[:8]
@@ -117,7 +119,14 @@ class DaskExecutor(Executor):
             submit_more()
             for f in done:
                 i, _ = index.pop(f.key)
-                res = f.result()  # a task's exception (or KilledWorker) is raised here
+                try:
+                    res = f.result()  # a task's own exception is raised here, as it would be locally
+                except KilledWorker:
+                    raise ClusterError(f"a task of {len(batch_list[i])} items took down {ALLOWED_FAILURES} workers; "
+                                       f"what came back before is kept") from None
+                except (CancelledError, OSError) as exc:
+                    raise ClusterError(f"lost the Dask scheduler at {self.address}: {type(exc).__name__}; "
+                                       f"what came back before is kept") from None
                 f.release()
                 finished += 1
                 if finished % 64 == 0:
