@@ -2,7 +2,8 @@
 2 workers to 1, and what larger sweeps would cost.
 
     .venv/bin/python benchmarks/bench_cluster.py \\
-        --out results/checker/cluster [--skip-ratio] [--samples 40] [--parts overhead,ratio,costs]
+        --out results/checker/cluster [--skip-ratio] [--samples 40] [--parts overhead,ratio,costs] \\
+        [--repeat 2] [--first "workers 1"]
 
 (``--parts``: what to measure again; the other parts are kept from an existing OUT.json.)
 
@@ -80,7 +81,7 @@ def batch_sizes(ex: FixedBatches, sample: int = 10) -> list[dict]:
     return rows
 
 
-def ratio(repeat: int = 2) -> dict:
+def ratio(repeat: int = 2, first: str = "workers 2") -> dict:
     """The two commands alternately (2 workers, then 1, ``repeat`` times): wall time of the
     whole command and of the sweep, CPU seconds of the command and all its processes (the
     LocalCluster's workers are its children), and the load average before each."""
@@ -88,8 +89,9 @@ def ratio(repeat: int = 2) -> dict:
 
     runs = {"workers 2": [], "workers 1": []}
     for _ in range(repeat):
-        for label, args in (("workers 2", ["--cluster", "local", "--workers", "2"]),
-                            ("workers 1", ["--cluster", "local", "--workers", "1"])):
+        pair = [("workers 2", ["--cluster", "local", "--workers", "2"]),
+                ("workers 1", ["--cluster", "local", "--workers", "1"])]
+        for label, args in (pair if first == "workers 2" else pair[::-1]):
             with tempfile.TemporaryDirectory() as d:
                 cmd = [sys.executable, "-m", "verifier.cli", "algorithm", "--robots", "9", "--box", "4", *args,
                        "--out", os.path.join(d, "r.jsonl"), "--json"]
@@ -111,7 +113,7 @@ def ratio(repeat: int = 2) -> dict:
     two = sum(r["sweep_wall_seconds"] for r in runs["workers 2"])
     one_c = sum(r["command_seconds"] for r in runs["workers 1"])
     two_c = sum(r["command_seconds"] for r in runs["workers 2"])
-    return {"runs": runs, "ratio_sweep": round(one / two, 3), "ratio_command": round(one_c / two_c, 3)}
+    return {"runs": runs, "first": first, "ratio_sweep": round(one / two, 3), "ratio_command": round(one_c / two_c, 3)}
 
 
 def costs(samples: int, seed: int = 12) -> list[dict]:
@@ -163,7 +165,7 @@ def render(data: dict) -> str:
                   "| states | verified | violation |",
                   "|---|---|---|---|---|---|---|---|---|"]
         for i in range(len(r["runs"]["workers 2"])):
-            for k in ("workers 2", "workers 1"):
+            for k in (r.get("first", "workers 2"), "workers 1" if r.get("first", "workers 2") == "workers 2" else "workers 2"):
                 x = r["runs"][k][i]
                 lines.append(f"| `{x['command']}` | {x['command_seconds']} | {x['sweep_wall_seconds']} | "
                              f"{x['cpu_seconds']} | {x['load_before']} | {x['configurations']} | {x['states']} | "
@@ -192,6 +194,9 @@ def main() -> None:
     ap.add_argument("--out", default="results/checker/cluster")
     ap.add_argument("--samples", type=int, default=40)
     ap.add_argument("--skip-ratio", action="store_true")
+    ap.add_argument("--repeat", type=int, default=2, help="pairs of ratio runs")
+    ap.add_argument("--first", choices=["workers 1", "workers 2"], default="workers 2",
+                    help="which command of a pair runs first")
     ap.add_argument("--parts", default="overhead,ratio,costs",
                     help="which parts to (re)measure; the others are kept from an existing OUT.json")
     a = ap.parse_args()
@@ -209,7 +214,7 @@ def main() -> None:
             print(data["batches"], flush=True)
         data["commands"]["overhead"] = cmd
     if "ratio" in parts and not a.skip_ratio:
-        data["ratio"] = ratio()
+        data["ratio"] = ratio(a.repeat, a.first)
         data["commands"]["ratio"] = cmd
     if "costs" in parts:
         data["costs"] = costs(a.samples)

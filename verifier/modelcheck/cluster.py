@@ -27,9 +27,10 @@ import uuid
 
 from .executors import Executor, LocalPool, run_batch
 
-TASK_OVERHEAD = 0.004
-"""Seconds of scheduling and transfer per task on a 2-process LocalCluster of this machine
-(``benchmarks/bench_cluster.py``, results/checker/cluster-overhead.md)."""
+TASK_OVERHEAD = 0.01
+"""Seconds of wall time per task on a 2-process LocalCluster of this (loaded, 2-core) machine:
+400 empty tasks took 3.8 s (``benchmarks/bench_cluster.py``, results/checker/cluster.md).
+Against 16 configurations of about 0.1 s each, 0.6%."""
 
 BATCH = 16
 """Configurations per task (at most; fewer when a box has few configurations per worker)."""
