@@ -26,6 +26,7 @@ from ..report.catalogue import (algorithm_claim, algorithm_claims, all_claims, g
 from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_record, describe, merge_box_record, read_records,
                               rerender_box, run_label, write_box_counterexample, write_trace_files)
 from ..report.suite import trace_fails
+from ..modelcheck.select import DEFAULT_ENGINE, ENGINES
 from .params import SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, export_option, parse_robots
 
 KIND_WORDS = ("lemma", "theorem", "corollary", "observation", "definition", "remark")
@@ -163,6 +164,8 @@ def _claim_options(f):
                      help="The model under verification (models/registry.py)."),
         click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
                      help="Worker processes."),
+        click.option("--engine", type=click.Choice(ENGINES), default=DEFAULT_ENGINE, show_default=True,
+                     help="Model-checking engine: fast, or reference (the original checker; same verdicts)."),
         click.option("--json", "as_json", is_flag=True, help="Print one JSON object."),
         export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)"),
     ]
@@ -171,7 +174,8 @@ def _claim_options(f):
     return f
 
 
-def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir) -> None:
+def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir,
+                          engine: str = "fast") -> None:
     """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
     configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
     from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims
@@ -191,7 +195,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
     except Exception as exc:  # unknown model name
         raise UserError(f"cannot load model {model_name!r}: {exc}") from None
     beside = claim.liveness_claim()
-    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name)
+    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name, engine=engine)
     if workers > 1 or beside is None:
         res = check_algorithm_claim(claim, workers=workers, **kw)
         res_b = check_algorithm_claim(beside, workers=workers, **kw) if beside is not None else None
@@ -212,7 +216,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
     if as_json:
         out = {"claim": cid, "box": box, "method": "model-checker", "verdict": res["verdict"],
-               "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name,
+               "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name, "engine": engine,
                "configurations": res["configurations"], "matching": res["matching"], "states": res["states"],
                "counterexample": cx_json(res),
                "statement": claim.statement, "reading": claim.reading, "exported": path,
@@ -225,7 +229,8 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         return
     click.echo(f"{cid}: {claim.statement}")
     click.echo(f"reading:   {claim.reading}")
-    click.echo(f"concerns:  {claim.concerns}; {n} robots in a {box}x{box} box, {scheduler}, model {model_name}")
+    click.echo(f"concerns:  {claim.concerns}; {n} robots in a {box}x{box} box, {scheduler}, model {model_name}, "
+               f"engine {engine}")
     click.echo(f"checked:   {res['matching']} of {res['configurations']} initial configurations, {res['states']} states")
     click.echo(f"verdict:   {res['verdict']}  ({res['seconds']:.2f} s)")
     if res["counterexample"]:
@@ -249,7 +254,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
 FAMILY_OPTIONS = {
     "configuration": ("method", "timeout", "memory", "solver"),
-    "algorithm": ("scheduler", "model_name", "workers"),
+    "algorithm": ("scheduler", "model_name", "workers", "engine"),
 }
 """The options that apply to one family of claims only (the others apply to both)."""
 
@@ -325,14 +330,14 @@ def make_claim_command(word: str) -> click.Command:
     @_claim_options
     @click.pass_context
     def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
-                memory):
+                memory, engine):
         cid = " ".join(f"{word} {number}".lower().split())
         family = claim_family(cid)
         if family is None:
             raise UserError(unknown_claim_hint(cid))
         refuse_other_family(ctx, cid, family)
         if family == "algorithm":
-            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir)
+            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir, engine)
             return
         box = 7 if box is None else box
         claim = get_claim(cid)

@@ -46,6 +46,14 @@ class CheckerBug(click.ClickException):
 
 SCHEDULER = click.Choice(SCHEDULERS)
 
+
+def engine_option(f):
+    """``--engine fast|reference``: which exploration engine runs the model checker."""
+    from ..modelcheck.select import DEFAULT_ENGINE, ENGINES
+
+    return click.option("--engine", type=click.Choice(ENGINES), default=DEFAULT_ENGINE, show_default=True,
+                        help="Model-checking engine: fast, or reference (the original checker; same verdicts).")(f)
+
 SCRATCH_DIR = "verify-out"
 """Where exploratory runs write (relative to the current directory) unless told otherwise:
 ``verify claims --box B`` (``--out``), ``--export`` without a directory, ``verify algorithm``

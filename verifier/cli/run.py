@@ -10,7 +10,7 @@ import click
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claim, algorithm_claims, claim_properties
 from .output import ProgressBar
-from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, export_option
+from .params import CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, engine_option, export_option
 from ..paper.configuration import Configuration, render_ascii
 
 
@@ -91,10 +91,11 @@ def _check_distinct(config: Configuration):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 @export_option("each violation's trace (JSON, ASCII, and an HTML page to step through)")
 @click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
+@engine_option
 def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
-            export_dir, show_trace):
+            export_dir, show_trace, engine):
     """Model-check every execution of the model from the initial configuration CONFIG."""
-    from ..modelcheck.engine import Checker
+    from ..modelcheck.select import make_checker
     from ..modelcheck.trace import build_trace, render_trace
 
     _check_distinct(config)
@@ -108,8 +109,8 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
             if cid not in known:
                 raise UserError(f"unknown algorithm claim {c!r}; known: {', '.join(known)}")
             claims.append(known[cid].as_property())
-    checker = Checker(model, scheduler, properties=_properties(properties), claims=claims, max_states=max_states,
-                      options={**opts, "u_scope": u_scope})
+    checker = make_checker(engine, model, scheduler, properties=_properties(properties), claims=claims,
+                           max_states=max_states, options={**opts, "u_scope": u_scope})
     res = checker.run(config)
     for i, v in enumerate(res.violations):
         v.trace = build_trace(v, config, model, scheduler, opts, model_name, anchors=res.anchors,
@@ -119,14 +120,14 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
             _write_export(export_dir, f"trace-{i + 1}-{v.property.replace(' ', '')}-{v.kind}", v.trace)
     hyp = paper_hypotheses(config, model)
     if as_json:
-        click.echo(json.dumps({**res.to_json(), "hypotheses": hyp}, sort_keys=True))
+        click.echo(json.dumps({**res.to_json(), "engine": engine, "hypotheses": hyp}, sort_keys=True))
     else:
         click.echo(render_ascii(config))
         click.echo("")
         click.echo(f"model {model_name}, scheduler {scheduler}: {res.verdict}")
         for note in hyp["notes"]:
             click.echo(f"note: {note}")
-        click.echo(f"states {res.states}, transitions {res.transitions}, final states {res.final_states}, "
+        click.echo(f"engine {engine}: states {res.states}, transitions {res.transitions}, final states {res.final_states}, "
                    f"{res.seconds:.2f} s ({res.states / res.seconds if res.seconds else 0:.0f} states/s)")
         for note in res.notes:
             click.echo(f"note: {note}")
@@ -189,8 +190,12 @@ def replay_cmd(trace_file, as_json, quiet):
 @export_option("traces: the first per class, property and kind (all with --export-all)")
 @click.option("--export-all", is_flag=True)
 @click.option("--json", "as_json", is_flag=True)
+@engine_option
+@click.option("--sample", type=click.IntRange(1), default=None,
+              help="Check only N initial configurations drawn at random (reproducible with --seed).")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of --sample.")
 def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
-                  export_dir, export_all, as_json):
+                  export_dir, export_all, as_json, engine, sample, seed):
     """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
@@ -222,7 +227,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     try:
         with prog:
             summary = sweep(robots, box, scheduler, model_name, opts, workers, resume, out, max_states, progress,
-                            export=export_dir, export_all=export_all)
+                            export=export_dir, export_all=export_all, engine=engine, sample=sample, seed=seed)
     except KeyboardInterrupt:
         raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
     if report:

@@ -7,7 +7,7 @@ from pathlib import Path
 import click
 
 from .output import ProgressBar
-from .params import UserError
+from .params import UserError, engine_option
 from ..claims.interrupts import Interrupted
 from ..report.results import DEFAULT_RESULTS, partial_path, write_profile
 from ..report.suite import (
@@ -30,7 +30,8 @@ from ..report.suite import (
 @click.option("--results", "results_dir", type=click.Path(file_okay=False), default=str(DEFAULT_RESULTS), show_default=True)
 @click.option("--only", multiple=True, help="Run only this claim id (repeatable), e.g. --only 'lemma 16'.")
 @click.option("--family", type=click.Choice(["all", "configuration", "algorithm"]), default="all", show_default=True)
-def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
+@engine_option
+def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, engine):
     """Run the paper's claims as a regression suite and write results/ (claims.json,
     REPORT.md, counterexamples/)."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
@@ -56,7 +57,8 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family):
             progress.line(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}{more}")
 
         try:
-            records = run_suite(profile, bounds_file, out_dir, only=only or None, families=families, on_record=on_record)
+            records = run_suite(profile, bounds_file, out_dir, only=only or None, families=families, on_record=on_record,
+                                engine=engine)
         except SuiteError as exc:
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:

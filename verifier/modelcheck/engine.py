@@ -542,6 +542,7 @@ class Violation:
     bits_from: int | None = None  # index in path from which fairness bits are tracked
     final_key: Key | None = None
     trace: dict | None = None
+    counters: bool = True  # the path's keys carry travel counters (the fast engine's keys do not)
 
 
 @dataclass

@@ -18,7 +18,8 @@ import time
 from collections import Counter, defaultdict
 from typing import Iterable
 
-from .engine import Checker, Oracle
+from .engine import Oracle
+from .select import DEFAULT_ENGINE, make_checker
 from ..paper.classes import CLASSES, configuration_class
 from ..paper.configuration import Configuration
 
@@ -33,19 +34,39 @@ def initial_configurations(robots: int, box: int) -> list[Configuration]:
     return [R for _, _, R in configurations(box, robots, robots)]
 
 
+def sample_configurations(configs: list, n: int, seed: int) -> list:
+    """A reproducible sample of ``n`` of ``configs`` (all of them if there are no more):
+    ``random.Random(seed).sample`` of their indices, kept in enumeration order."""
+    import random
+
+    if n >= len(configs):
+        return list(configs)
+    idx = sorted(random.Random(seed).sample(range(len(configs)), n))
+    return [configs[i] for i in idx]
+
+
+def open_text(path: str, mode: str = "r"):
+    """Open a sweep file, gzipped when its name ends in ``.gz``."""
+    if path.endswith(".gz"):
+        import gzip
+
+        return gzip.open(path, mode + "t", encoding="utf-8")
+    return open(path, mode, encoding="utf-8")
+
+
 def config_key(R: Configuration) -> str:
     return " ".join(f"{x},{y}" for x, y in R.robots())
 
 
 def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int, export: str | None,
-                 claims: dict | None = None):
+                 claims: dict | None = None, engine: str = DEFAULT_ENGINE):
     """Set up a worker.  ``claims``: the algorithm claims it may be asked about, by id (handed
     over at the fork, not pickled)."""
     from models.registry import load_model
 
     model = load_model(model_name, options)
     _WORKER.update(model=model, name=model_name, options=options, scheduler=scheduler, max_states=max_states,
-                   oracle=Oracle(model), export=export, claims=dict(claims or {}))
+                   oracle=Oracle(model), export=export, claims=dict(claims or {}), engine=engine)
 
 
 def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
@@ -57,8 +78,8 @@ def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
     cls = configuration_class(R)
     line = {"config": config_key(R), "class": cls}
     try:
-        ch = Checker(w["model"], w["scheduler"], properties=properties, claims=claims, max_states=w["max_states"],
-                     options=w["options"], oracle=w["oracle"])
+        ch = make_checker(w.get("engine", DEFAULT_ENGINE), w["model"], w["scheduler"], properties=properties,
+                          claims=claims, max_states=w["max_states"], options=w["options"], oracle=w["oracle"])
         res = ch.run(R)
     except Exception as exc:  # a model error must not stop a sweep: record it
         line.update(verdict="error", error=f"{type(exc).__name__}: {exc}", states=0, seconds=time.perf_counter() - t0,
@@ -110,7 +131,7 @@ def read_done(path: str) -> dict:
     done: dict = {}
     if not os.path.exists(path):
         return done
-    with open(path, encoding="utf-8") as fh:
+    with open_text(path) as fh:
         for raw in fh:
             raw = raw.strip()
             if not raw:
@@ -126,14 +147,17 @@ def read_done(path: str) -> dict:
 def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gathering", options: dict | None = None,
           workers: int = 1, resume: bool = False, out: str | None = None, max_states: int = 200_000,
           progress=None, on_line=None, limit: int | None = None, export: str | None = None,
-          export_all: bool = False) -> dict:
+          export_all: bool = False, engine: str = DEFAULT_ENGINE, sample: int | None = None,
+          seed: int = 0) -> dict:
     """Check every initial configuration; return the summary (see :func:`summarise`).
 
     ``progress(total, done_before)`` returns a callable advanced once per configuration.
     The results file holds one summary line per configuration (no traces).  With
     ``export``, traces are written there as JSON and ASCII: the first one (in enumeration
     order of completion) for each class, property and kind, or all of them with
-    ``export_all``.
+    ``export_all``.  ``engine``: ``fast`` or ``reference`` (:mod:`verifier.modelcheck.select`).
+    ``sample``: only that many initial configurations, drawn with ``random.Random(seed)``
+    (:func:`sample_configurations`), checked in enumeration order.
     """
     options = dict(options or {})
     out = out or default_out(robots, box, scheduler, model)
@@ -142,14 +166,16 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     configs = initial_configurations(robots, box)
     if limit is not None:
         configs = configs[:limit]
+    if sample is not None:
+        configs = sample_configurations(configs, sample, seed)
     enum_seconds = time.perf_counter() - t0
     done = read_done(out) if resume else {}
     if not resume and os.path.exists(out):
         os.remove(out)
     if resume and os.path.exists(out):
         # rewrite without a line torn by the interruption, so appending stays well-formed
-        tmp = out + ".tmp"
-        with open(tmp, "w", encoding="utf-8") as fh:
+        tmp = out[:-3] + ".tmp.gz" if out.endswith(".gz") else out + ".tmp"
+        with open_text(tmp, "w") as fh:
             for line in done.values():
                 fh.write(json.dumps(line, sort_keys=True) + "\n")
         os.replace(tmp, out)
@@ -157,7 +183,7 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     advance = progress(len(configs), len(configs) - len(todo)) if progress else None
     lines = {k: v for k, v in done.items()}
     t1 = time.perf_counter()
-    with open(out, "a", encoding="utf-8") as fh:
+    with open_text(out, "a") as fh:
         exported: set = set()
 
         def record(line):
@@ -173,14 +199,14 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
                 on_line(line)
 
         if workers <= 1:
-            _init_worker(model, options, scheduler, max_states, None)
+            _init_worker(model, options, scheduler, max_states, None, None, engine)
             for R in todo:
                 record(check_configuration(R))
         else:
             import multiprocessing as mp
 
             ctx = mp.get_context("fork")
-            with ctx.Pool(workers, initializer=_init_worker, initargs=(model, options, scheduler, max_states, None)) as pool:
+            with ctx.Pool(workers, initializer=_init_worker, initargs=(model, options, scheduler, max_states, None, None, engine)) as pool:
                 try:
                     for line in pool.imap_unordered(_work, [(config_key(R),) for R in todo], chunksize=1):
                         record(line)
@@ -192,7 +218,8 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     summary = summarise([lines[k] for k in keys if k in lines], model_rules(model, options))
     summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options,
                    configurations=len(configs), enumeration_seconds=round(enum_seconds, 3),
-                   wall_seconds=round(wall, 3), out=out, resumed=len(done))
+                   wall_seconds=round(wall, 3), out=out, resumed=len(done), engine=engine,
+                   sample=sample, seed=seed if sample is not None else None)
     return summary
 
 
@@ -311,7 +338,7 @@ def render_report(summary: dict) -> str:
 # ---------------------------------------------------------------------------------------
 def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async", model="gathering",
                           options: dict | None = None, max_states: int = 200_000, progress=None,
-                          workers: int = 1) -> dict:
+                          workers: int = 1, engine: str = DEFAULT_ENGINE) -> dict:
     """Run the model checker on every initial configuration of the box meeting the claim's
     hypothesis; verdict ``holds`` | ``counterexample`` | ``vacuous`` | ``unknown``.
 
@@ -337,7 +364,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
         model_name, mobj = getattr(model, "name", "model"), model
     if not (workers > 1 and isinstance(model, str)):
         res = check_algorithm_claims([claim], robots, box, scheduler, mobj if not isinstance(model, str) else model,
-                                     options, max_states, progress)[cid]
+                                     options, max_states, progress, engine=engine)[cid]
         res["seconds"] = res.pop("batch_seconds")
         return res
     t0 = time.perf_counter()
@@ -352,7 +379,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
     matched = len(matching)
     advance = progress(matched, 0) if progress else None
     with mp.get_context("fork").Pool(workers, initializer=_init_worker,
-                                     initargs=(model, options, scheduler, max_states, None, {cid: claim})) as pool:
+                                     initargs=(model, options, scheduler, max_states, None, {cid: claim}, engine)) as pool:
         for R, line in zip(matching, pool.imap(_work_claim, [(config_key(R), cid) for R in matching])):
             if advance:
                 advance(line)
@@ -403,7 +430,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
 
 def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: str = "async",
                            model="gathering", options: dict | None = None, max_states: int = 200_000,
-                           progress=None) -> dict[str, dict]:
+                           progress=None, engine: str = DEFAULT_ENGINE) -> dict[str, dict]:
     """:func:`check_algorithm_claim` for several claims in one pass over the box.
 
     Each initial configuration is explored once, with the properties of every claim whose
@@ -435,8 +462,8 @@ def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: s
             continue
         t1 = time.perf_counter()
         builtin = sorted({p for c in live for p in c.builtin})
-        ch = Checker(mobj, scheduler, properties=builtin, claims=[c.as_property() for c in live],
-                     max_states=max_states, options=options, oracle=oracle)
+        ch = make_checker(engine, mobj, scheduler, properties=builtin, claims=[c.as_property() for c in live],
+                          max_states=max_states, options=options, oracle=oracle)
         res = ch.run(R)
         dt = time.perf_counter() - t1
         for c in live:

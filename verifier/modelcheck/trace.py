@@ -112,7 +112,7 @@ def build_trace(violation, initial: Configuration, model, scheduler: str, option
 
     oracle = oracle or Oracle(model)
     k = radius(initial)
-    cap = k + 1
+    cap = k + 1 if getattr(violation, "counters", True) else 0  # counter-free keys: the fast engine
     rob = _Robots(initial)
     events = []
     bits_from = violation.bits_from

@@ -306,7 +306,7 @@ def _algo_key(bound: dict) -> tuple:
 
 
 def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = None,
-                        group: list[str] | None = None) -> tuple[dict, dict | None, object]:
+                        group: list[str] | None = None, engine: str = "fast") -> tuple[dict, dict | None, object]:
     """Model-check one algorithm claim.  With ``batch`` (a cache) and ``group`` (the ids of
     every algorithm claim with the same bound), all of the group is checked in one pass over
     the initial configurations (:func:`verifier.modelcheck.sweep.check_algorithm_claims`)."""
@@ -321,12 +321,13 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
         if key not in batch:
             claims = [algorithm_claim(c) for c in group]
             claims += [c.liveness_claim() for c in claims if c.liveness_claim() is not None]
-            batch[key] = check_algorithm_claims(claims, robots=robots, box=box, scheduler=scheduler, model=model)
+            batch[key] = check_algorithm_claims(claims, robots=robots, box=box, scheduler=scheduler, model=model,
+                                                engine=engine)
         res = batch[key][entry.id]
         res_beside = batch[key][beside.id] if beside is not None else None
     else:
         both = check_algorithm_claims([claim] + ([beside] if beside else []), robots=robots, box=box,
-                                      scheduler=scheduler, model=model)
+                                      scheduler=scheduler, model=model, engine=engine)
         res, res_beside = both[claim.id], both.get(beside.id) if beside else None
     fields = {
         "box": bound.get("box", 4),
@@ -365,10 +366,12 @@ def run_suite(
     only: Iterable[str] | None = None,
     families: tuple[str, ...] = ("configuration", "algorithm"),
     on_record: Callable[[dict], None] | None = None,
+    engine: str = "fast",
 ) -> list[dict]:
     """Run every claim at the profile's bounds; returns the records (and writes them when
     ``out_dir`` is given: counterexample files as they are found, and a partial results
-    file after each claim so that an interrupted run keeps what it computed)."""
+    file after each claim so that an interrupted run keeps what it computed).  ``engine``: the
+    model checker's engine for the algorithm claims (:mod:`verifier.modelcheck.select`)."""
     prof = load_bounds(bounds_path, profile)
     extra_runs = load_extra_runs(bounds_path)
     entries = select_entries(families, only)
@@ -381,7 +384,7 @@ def run_suite(
             groups.setdefault(_algo_key(bound_for(prof, "algorithm", e.id)), []).append(e.id)
     try:
         for e in entries:
-            records.append(_run_entry(e, prof, profile, out, batch, groups, extra_runs))
+            records.append(_run_entry(e, prof, profile, out, batch, groups, extra_runs, engine))
             if out is not None:
                 write_partial(out, profile, records)
             if on_record:
@@ -395,7 +398,7 @@ def run_suite(
 
 
 def _run_entry(e: SuiteClaim, prof: dict, profile: str, out: Path | None, batch: dict, groups: dict,
-               extra_runs: list[dict] = ()) -> dict:
+               extra_runs: list[dict] = (), engine: str = "fast") -> dict:
     """Check one entry at its bound and make its record (counterexample files written, the
     liveness part's trace beside it, the committed runs at larger bounds re-read)."""
     bound = bound_for(prof, e.family, e.id)
@@ -404,7 +407,7 @@ def _run_entry(e: SuiteClaim, prof: dict, profile: str, out: Path | None, batch:
         if e.family == "configuration":
             fields, cex, detail = run_configuration_claim(e, bound)
         else:
-            fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)])
+            fields, cex, detail = run_algorithm_claim(e, bound, batch, groups[_algo_key(bound)], engine)
     except (KeyboardInterrupt, AssertionError):
         raise
     except Exception as exc:  # a claim that cannot be run is reported, never "holds"

@@ -1,0 +1,794 @@
+"""The fast engine: same semantics, same properties, same traces as the reference checker
+(:mod:`verifier.modelcheck.engine`), built for speed (issue 10).
+
+What is the same
+----------------
+Schedulers (ASYNC with pending moves and frame-choosing adversary, SSYNC, FSYNC), the events
+and their order, the quotient by translations and the 8 grid symmetries, the canonical form
+of a state (bit for bit the reference's :func:`~verifier.modelcheck.engine.canonical`, so the
+traces are rebuilt and re-checked by the reference's :func:`~verifier.modelcheck.trace.build_trace`
+and replayed by ``verify replay``), dead ends, final states, the fair-cycle search (the
+reference's product construction, run only inside the non-trivial components found here), the
+state properties and the claims of Lemmas 25-41.
+
+What differs: the travel counters
+---------------------------------
+The reference keeps, per robot, the number of edges travelled (saturated at k + 1) in the
+state.  Compute never sees it, so it is pure bookkeeping for the ``optimality`` property, and
+it multiplies the states: on a configuration whose executions cycle, every robot's counter
+climbs independently to k + 1 (one nine-robot 5x5 configuration of the issue's sample: about
+2,000 states without counters, more than 200,000 with them).  Here the state has no counter
+and ``optimality`` ("no robot travels more than k edges in some execution") is decided on the
+counter-free graph G, exactly:
+
+1. *G has a reachable cycle* (a non-trivial strongly connected component or a self-loop):
+   violated.  Every edge of a cycle is a transition that changes the state; under ASYNC a
+   Look only turns an idle robot into a pending one, so a cycle contains a Move, and under
+   SSYNC/FSYNC an edge exists only when some robot moves.  Going round the cycle forever
+   (composed with the symmetry that maps its end onto its start) makes infinitely many moves
+   among finitely many robots, so some robot travels more than k edges.
+2. *G is acyclic*: a longest-path computation in topological order.  For each state s and each
+   robot record value r of s, M[s][r] is the largest number of edges travelled, over the paths
+   from C(0) to s, by a robot whose record in s is r.  Robots with equal records are
+   interchangeable for the future (the reference merges them into one event too), so keeping
+   the largest value per record is exact for the question "does some robot exceed k": each
+   value is reached by some labelled execution.  Violated iff some value exceeds k.
+
+When optimality is violated the trace is found by the reference's breadth-first search over
+states *with* counters, stopped at the first state where a counter exceeds k: it is the
+shortest such trace, as in the reference (only configurations that violate optimality pay for
+it).
+
+States and caches
+-----------------
+A robot record is one integer ``((X * W + Y) * 9 + dir) * 2 + bit`` (``dir`` codes the pending
+direction, 4 = idle); its order is the order of the reference's record tuples, so a sorted
+tuple of them decodes to the reference's canonical key.  Cached, and shared by every initial
+configuration one worker checks (the caches hang off the :class:`~verifier.modelcheck.engine.Oracle`,
+which belongs to one model instance, so two option sets never share an entry; all bounded):
+
+* per translated multiset of positions: the symmetries that map it to its least image (its
+  canonical positions), so a successor costs one pass over nine integers and a sort;
+* per configuration up to symmetry: each node's Look outcomes over the 8 frames (from the
+  memoised Compute of the oracle), the rules fired, targets, ``in U`` and the multiplicity
+  property.  A Look leaves the positions unchanged: when the configuration has no symmetry the
+  successor's canonical form is the parent's with one record replaced.
+"""
+
+from __future__ import annotations
+
+import gc
+import time
+from collections import Counter
+from itertools import combinations_with_replacement, product
+from typing import Iterable
+
+from ...paper.configuration import Configuration
+from ..engine import (
+    MATS,
+    PROPERTY_NAMES,
+    Checker,
+    LazyInfos,
+    Oracle,
+    Result,
+    StateView,
+    Transitions,
+    Violation,
+    _product_lasso,
+    builtin_properties,
+    canonical,
+    in_U_cached,
+    initial_context,
+    initial_records,
+    multiplicity_check,
+    relative_view,
+    tarjan_scc,
+)
+
+W = 1 << 10  # radix of the Y coordinate: 0 <= Y < W
+IDLE = 4  # direction code of (0, 0)
+DIRS = tuple((dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1))
+DIR_CODE = {d: i for i, d in enumerate(DIRS)}
+DIRMAP = tuple(tuple(DIR_CODE[(a * dx + b * dy, c * dx + d * dy)] for dx, dy in DIRS) for a, b, c, d in MATS)
+
+_CANON: dict = {}  # translated sorted position codes -> (canonical position codes, candidates)
+_CANON_MAX = 400_000
+
+
+def encode(rec: tuple) -> int:
+    """A reference record ``(x, y, dx, dy, moves, bit)`` (``moves`` ignored) as one integer."""
+    x, y, dx, dy, _, bit = rec
+    return ((x * W + y) * 9 + DIR_CODE[(dx, dy)]) * 2 + bit
+
+
+def decode(r: int) -> tuple:
+    """The reference record (travel counter 0) of an encoded record."""
+    pos, rest = divmod(r, 18)
+    x, y = divmod(pos, W)
+    dx, dy = DIRS[rest >> 1]
+    return (x, y, dx, dy, 0, rest & 1)
+
+
+def ref_key(key: tuple) -> tuple:
+    """The reference engine's key (counter-free records) of a fast key."""
+    return (tuple(decode(r) for r in key[0]), key[1])
+
+
+def canon_entry(pk: tuple) -> tuple:
+    """For sorted translated position codes ``pk``: the least image (over the 8 symmetries, as
+    sorted translated positions, the reference's first criterion) and every symmetry reaching
+    it, as ``(m, a, b, c, d, ox, oy)``: the image of (X, Y) is (aX + bY - ox, cX + dY - oy)."""
+    ent = _CANON.get(pk)
+    if ent is not None:
+        return ent
+    pts = [divmod(p, W) for p in pk]
+    best = None
+    cands = []
+    for mi, (a, b, c, d) in enumerate(MATS):
+        xs = [a * x + b * y for x, y in pts]
+        ys = [c * x + d * y for x, y in pts]
+        ox, oy = min(xs), min(ys)
+        img = sorted((X - ox) * W + (Y - oy) for X, Y in zip(xs, ys))
+        if best is None or img < best:
+            best, cands = img, [(mi, a, b, c, d, ox, oy)]
+        elif img == best:
+            cands.append((mi, a, b, c, d, ox, oy))
+    if len(_CANON) > _CANON_MAX:
+        _CANON.clear()
+    ent = (tuple(best), tuple(cands))
+    _CANON[pk] = ent
+    return ent
+
+
+def canonicalise(items: list, anchor: tuple) -> tuple:
+    """Canonical key ``(sorted encoded records, anchors)`` of records ``(x, y, dir, bit)`` in any
+    integer coordinates, and the unsorted image list (element j is the image of items[j])."""
+    mx = min(it[0] for it in items)
+    my = min(it[1] for it in items)
+    pk = tuple(sorted((it[0] - mx) * W + it[1] - my for it in items))
+    _, cands = canon_entry(pk)
+    best = None
+    for mi, a, b, c, d, ox, oy in cands:
+        dm = DIRMAP[mi]
+        img = []
+        for x, y, dr, bt in items:
+            x -= mx
+            y -= my
+            img.append((((a * x + b * y - ox) * W + c * x + d * y - oy) * 9 + dm[dr]) * 2 + bt)
+        recs = tuple(sorted(img))
+        if anchor:
+            anc = tuple(
+                tuple(sorted((a * (x - mx) + b * (y - my) - ox, c * (x - mx) + d * (y - my) - oy) for x, y in g))
+                for g in anchor
+            )
+        else:
+            anc = anchor
+        cand = (recs, anc)
+        if best is None or cand < best[0]:
+            best = (cand, img)
+    return best
+
+
+class ConfigInfo:
+    """What the engine needs of one configuration (canonical positions ``pk``)."""
+
+    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos")
+
+    def __init__(self, pk: tuple, oracle: Oracle):
+        self.pk = pk
+        counts: dict = {}
+        for p in pk:
+            v = divmod(p, W)
+            counts[v] = counts.get(v, 0) + 1
+        self.counts = counts
+        self.infos = {}
+        self.nodes = {}
+        for v in counts:
+            ni = oracle.info(relative_view(counts, v))
+            self.infos[v] = ni
+            looks = tuple((DIR_CODE[mv], f) for mv, f in ni.options if mv != (0, 0))
+            rules = frozenset(dec.rule for dec in ni.decisions)
+            allopts = tuple((DIR_CODE[mv], f) for mv, f in ni.options)
+            self.nodes[v[0] * W + v[1]] = (looks, ni.can_stay, ni, rules, allopts)
+        self.stab = canon_entry(pk)[1]
+        self.gathered = len(counts) == 1
+        self.in_u = None
+        self.mult_msg = False  # not computed yet
+        self.rules = {}
+
+
+class FastCache:
+    """The caches of one model instance (see the module docstring), bounded."""
+
+    def __init__(self, oracle: Oracle, max_configs: int = 60_000):
+        self.oracle = oracle
+        self.configs: dict = {}
+        self.max_configs = max_configs
+
+    def config(self, pk: tuple) -> ConfigInfo:
+        ci = self.configs.get(pk)
+        if ci is None:
+            if len(self.configs) >= self.max_configs:
+                self.configs.clear()
+            ci = ConfigInfo(pk, self.oracle)
+            self.configs[pk] = ci
+        return ci
+
+
+def fast_cache(oracle: Oracle) -> FastCache:
+    fc = getattr(oracle, "fast_cache", None)
+    if fc is None:
+        fc = FastCache(oracle)
+        oracle.fast_cache = fc
+    return fc
+
+
+class _RefKeys:
+    """The fast keys seen as the reference's keys (decoded on access)."""
+
+    def __init__(self, keys: list):
+        self.keys = keys
+
+    def __getitem__(self, i):
+        return ref_key(self.keys[i])
+
+    def __len__(self):
+        return len(self.keys)
+
+
+class _RefIds:
+    """State ids looked up by a reference key (encoded on access)."""
+
+    def __init__(self, ids: dict):
+        self.ids = ids
+
+    def get(self, key, default=None):
+        recs, anc = key
+        return self.ids.get((tuple(encode(r) for r in recs), anc), default)
+
+
+class FastChecker(Checker):
+    """Drop-in for :class:`verifier.modelcheck.engine.Checker` (same constructor, same
+    :class:`~verifier.modelcheck.engine.Result`); ``states`` counts counter-free states."""
+
+    engine = "fast"
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.cache = fast_cache(self.oracle)
+
+    @property
+    def last_keys(self) -> list:
+        """The canonical states in BFS order, as reference keys (travel counters 0)."""
+        return [ref_key(k) for k in self._keys]
+
+    @last_keys.setter
+    def last_keys(self, value):  # the reference's run() is not used here; keep it assignable
+        self._keys = value
+
+    def _state_view(self, key, ci: ConfigInfo, ctx) -> StateView:
+        key = ref_key(key)
+        records = key[0]
+        idle = frozenset((r[0], r[1]) for r in records if not (r[2] or r[3])) if self.scheduler == "async" \
+            else frozenset(ci.counts)
+        infos = LazyInfos(ci.counts, self.oracle)
+        infos.update(ci.infos)
+        return StateView(key, records, key[1], ci.counts, infos, idle, ctx)
+
+    def run(self, initial: Configuration) -> Result:
+        enabled = gc.isenabled()
+        gc.disable()
+        try:
+            return self._run(initial)
+        finally:
+            if enabled:
+                gc.enable()
+
+    def _run(self, initial: Configuration) -> Result:
+        t0 = time.perf_counter()
+        calls0 = self.oracle.calls
+        ctx = initial_context(initial, self.scheduler, self.options)
+        k = ctx.k
+        cache = self.cache
+        async_ = self.scheduler == "async"
+        ssync = self.scheduler == "ssync"
+        state_props = [p for p in builtin_properties() if p.name in self.props] + self.claims
+        state_props = [p for p in state_props if p.applies is None or p.applies(ctx)]
+        anchors = tuple(tuple(sorted(p.anchor(initial))) if p.anchor else () for p in state_props)
+        if not any(anchors):
+            anchors = ()
+        check_opt = any(p.name == "optimality" for p in state_props)
+        check_u = any(p.name == "never-U" for p in state_props)
+        check_mult = any(p.name == "multiplicity" for p in state_props)
+        generic = [(pi, p) for pi, p in enumerate(state_props) if p.name not in ("optimality", "never-U", "multiplicity")]
+        scope = ctx.options.get("u_scope", "all")
+
+        start, _ = canonicalise([(x, y, IDLE, 0) for x, y, *_ in initial_records(initial)], anchors)
+        ids = {start: 0}
+        keys = [start]
+        parent: list = [None]
+        depth = [0]
+        succ_lists: list = []
+        edges: list = []  # per state: [(target, image list, changed index or moved set)]
+        stuck: list = []
+        final: list = []
+        idle_loop: set = set()
+        found: dict = {}
+        rule_counts: Counter = Counter()
+        transitions = 0
+        complete = True
+        max_states = self.max_states
+        keep_edges = check_opt
+        sid = 0
+        while sid < len(keys):
+            key = keys[sid]
+            recs, anc = key
+            pk = tuple(r // 18 for r in recs)
+            ci = cache.config(pk)
+            nodes = ci.nodes
+            # rules fired by the robots that may Look here
+            if async_:
+                idle_pos = tuple(sorted({r // 18 for r in recs if (r >> 1) % 9 == IDLE}))
+            else:
+                idle_pos = pk
+            rules = ci.rules.get(idle_pos)
+            if rules is None:
+                rules = frozenset().union(*[nodes[p][3] for p in idle_pos])
+                ci.rules[idle_pos] = rules
+            rule_counts.update(rules)
+            pending = any((r >> 1) % 9 != IDLE for r in recs)
+            # state properties
+            if check_u and "never-U" not in found:
+                if not ((scope == "distinct" and len(ci.counts) < len(recs)) or (scope == "quiescent" and pending)):
+                    if ci.in_u is None:
+                        ci.in_u = in_U_cached(Configuration(ci.counts), ci.counts)
+                    if ci.in_u:
+                        found["never-U"] = Violation("never-U", "state",
+                                                     "the configuration is in U (Corollaries 2-4, literal reading)",
+                                                     self._path(sid, _RefKeys(keys), parent), final_key=ref_key(key))
+            if check_mult and "multiplicity" not in found:
+                if ci.mult_msg is False:
+                    ci.mult_msg = multiplicity_check(self._state_view(key, ci, ctx), ())
+                if ci.mult_msg:
+                    found["multiplicity"] = Violation("multiplicity", "state", ci.mult_msg,
+                                                      self._path(sid, _RefKeys(keys), parent), final_key=ref_key(key))
+            if generic:
+                view = None
+                for pi, p in generic:
+                    if p.name in found:
+                        continue
+                    if view is None:
+                        view = self._state_view(key, ci, ctx)
+                    msg = p.check(view, anc[pi] if anc else ())
+                    if msg:
+                        found[p.name] = Violation(p.name, "state", msg, self._path(sid, _RefKeys(keys), parent),
+                                                  final_key=view.key)
+            # successors
+            succ = []
+            out_edges = [] if keep_edges else None
+            if async_:
+                trivial = len(ci.stab) == 1
+                prev = None
+                n = len(recs)
+                for i in range(n):
+                    r = recs[i]
+                    if r == prev:
+                        continue  # identical records are interchangeable
+                    prev = r
+                    dr = (r >> 1) % 9
+                    pos = r // 18
+                    if dr != IDLE:
+                        x, y = divmod(pos, W)
+                        dx, dy = DIRS[dr]
+                        items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in recs[:i] + recs[i + 1:]]
+                        items.append((x + dx, y + dy, IDLE, 0))
+                        nk, img = canonicalise(items, anc)
+                        event = ("move", i)
+                    else:
+                        looks = nodes[pos][0]
+                        if not looks:
+                            continue
+                        rest = recs[:i] + recs[i + 1:]
+                        for dc, f in looks:
+                            nr = r + (dc - IDLE) * 2
+                            if trivial:
+                                img = list(rest)
+                                img.append(nr)
+                                nk = (tuple(sorted(img)), anc)
+                            else:
+                                items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rest]
+                                items.append((pos // W, pos % W, dc, r & 1))
+                                nk, img = canonicalise(items, anc)
+                            transitions += 1
+                            nid = ids.get(nk)
+                            if nid is None:
+                                if len(keys) >= max_states:
+                                    complete = False
+                                    continue
+                                nid = len(keys)
+                                ids[nk] = nid
+                                keys.append(nk)
+                                parent.append((sid, ("look", i, f)))
+                                depth.append(depth[sid] + 1)
+                            succ.append(nid)
+                            if keep_edges:
+                                out_edges.append((nid, img, i, 0))
+                        continue
+                    transitions += 1
+                    nid = ids.get(nk)
+                    if nid is None:
+                        if len(keys) >= max_states:
+                            complete = False
+                            continue
+                        nid = len(keys)
+                        ids[nk] = nid
+                        keys.append(nk)
+                        parent.append((sid, event))
+                        depth.append(depth[sid] + 1)
+                    succ.append(nid)
+                    if keep_edges:
+                        out_edges.append((nid, img, i, 1))
+            else:
+                for event, nk, img, moved in self._rounds(recs, anc, ci, ssync):
+                    transitions += 1
+                    nid = ids.get(nk)
+                    if nid is None:
+                        if len(keys) >= max_states:
+                            complete = False
+                            continue
+                        nid = len(keys)
+                        ids[nk] = nid
+                        keys.append(nk)
+                        parent.append((sid, event))
+                        depth.append(depth[sid] + 1)
+                    succ.append(nid)
+                    if keep_edges:
+                        out_edges.append((nid, img, None, moved))
+            succ_lists.append(succ)
+            if keep_edges:
+                edges.append(out_edges)
+            if not pending and all(nodes[p][1] for p in nodes):
+                idle_loop.add(sid)
+            if not succ and complete:
+                if ci.gathered:
+                    final.append(sid)
+                else:
+                    stuck.append(sid)
+            sid += 1
+
+        self._keys = keys
+        self._ids = ids
+        rkeys = _RefKeys(keys)
+        notes: list = []
+        absorbing = set(final) | set(stuck)
+        comp = None
+        if check_opt or "gathering" in self.props:
+            comp = tarjan_scc(len(keys), lambda v: succ_lists[v], lambda v: v not in absorbing)
+        if check_opt:
+            v = self._optimality(initial, anchors, keys, succ_lists, edges, comp, k)
+            if v is not None:
+                found["optimality"] = v
+        for v in found.values():
+            if v.property != "optimality":
+                v.counters = False
+        violations = [found[p.name] for p in state_props if p.name in found]
+        if "gathering" in self.props:
+            if stuck:
+                s = stuck[0]
+                violations.insert(0, Violation(
+                    "gathering", "dead-end",
+                    "a reachable configuration that is not final and from which no robot ever moves",
+                    self._path(s, rkeys, parent), final_key=rkeys[s], counters=False))
+            if complete:
+                lasso = self._fair_cycle(keys, succ_lists, comp, depth, parent, idle_loop, ctx)
+                if lasso == "unknown":
+                    complete = False
+                    notes.append("fair-cycle search exceeded the state bound")
+                elif lasso is not None:
+                    violations.insert(1 if stuck else 0, lasso)
+            if not complete:
+                notes.append(f"state bound {self.max_states} reached: liveness not decided")
+        rules_all = list(getattr(self.model, "rules", []) or [])
+        never = [r for r in rules_all if r not in rule_counts]
+        verdict = "violation" if violations else ("unknown" if not complete else "verified")
+        return Result(verdict, self.scheduler, len(keys), transitions, time.perf_counter() - t0, complete,
+                      violations, dict(rule_counts), never, len(final), len(stuck), self.oracle.calls - calls0,
+                      notes, anchors)
+
+    # -- SSYNC / FSYNC ------------------------------------------------------------------
+    def _rounds(self, recs: tuple, anc: tuple, ci: ConfigInfo, ssync: bool):
+        """The reference's rounds (bits not tracked): (event, key, image list, moved indices)."""
+        groups: dict = {}
+        for i, r in enumerate(recs):
+            groups.setdefault(r, []).append(i)
+        per_group = []
+        for r, idxs in groups.items():
+            v = divmod(r // 18, W)
+            ni = ci.infos[v]
+            opts = list(ni.options)
+            if ssync and not ni.can_stay:
+                opts = [None] + opts
+            if ssync:
+                norm = []
+                for o in opts:
+                    oo = None if (o is None or o[0] == (0, 0)) else o
+                    if oo not in norm:
+                        norm.append(oo)
+                opts = norm
+            per_group.append((r, idxs, opts, list(combinations_with_replacement(range(len(opts)), len(idxs)))))
+        for combo in product(*[pg[3] for pg in per_group]):
+            items, acts, moved, changed, active_any = [], [], set(), False, False
+            for (r, idxs, opts, _), choice in zip(per_group, combo):
+                pos = r // 18
+                x, y = divmod(pos, W)
+                for i, oi in zip(idxs, choice):
+                    o = opts[oi]
+                    if o is None:
+                        items.append((x, y, (r >> 1) % 9, r & 1))
+                        acts.append((i, None))
+                        continue
+                    active_any = True
+                    (mx, my), f = o
+                    if mx or my:
+                        changed = True
+                        moved.add(len(items))
+                        items.append((x + mx, y + my, IDLE, 0))
+                    else:
+                        items.append((x, y, IDLE, 0))
+                    acts.append((i, f))
+            if not active_any or not changed:
+                continue
+            nk, img = canonicalise(items, anc)
+            # items are in the order of the groups; map back to record indices
+            order = [i for (_, idxs, _, _) in per_group for i in idxs]
+            img_by_index = [0] * len(recs)
+            moved_idx = set()
+            for j, i in enumerate(order):
+                img_by_index[i] = img[j]
+                if j in moved:
+                    moved_idx.add(i)
+            yield ("round", tuple(sorted(acts))), nk, img_by_index, moved_idx
+
+    # -- optimality -----------------------------------------------------------------------
+    def _optimality(self, initial, anchors, keys, succ_lists, edges, comp, k) -> Violation | None:
+        """The ``optimality`` property on the counter-free graph (module docstring)."""
+        n = len(keys)
+        size = Counter(c for c in comp if c >= 0)
+        cyclic = any(size[comp[v]] > 1 or v in succ_lists[v] for v in range(n) if comp[v] >= 0)
+        if not cyclic:
+            # topological order: Tarjan numbers components sinks first (absorbing states have no edges)
+            order = sorted(range(n), key=lambda v: -comp[v] if comp[v] >= 0 else 1)
+            M: list = [None] * n
+            M[0] = dict.fromkeys(keys[0][0], 0)
+            exceeded = False
+            for s in order:
+                Ms = M[s]
+                if Ms is None:
+                    continue
+                recs = keys[s][0]
+                for t, img, i, inc in edges[s]:
+                    Mt = M[t]
+                    if Mt is None:
+                        Mt = M[t] = {}
+                    if i is not None:
+                        src = recs[:i] + recs[i + 1:] + (recs[i],)
+                        last = len(src) - 1
+                        for j, (a, b) in enumerate(zip(src, img)):
+                            val = Ms[a] + (inc if j == last else 0)
+                            if val > Mt.get(b, -1):
+                                Mt[b] = val
+                                if val > k:
+                                    exceeded = True
+                    else:
+                        for j, (a, b) in enumerate(zip(recs, img)):
+                            val = Ms[a] + (1 if j in inc else 0)
+                            if val > Mt.get(b, -1):
+                                Mt[b] = val
+                                if val > k:
+                                    exceeded = True
+                    if exceeded:
+                        break
+                if exceeded:
+                    break
+            if not exceeded:
+                return None
+        return self._optimality_trace(initial, anchors, k)
+
+    def _optimality_trace(self, initial, anchors, k) -> Violation | None:
+        """The reference's search (states with travel counters), stopped at the first state
+        in which a robot has travelled more than k edges: a shortest violating trace."""
+        tr = Transitions(self.oracle, self.scheduler, k + 1)
+        start = canonical(initial_records(initial), anchors)
+        ids = {start: 0}
+        keys = [start]
+        parent: list = [None]
+        sid = 0
+        while sid < len(keys):
+            key = keys[sid]
+            for r in key[0]:
+                if r[4] > k:
+                    return Violation("optimality", "state",
+                                     f"a robot on {(r[0], r[1])} has travelled more than k = {k} edges",
+                                     Checker._path(sid, keys, parent), final_key=key, counters=True)
+            for event, recs, anchor, _ in tr.successors(key):
+                nk = canonical(recs, anchor)
+                if nk not in ids:
+                    if len(keys) >= self.max_states:
+                        continue
+                    ids[nk] = len(keys)
+                    keys.append(nk)
+                    parent.append((sid, event))
+            sid += 1
+        raise AssertionError("optimality: the counter-free graph exceeds k but no counter does")  # pragma: no cover
+
+    # -- fair cycles ----------------------------------------------------------------------
+    def _fair_cycle(self, keys, succ_lists, comp, depth, parent, idle_loop, ctx):
+        """:func:`verifier.modelcheck.engine.fair_cycle_search` on the components found here."""
+        n = len(keys)
+        members: dict = {}
+        for v in range(n):
+            if comp[v] >= 0:
+                members.setdefault(comp[v], []).append(v)
+        candidates = []
+        for c, vs in members.items():
+            if len(vs) > 1 or vs[0] in idle_loop or any(w == vs[0] for w in succ_lists[vs[0]]):
+                candidates.append((min(depth[v] for v in vs), c, vs))
+        if not candidates:
+            return None
+        candidates.sort()
+        rkeys = _RefKeys(keys)
+        if self.scheduler != "async":
+            tr = Transitions(self.oracle, self.scheduler, 0)
+            id_of = _RefIds({kk: i for i, kk in enumerate(keys)})
+        for _, c, vs in candidates:
+            s0 = min(vs, key=lambda v: (depth[v], v))
+            if self.scheduler == "async":
+                res = self._lasso_async(keys, rkeys, set(vs), s0, parent)
+            else:
+                res = _product_lasso(rkeys, id_of, set(vs), s0, parent, tr, self.max_states)
+            if res == "unknown":
+                return "unknown"
+            if res is not None:
+                res.counters = False
+                return res
+        return None
+
+    def _bit_successors(self, key):
+        """ASYNC successors with fairness bits, as the reference's ``successors(key, bits=True)``:
+        (event, key, reset)."""
+        recs, anc = key
+        ci = self.cache.config(tuple(r // 18 for r in recs))
+        trivial = len(ci.stab) == 1
+        nodes = ci.nodes
+        prev = None
+        for i in range(len(recs)):
+            r = recs[i]
+            if r == prev:
+                continue
+            prev = r
+            dr = (r >> 1) % 9
+            pos = r // 18
+            rest = recs[:i] + recs[i + 1:]
+            if dr != IDLE:
+                x, y = divmod(pos, W)
+                dx, dy = DIRS[dr]
+                new = [(x + dx, y + dy, IDLE, 1)]
+                change = [(i, None)]
+                options = ((None, None),)
+            else:
+                options = nodes[pos][4]
+            for dc, f in options:
+                if dc is None:
+                    items_last = new[0]
+                    event = ("move", i)
+                elif dc == IDLE:
+                    items_last = (pos // W, pos % W, IDLE, 1)
+                    event = ("look", i, f)
+                else:
+                    items_last = (pos // W, pos % W, dc, r & 1)
+                    event = ("look", i, f)
+                reset = items_last[3] == 1 and all(q & 1 for q in rest)
+                if reset:
+                    rr = tuple(q & ~1 for q in rest)
+                    items_last = items_last[:3] + (0,)
+                else:
+                    rr = rest
+                if trivial and items_last[0] == pos // W and items_last[1] == pos % W:
+                    img = list(rr)
+                    img.append(((items_last[0] * W + items_last[1]) * 9 + items_last[2]) * 2 + items_last[3])
+                    nk = (tuple(sorted(img)), anc)
+                else:
+                    items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rr]
+                    items.append(items_last)
+                    nk, _ = canonicalise(items, anc)
+                yield event, nk, reset
+
+    def _project(self, key):
+        """The bit-free state of a state with bits (the reference's ``_project``)."""
+        recs, anc = key
+        if not any(r & 1 for r in recs):
+            return key
+        ci = self.cache.config(tuple(r // 18 for r in recs))
+        if len(ci.stab) == 1:
+            return (tuple(r & ~1 for r in recs), anc)
+        items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, 0) for q in recs]
+        return canonicalise(items, anc)[0]
+
+    def _lasso_async(self, keys, rkeys, scc: set, s0: int, parent):
+        """The reference's ``_product_lasso`` (same product, same choices) on fast keys."""
+        ids = self._ids
+        max_states = self.max_states
+        start = keys[s0]
+        pid = {start: 0}
+        pkeys = [start]
+        ppar: list = [None]
+        psucc: list = []
+        resets: list = []
+        i = 0
+        while i < len(pkeys):
+            out = []
+            for event, nk, reset in self._bit_successors(pkeys[i]):
+                if ids.get(self._project(nk)) not in scc:
+                    continue
+                j = pid.get(nk)
+                if j is None:
+                    if len(pkeys) >= max_states:
+                        return "unknown"
+                    j = len(pkeys)
+                    pid[nk] = j
+                    pkeys.append(nk)
+                    ppar.append((i, event))
+                out.append((j, event))
+                if reset:
+                    resets.append((i, j, event))
+            psucc.append(out)
+            i += 1
+        if not resets:
+            return None
+        comp = tarjan_scc(len(pkeys), lambda v: [w for w, _ in psucc[v]], lambda v: True)
+        good = [(u, v, ev) for u, v, ev in resets if comp[u] == comp[v]]
+        if not good:
+            return None
+        pdepth = [0] * len(pkeys)
+        for w in range(1, len(pkeys)):
+            pdepth[w] = pdepth[ppar[w][0]] + 1
+        u, v, ev = min(good, key=lambda e: (pdepth[e[0]], e[0]))
+        prk = _RefKeys(pkeys)
+        seg = Checker._path(u, prk, ppar)
+        back = []
+        if v != u:  # breadth-first from v to u inside v's component, as the reference's _bfs_path
+            c = comp[v]
+            prev = {v: None}
+            queue = [v]
+            qi = 0
+            while qi < len(queue):
+                a = queue[qi]
+                qi += 1
+                if a == u:
+                    break
+                for b, e in psucc[a]:
+                    if comp[b] != c or b in prev:
+                        continue
+                    prev[b] = (a, e)
+                    queue.append(b)
+            w = u
+            while prev[w] is not None:
+                a, e = prev[w]
+                back.append((prk[a], e))
+                w = a
+            back.reverse()
+        prefix = Checker._path(s0, rkeys, parent)
+        path = prefix + seg + [(prk[u], ev)] + back + [(prk[u], ev)]
+        return Violation(
+            "gathering",
+            "fair-cycle",
+            "a fair cycle (every robot completes a Look-Compute-Move cycle in it) that never reaches a final configuration",
+            path,
+            loop_start=len(prefix) + len(seg) + 1,
+            bits_from=len(prefix),
+            final_key=prk[v],
+            counters=False,
+        )
+
+
+__all__ = ["FastChecker", "PROPERTY_NAMES", "encode", "decode", "ref_key", "canonicalise"]
