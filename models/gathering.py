@@ -762,6 +762,7 @@ class GatheringModel:
         self.options = resolve_options(options)
         self._plans: dict[tuple, Plan] = {}
         self._decisions: dict = {}
+        self._canon: dict = {}
 
     def consulted_options(self) -> set[str]:
         """The names of the options that the Compute step (or :meth:`plan`) has read since
@@ -791,8 +792,25 @@ class GatheringModel:
             self._decisions[snapshot.cells] = dec
         return dec
 
+    def _canonical_cells(self, cells) -> tuple:
+        """:func:`canonical_cells`, memoised up to translation: the snapshots that the robots of
+        one configuration take in one frame are translates of each other, with the same g and
+        key; only t moves with the translation (cells = shifted + m, so t = t0 - g(m))."""
+        mx = min(c[0] for c in cells)
+        my = min(c[1] for c in cells)
+        shifted = frozenset((x - mx, y - my, lam) for x, y, lam in cells)
+        hit = self._canon.get(shifted)
+        if hit is None:
+            if len(self._canon) > 400_000:
+                self._canon.clear()
+            hit = canonical_cells(shifted)
+            self._canon[shifted] = hit
+        g, t0, key = hit
+        gx, gy = g((mx, my))
+        return g, (t0[0] - gx, t0[1] - gy), key
+
     def _compute(self, snapshot: Snapshot) -> Decision:
-        g, t, key = canonical_cells(snapshot.cells)
+        g, t, key = self._canonical_cells(snapshot.cells)
         plan = self._canonical_plan(key)
         ginv = g.inverse()
 
@@ -825,14 +843,23 @@ def canonical_cells(cells) -> tuple:
     """(g, t, key): the canonical position of a snapshot's cells under the 8 symmetries and
     translations (the same choice as :func:`verifier.paper.symmetry.canonical_transform`: the
     lexicographically least sorted tuple of (x, y, lambda), first g in SYMMETRIES order), on
-    plain tuples for speed.  v -> g(v) + t maps the snapshot onto ``key``."""
+    plain tuples for speed.  v -> g(v) + t maps the snapshot onto ``key``.
+
+    The images are compared as sorted lists of integers ``(x * span + y) * 4 + lambda``
+    (0 <= y < span, 0 <= lambda < 4), whose order is the order of the (x, y, lambda) tuples, so
+    only the least image is built as tuples."""
+    pts = list(cells)
+    span = 1 + max(max(abs(x), abs(y)) for x, y, _ in pts) * 2
     best = None
     for g in SYMMETRIES:
         a, b, c, d = g.a, g.b, g.c, g.d
-        pts = [(a * x + b * y, c * x + d * y, lam) for x, y, lam in cells]
-        xmin = min(p[0] for p in pts)
-        ymin = min(p[1] for p in pts)
-        key = tuple(sorted((x - xmin, y - ymin, lam) for x, y, lam in pts))
-        if best is None or key < best[2]:
-            best = (g, (-xmin, -ymin), key)
-    return best
+        xs = [a * x + b * y for x, y, _ in pts]
+        ys = [c * x + d * y for x, y, _ in pts]
+        xmin = min(xs)
+        ymin = min(ys)
+        code = sorted([((X - xmin) * span + Y - ymin) * 4 + p[2] for X, Y, p in zip(xs, ys, pts)])
+        if best is None or code < best[2]:
+            best = (g, (-xmin, -ymin), code)
+    g, t, code = best
+    key = tuple((v // 4 // span, v // 4 % span, v % 4) for v in code)
+    return g, t, key

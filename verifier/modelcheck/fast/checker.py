@@ -169,10 +169,16 @@ def canonicalise(items: list, anchor: tuple) -> tuple:
     return best
 
 
+def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
+    a, b, c, d, ox, oy, mx, my = tf
+    return tuple(tuple(sorted((a * (x - mx) + b * (y - my) - ox, c * (x - mx) + d * (y - my) - oy) for x, y in g))
+                 for g in anchor)
+
+
 class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
-    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos")
+    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves")
 
     def __init__(self, pk: tuple, oracle: Oracle):
         self.pk = pk
@@ -195,6 +201,34 @@ class ConfigInfo:
         self.in_u = None
         self.mult_msg = False  # not computed yet
         self.rules = {}
+        self.moves = {}
+
+    def move_entry(self, pos: int, dr: int) -> tuple:
+        """For one robot on ``pos`` moving in direction ``dr``: for each symmetry giving the
+        canonical form of the new configuration, the image of every node (a dict of position
+        codes), the direction table, the image of the destination and the transform (for anchors)."""
+        ent = self.moves.get((pos, dr))
+        if ent is not None:
+            return ent
+        x, y = divmod(pos, W)
+        dx, dy = DIRS[dr]
+        pts = [divmod(p, W) for p in self.pk]
+        pts.remove((x, y))
+        pts.append((x + dx, y + dy))
+        mx = min(p[0] for p in pts)
+        my = min(p[1] for p in pts)
+        pk = tuple(sorted((px - mx) * W + py - my for px, py in pts))
+        out = []
+        for mi, a, b, c, d, ox, oy in canon_entry(pk)[1]:
+            def img(px, py):
+                px -= mx
+                py -= my
+                return (a * px + b * py - ox) * W + c * px + d * py - oy
+            posmap = {p: img(*divmod(p, W)) for p in set(self.pk)}
+            out.append((posmap, DIRMAP[mi], img(x + dx, y + dy), (a, b, c, d, ox, oy, mx, my)))
+        ent = tuple(out)
+        self.moves[(pos, dr)] = ent
+        return ent
 
 
 class FastCache:
@@ -378,11 +412,15 @@ class FastChecker(Checker):
                     dr = (r >> 1) % 9
                     pos = r // 18
                     if dr != IDLE:
-                        x, y = divmod(pos, W)
-                        dx, dy = DIRS[dr]
-                        items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in recs[:i] + recs[i + 1:]]
-                        items.append((x + dx, y + dy, IDLE, 0))
-                        nk, img = canonicalise(items, anc)
+                        rest = recs[:i] + recs[i + 1:]
+                        best = None
+                        for posmap, dm, dest, tf in ci.move_entry(pos, dr):
+                            im = [posmap[q // 18] * 18 + dm[(q >> 1) % 9] * 2 + (q & 1) for q in rest]
+                            im.append(dest * 18 + IDLE * 2)
+                            cand = (tuple(sorted(im)), _anchor_image(anc, tf) if anc else anc)
+                            if best is None or cand < best:
+                                best, img = cand, im
+                        nk = best
                         event = ("move", i)
                     else:
                         looks = nodes[pos][0]
@@ -412,7 +450,7 @@ class FastChecker(Checker):
                                 depth.append(depth[sid] + 1)
                             succ.append(nid)
                             if keep_edges:
-                                out_edges.append((nid, img, i, 0))
+                                out_edges.append((nid, img, i, 0, ("look", i, f)))
                         continue
                     transitions += 1
                     nid = ids.get(nk)
@@ -427,7 +465,7 @@ class FastChecker(Checker):
                         depth.append(depth[sid] + 1)
                     succ.append(nid)
                     if keep_edges:
-                        out_edges.append((nid, img, i, 1))
+                        out_edges.append((nid, img, i, 1, event))
             else:
                 for event, nk, img, moved in self._rounds(recs, anc, ci, ssync):
                     transitions += 1
@@ -443,7 +481,7 @@ class FastChecker(Checker):
                         depth.append(depth[sid] + 1)
                     succ.append(nid)
                     if keep_edges:
-                        out_edges.append((nid, img, None, moved))
+                        out_edges.append((nid, img, None, moved, event))
             succ_lists.append(succ)
             if keep_edges:
                 edges.append(out_edges)
@@ -458,6 +496,7 @@ class FastChecker(Checker):
 
         self._keys = keys
         self._ids = ids
+        self._parent = parent
         rkeys = _RefKeys(keys)
         notes: list = []
         absorbing = set(final) | set(stuck)
@@ -566,7 +605,7 @@ class FastChecker(Checker):
                 if Ms is None:
                     continue
                 recs = keys[s][0]
-                for t, img, i, inc in edges[s]:
+                for t, img, i, inc, _ in edges[s]:
                     Mt = M[t]
                     if Mt is None:
                         Mt = M[t] = {}
@@ -592,7 +631,47 @@ class FastChecker(Checker):
                     break
             if not exceeded:
                 return None
-        return self._optimality_trace(initial, anchors, k)
+        found = self._optimality_trace(initial, anchors, k)
+        if found is None and cyclic:
+            found = self._optimality_laps(keys, edges, comp, succ_lists, k)
+        if found is None:
+            raise RuntimeError(f"optimality is violated but no trace within {self.max_states} states with counters")
+        return found
+
+    def _optimality_laps(self, keys, edges, comp, succ_lists, k) -> Violation:
+        """When the search with counters stops at the state bound on a cyclic graph: a trace
+        that goes round a cycle n (k + 1) times.  Every lap moves some robot (module
+        docstring), so some robot has travelled more than k edges at the end (not shortest)."""
+        size = Counter(c for c in comp if c >= 0)
+        v = min(w for w in range(len(keys)) if comp[w] >= 0 and (size[comp[w]] > 1 or w in succ_lists[w]))
+        c = comp[v]
+        prev = {}
+        queue = []
+        for t, _, _, _, ev in edges[v]:
+            if comp[t] == c and t not in prev:
+                prev[t] = (v, ev)
+                queue.append(t)
+        qi = 0
+        while v not in prev:
+            a = queue[qi]
+            qi += 1
+            for t, _, _, _, ev in edges[a]:
+                if comp[t] == c and t not in prev:
+                    prev[t] = (a, ev)
+                    queue.append(t)
+        lap = []
+        w = v
+        while True:
+            a, ev = prev[w]
+            lap.append((ref_key(keys[a]), ev))
+            w = a
+            if w == v:
+                break
+        lap.reverse()
+        n = len(keys[0][0])
+        path = self._path(v, _RefKeys(keys), self._parent) + lap * (n * (k + 1))
+        return Violation("optimality", "state", f"a robot has travelled more than k = {k} edges (round a cycle)",
+                         path, final_key=ref_key(keys[v]), counters=False)
 
     def _optimality_trace(self, initial, anchors, k) -> Violation | None:
         """The reference's search (states with travel counters), stopped at the first state
@@ -619,7 +698,7 @@ class FastChecker(Checker):
                     keys.append(nk)
                     parent.append((sid, event))
             sid += 1
-        raise AssertionError("optimality: the counter-free graph exceeds k but no counter does")  # pragma: no cover
+        return None
 
     # -- fair cycles ----------------------------------------------------------------------
     def _fair_cycle(self, keys, succ_lists, comp, depth, parent, idle_loop, ctx):
