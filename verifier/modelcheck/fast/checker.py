@@ -187,21 +187,25 @@ class ConfigInfo:
             v = divmod(p, W)
             counts[v] = counts.get(v, 0) + 1
         self.counts = counts
-        self.infos = {}
+        self.infos = LazyInfos(counts, oracle)  # Compute runs only for the nodes asked about
         self.nodes = {}
-        for v in counts:
-            ni = oracle.info(relative_view(counts, v))
-            self.infos[v] = ni
-            looks = tuple((DIR_CODE[mv], f) for mv, f in ni.options if mv != (0, 0))
-            rules = frozenset(dec.rule for dec in ni.decisions)
-            allopts = tuple((DIR_CODE[mv], f) for mv, f in ni.options)
-            self.nodes[v[0] * W + v[1]] = (looks, ni.can_stay, ni, rules, allopts)
         self.stab = canon_entry(pk)[1]
         self.gathered = len(counts) == 1
         self.in_u = None
         self.mult_msg = False  # not computed yet
         self.rules = {}
         self.moves = {}
+
+    def node(self, pos: int) -> tuple:
+        """(non-null Look options, can stay, NodeInfo, rules, every option) of one node."""
+        nd = self.nodes.get(pos)
+        if nd is None:
+            ni = self.infos[divmod(pos, W)]
+            looks = tuple((DIR_CODE[mv], f) for mv, f in ni.options if mv != (0, 0))
+            rules = frozenset(dec.rule for dec in ni.decisions)
+            allopts = tuple((DIR_CODE[mv], f) for mv, f in ni.options)
+            nd = self.nodes[pos] = (looks, ni.can_stay, ni, rules, allopts)
+        return nd
 
     def move_entry(self, pos: int, dr: int) -> tuple:
         """For one robot on ``pos`` moving in direction ``dr``: for each symmetry giving the
@@ -305,9 +309,7 @@ class FastChecker(Checker):
         records = key[0]
         idle = frozenset((r[0], r[1]) for r in records if not (r[2] or r[3])) if self.scheduler == "async" \
             else frozenset(ci.counts)
-        infos = LazyInfos(ci.counts, self.oracle)
-        infos.update(ci.infos)
-        return StateView(key, records, key[1], ci.counts, infos, idle, ctx)
+        return StateView(key, records, key[1], ci.counts, ci.infos, idle, ctx)
 
     def run(self, initial: Configuration) -> Result:
         enabled = gc.isenabled()
@@ -359,7 +361,7 @@ class FastChecker(Checker):
             recs, anc = key
             pk = tuple(r // 18 for r in recs)
             ci = cache.config(pk)
-            nodes = ci.nodes
+            node = ci.node
             # rules fired by the robots that may Look here
             if async_:
                 idle_pos = tuple(sorted({r // 18 for r in recs if (r >> 1) % 9 == IDLE}))
@@ -367,7 +369,7 @@ class FastChecker(Checker):
                 idle_pos = pk
             rules = ci.rules.get(idle_pos)
             if rules is None:
-                rules = frozenset().union(*[nodes[p][3] for p in idle_pos])
+                rules = frozenset().union(*[node(p)[3] for p in idle_pos])
                 ci.rules[idle_pos] = rules
             rule_counts.update(rules)
             pending = any((r >> 1) % 9 != IDLE for r in recs)
@@ -423,7 +425,7 @@ class FastChecker(Checker):
                         nk = best
                         event = ("move", i)
                     else:
-                        looks = nodes[pos][0]
+                        looks = node(pos)[0]
                         if not looks:
                             continue
                         rest = recs[:i] + recs[i + 1:]
@@ -485,7 +487,7 @@ class FastChecker(Checker):
             succ_lists.append(succ)
             if keep_edges:
                 edges.append(out_edges)
-            if not pending and all(nodes[p][1] for p in nodes):
+            if not pending and all(node(p)[1] for p in idle_pos):
                 idle_loop.add(sid)
             if not succ and complete:
                 if ci.gathered:
@@ -738,7 +740,7 @@ class FastChecker(Checker):
         recs, anc = key
         ci = self.cache.config(tuple(r // 18 for r in recs))
         trivial = len(ci.stab) == 1
-        nodes = ci.nodes
+        node = ci.node
         prev = None
         for i in range(len(recs)):
             r = recs[i]
@@ -755,7 +757,7 @@ class FastChecker(Checker):
                 change = [(i, None)]
                 options = ((None, None),)
             else:
-                options = nodes[pos][4]
+                options = node(pos)[4]
             for dc, f in options:
                 if dc is None:
                     items_last = new[0]
