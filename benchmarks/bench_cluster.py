@@ -71,7 +71,7 @@ def batch_sizes(ex: FixedBatches, sample: int = 10) -> list[dict]:
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "s.jsonl")
             t0 = time.perf_counter()
-            sweep(9, 4, out=out, sample=sample, executor=ex)
+            sweep(9, 4, out=out, stride=sample, executor=ex)
             wall = time.perf_counter() - t0
             lines = [json.loads(x) for x in open(out)]
         work = sum(ln["seconds"] for ln in lines)

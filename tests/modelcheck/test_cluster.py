@@ -33,7 +33,7 @@ def cluster():
 def reference(tmp_path_factory):
     """The sample through the local process pool (2 forked workers), by configuration."""
     out = tmp_path_factory.mktemp("pool") / "pool.jsonl"
-    sweep(9, 4, workers=2, out=str(out), sample=SAMPLE)
+    sweep(9, 4, workers=2, out=str(out), stride=SAMPLE)
     return read_lines(out)
 
 
@@ -55,7 +55,7 @@ def test_sample_has_both_verdicts(reference):
 
 def test_cluster_gives_the_pools_verdicts(cluster, reference, tmp_path):
     out = tmp_path / "cluster.jsonl"
-    summary = sweep(9, 4, out=str(out), sample=SAMPLE, executor=cluster)
+    summary = sweep(9, 4, out=str(out), stride=SAMPLE, executor=cluster)
     assert verdicts(read_lines(out)) == verdicts(reference)
     assert summary["configurations"] == EXPECTED and summary["executor"].startswith("LocalCluster of 2")
 
@@ -70,7 +70,7 @@ def test_killed_worker_still_completes_the_file(cluster, reference, tmp_path):
         if len(seen) == 3:
             os.kill(pids[0], signal.SIGKILL)  # its tasks in flight go to the other worker
 
-    sweep(9, 4, out=str(out), sample=SAMPLE, executor=cluster, on_line=on_line)
+    sweep(9, 4, out=str(out), stride=SAMPLE, executor=cluster, on_line=on_line)
     assert verdicts(read_lines(out)) == verdicts(reference)
     cluster.client.wait_for_workers(2, timeout=60)  # the nanny restarts it for the next test
     assert pids[0] not in cluster.worker_pids().values()
@@ -84,12 +84,12 @@ def test_interrupted_client_resumes(cluster, reference, tmp_path):
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        sweep(9, 4, out=str(out), sample=SAMPLE, executor=cluster, on_line=stop)
+        sweep(9, 4, out=str(out), stride=SAMPLE, executor=cluster, on_line=stop)
     first = read_lines(out)
     assert 5 <= len(first) < EXPECTED
     with open(out, "a", encoding="utf-8") as fh:
         fh.write('{"config": "0,0 1')  # a line torn by a client killed while writing
-    summary = sweep(9, 4, out=str(out), sample=SAMPLE, executor=cluster, resume=True)
+    summary = sweep(9, 4, out=str(out), stride=SAMPLE, executor=cluster, resume=True)
     assert summary["resumed"] == len(first)
     again = read_lines(out)
     assert verdicts(again) == verdicts(reference)

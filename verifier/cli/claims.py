@@ -27,6 +27,7 @@ from ..report.results import (DEFAULT_RESULTS, LEGEND, RUNS_JSON, RUNS_MD, box_r
                               rerender_box, run_label, write_box_counterexample, write_trace_files)
 from ..report.suite import trace_fails
 from ..report.cluster_runs import CLAIM_SOURCE, check_box_entry, claims_on_executor
+from ..modelcheck.select import DEFAULT_ENGINE, ENGINES
 from .params import (SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, cluster_option, export_option, open_executor,
                      parse_robots)
 
@@ -166,6 +167,8 @@ def _claim_options(f):
         click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
                      help="Worker processes."),
         cluster_option(),
+        click.option("--engine", type=click.Choice(ENGINES), default=DEFAULT_ENGINE, show_default=True,
+                     help="Model-checking engine: fast, or reference (the original checker; same verdicts)."),
         click.option("--json", "as_json", is_flag=True, help="Print one JSON object."),
         export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)"),
     ]
@@ -175,7 +178,7 @@ def _claim_options(f):
 
 
 def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir,
-                          cluster: str | None = None) -> None:
+                          cluster: str | None = None, engine: str = "fast") -> None:
     """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
     configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
     from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims
@@ -195,7 +198,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
     except Exception as exc:  # unknown model name
         raise UserError(f"cannot load model {model_name!r}: {exc}") from None
     beside = claim.liveness_claim()
-    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name)
+    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name, engine=engine)
     if cluster:  # the configurations spread over the cluster, the claims sent by name
         with open_executor(workers, cluster) as ex:
             kw.update(executor=ex, claim_source=CLAIM_SOURCE)
@@ -221,7 +224,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
     if as_json:
         out = {"claim": cid, "box": box, "method": "model-checker", "verdict": res["verdict"],
-               "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name,
+               "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name, "engine": engine,
                "configurations": res["configurations"], "matching": res["matching"], "states": res["states"],
                "counterexample": cx_json(res),
                "statement": claim.statement, "reading": claim.reading, "exported": path,
@@ -234,7 +237,8 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         return
     click.echo(f"{cid}: {claim.statement}")
     click.echo(f"reading:   {claim.reading}")
-    click.echo(f"concerns:  {claim.concerns}; {n} robots in a {box}x{box} box, {scheduler}, model {model_name}")
+    click.echo(f"concerns:  {claim.concerns}; {n} robots in a {box}x{box} box, {scheduler}, model {model_name}, "
+               f"engine {engine}")
     click.echo(f"checked:   {res['matching']} of {res['configurations']} initial configurations, {res['states']} states")
     click.echo(f"verdict:   {res['verdict']}  ({res['seconds']:.2f} s)")
     if res["counterexample"]:
@@ -258,7 +262,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
 FAMILY_OPTIONS = {
     "configuration": ("method", "timeout", "memory", "solver"),
-    "algorithm": ("scheduler", "model_name", "workers", "cluster"),
+    "algorithm": ("scheduler", "model_name", "workers", "cluster", "engine"),
 }
 """The options that apply to one family of claims only (the others apply to both)."""
 
@@ -334,14 +338,14 @@ def make_claim_command(word: str) -> click.Command:
     @_claim_options
     @click.pass_context
     def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
-                memory, cluster):
+                memory, cluster, engine):
         cid = " ".join(f"{word} {number}".lower().split())
         family = claim_family(cid)
         if family is None:
             raise UserError(unknown_claim_hint(cid))
         refuse_other_family(ctx, cid, family)
         if family == "algorithm":
-            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir, cluster)
+            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir, cluster, engine)
             return
         box = 7 if box is None else box
         claim = get_claim(cid)

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from .output import ProgressBar
-from .params import UserError, cluster_option, open_executor
+from .params import UserError, cluster_option, engine_option, open_executor
 from ..report.cluster_runs import run_suite_on
 from ..claims.interrupts import Interrupted
 from ..report.results import DEFAULT_RESULTS, partial_path, write_profile
@@ -35,7 +35,8 @@ from ..report.suite import (
 @cluster_option()
 @click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
               help="Worker processes of --cluster local.")
-def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, cluster, workers):
+@engine_option
+def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, cluster, workers, engine):
     """Run the paper's claims as a regression suite and write results/ (claims.json,
     REPORT.md, counterexamples/)."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
@@ -66,7 +67,7 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, 
 
         try:
             records = run(profile=profile, bounds_path=bounds_file, out_dir=out_dir, only=only or None,
-                          families=families, on_record=on_record)
+                          families=families, on_record=on_record, engine=engine)
         except SuiteError as exc:
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:

@@ -18,7 +18,8 @@ import time
 from collections import Counter, defaultdict
 from typing import Iterable
 
-from .engine import Checker, Oracle
+from .engine import Oracle
+from .select import DEFAULT_ENGINE, make_checker
 from ..paper.classes import CLASSES, configuration_class
 from ..paper.configuration import Configuration
 
@@ -33,19 +34,39 @@ def initial_configurations(robots: int, box: int) -> list[Configuration]:
     return [R for _, _, R in configurations(box, robots, robots)]
 
 
+def sample_configurations(configs: list, n: int, seed: int) -> list:
+    """A reproducible sample of ``n`` of ``configs`` (all of them if there are no more):
+    ``random.Random(seed).sample`` of their indices, kept in enumeration order."""
+    import random
+
+    if n >= len(configs):
+        return list(configs)
+    idx = sorted(random.Random(seed).sample(range(len(configs)), n))
+    return [configs[i] for i in idx]
+
+
+def open_text(path: str, mode: str = "r"):
+    """Open a sweep file, gzipped when its name ends in ``.gz``."""
+    if path.endswith(".gz"):
+        import gzip
+
+        return gzip.open(path, mode + "t", encoding="utf-8")
+    return open(path, mode, encoding="utf-8")
+
+
 def config_key(R: Configuration) -> str:
     return " ".join(f"{x},{y}" for x, y in R.robots())
 
 
 def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int, export: str | None,
-                 claims: dict | None = None):
+                 claims: dict | None = None, engine: str = DEFAULT_ENGINE):
     """Set up a worker.  ``claims``: the algorithm claims it may be asked about, by id (handed
     over at the fork, not pickled)."""
     from models.registry import load_model
 
     model = load_model(model_name, options)
     _WORKER.update(model=model, name=model_name, options=options, scheduler=scheduler, max_states=max_states,
-                   oracle=Oracle(model), export=export, claims=dict(claims or {}))
+                   oracle=Oracle(model), export=export, claims=dict(claims or {}), engine=engine)
 
 
 def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
@@ -57,8 +78,8 @@ def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
     cls = configuration_class(R)
     line = {"config": config_key(R), "class": cls}
     try:
-        ch = Checker(w["model"], w["scheduler"], properties=properties, claims=claims, max_states=w["max_states"],
-                     options=w["options"], oracle=w["oracle"])
+        ch = make_checker(w.get("engine", DEFAULT_ENGINE), w["model"], w["scheduler"], properties=properties,
+                          claims=claims, max_states=w["max_states"], options=w["options"], oracle=w["oracle"])
         res = ch.run(R)
     except Exception as exc:  # a model error must not stop a sweep: record it
         line.update(verdict="error", error=f"{type(exc).__name__}: {exc}", states=0, seconds=time.perf_counter() - t0,
@@ -146,7 +167,7 @@ def read_done(path: str) -> dict:
     done: dict = {}
     if not os.path.exists(path):
         return done
-    with open(path, encoding="utf-8") as fh:
+    with open_text(path) as fh:
         for raw in fh:
             raw = raw.strip()
             if not raw:
@@ -162,7 +183,8 @@ def read_done(path: str) -> dict:
 def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gathering", options: dict | None = None,
           workers: int = 1, resume: bool = False, out: str | None = None, max_states: int = 200_000,
           progress=None, on_line=None, limit: int | None = None, export: str | None = None,
-          export_all: bool = False, executor=None, sample: int | None = None) -> dict:
+          export_all: bool = False, executor=None, engine: str = DEFAULT_ENGINE,
+          sample: int | None = None, seed: int = 0, stride: int | None = None) -> dict:
     """Check every initial configuration; return the summary (see :func:`summarise`).
 
     ``progress(total, done_before)`` returns a callable advanced once per configuration.
@@ -171,24 +193,30 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     order of completion) for each class, property and kind, or all of them with
     ``export_all``.  ``executor`` (:mod:`.executors`; default: a local pool of ``workers``)
     runs the batches, e.g. on a cluster (:mod:`.cluster`); this process alone writes the file.
+    ``engine``: ``fast`` or ``reference`` (:mod:`verifier.modelcheck.select`).
+    ``sample``: only that many initial configurations, drawn with ``random.Random(seed)``
+    (:func:`sample_configurations`), checked in enumeration order; ``stride``: every
+    stride-th configuration in enumeration order (tests, estimates).
     """
     options = dict(options or {})
     out = out or default_out(robots, box, scheduler, model)
     os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
     t0 = time.perf_counter()
     configs = initial_configurations(robots, box)
-    if sample is not None:  # every sample-th configuration in enumeration order (tests, estimates)
-        configs = configs[::sample]
+    if stride is not None:  # every stride-th configuration in enumeration order (tests, estimates)
+        configs = configs[::stride]
     if limit is not None:
         configs = configs[:limit]
+    if sample is not None:
+        configs = sample_configurations(configs, sample, seed)
     enum_seconds = time.perf_counter() - t0
     done = read_done(out) if resume else {}
     if not resume and os.path.exists(out):
         os.remove(out)
     if resume and os.path.exists(out):
         # rewrite without a line torn by the interruption, so appending stays well-formed
-        tmp = out + ".tmp"
-        with open(tmp, "w", encoding="utf-8") as fh:
+        tmp = out[:-3] + ".tmp.gz" if out.endswith(".gz") else out + ".tmp"
+        with open_text(tmp, "w") as fh:
             for line in done.values():
                 fh.write(json.dumps(line, sort_keys=True) + "\n")
         os.replace(tmp, out)
@@ -197,7 +225,7 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     lines = {k: v for k, v in done.items()}
     t1 = time.perf_counter()
     written = set(done)
-    with open(out, "a", encoding="utf-8") as fh:
+    with open_text(out, "a") as fh:
         exported: set = set()
 
         def record(line):
@@ -216,7 +244,7 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
 
         ex = executor or LocalPool(workers)
         keys = [config_key(R) for R in todo]
-        results = ex.map(f"{__name__}:check_batch", worker_init(model, options, scheduler, max_states),
+        results = ex.map(f"{__name__}:check_batch", worker_init(model, options, scheduler, max_states, engine=engine),
                          batches(keys, ex.batch_size(len(keys))))
         try:
             for _, result in results:
@@ -231,7 +259,8 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     summary = summarise([lines[k] for k in keys if k in lines], model_rules(model, options))
     summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options,
                    configurations=len(configs), enumeration_seconds=round(enum_seconds, 3),
-                   wall_seconds=round(wall, 3), out=out, resumed=len(done), executor=ex.label)
+                   wall_seconds=round(wall, 3), out=out, resumed=len(done), executor=ex.label, engine=engine,
+                   sample=sample, seed=seed if sample is not None else None)
     return summary
 
 
@@ -350,7 +379,8 @@ def render_report(summary: dict) -> str:
 # ---------------------------------------------------------------------------------------
 def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async", model="gathering",
                           options: dict | None = None, max_states: int = 200_000, progress=None,
-                          workers: int = 1, executor=None, claim_source: str | None = None) -> dict:
+                          workers: int = 1, executor=None, claim_source: str | None = None,
+                          engine: str = DEFAULT_ENGINE) -> dict:
     """Run the model checker on every initial configuration of the box meeting the claim's
     hypothesis; verdict ``holds`` | ``counterexample`` | ``vacuous`` | ``unknown``.
 
@@ -378,7 +408,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
         model_name, mobj = getattr(model, "name", "model"), model
     if not ((workers > 1 or executor is not None) and isinstance(model, str)):
         res = check_algorithm_claims([claim], robots, box, scheduler, mobj if not isinstance(model, str) else model,
-                                     options, max_states, progress)[cid]
+                                     options, max_states, progress, engine=engine)[cid]
         res["seconds"] = res.pop("batch_seconds")
         return res
     t0 = time.perf_counter()
@@ -395,7 +425,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
     ex = executor or LocalPool(workers)
     if claim_source is None and not isinstance(ex, LocalPool):
         raise ValueError(f"{cid}: a cluster gets the claim by name: give claim_source ('module:function')")
-    init = worker_init(model, options, scheduler, max_states)
+    init = worker_init(model, options, scheduler, max_states, engine=engine)
     init["claim"] = {"id": cid, "source": claim_source}
     if claim_source is None:
         _FORKED_CLAIMS[cid] = claim  # handed over at the fork (a cluster needs claim_source)
@@ -455,7 +485,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
 
 def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: str = "async",
                            model="gathering", options: dict | None = None, max_states: int = 200_000,
-                           progress=None) -> dict[str, dict]:
+                           progress=None, engine: str = DEFAULT_ENGINE) -> dict[str, dict]:
     """:func:`check_algorithm_claim` for several claims in one pass over the box.
 
     Each initial configuration is explored once, with the properties of every claim whose
@@ -487,8 +517,8 @@ def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: s
             continue
         t1 = time.perf_counter()
         builtin = sorted({p for c in live for p in c.builtin})
-        ch = Checker(mobj, scheduler, properties=builtin, claims=[c.as_property() for c in live],
-                     max_states=max_states, options=options, oracle=oracle)
+        ch = make_checker(engine, mobj, scheduler, properties=builtin, claims=[c.as_property() for c in live],
+                          max_states=max_states, options=options, oracle=oracle)
         res = ch.run(R)
         dt = time.perf_counter() - t1
         for c in live:

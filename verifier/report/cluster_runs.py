@@ -107,11 +107,13 @@ def suite_units(init: dict, units: list) -> list:
             robots, box, scheduler, model = _algo_key(bound_for(prof, "algorithm", what[0]))
             claims = [algorithm_claim(c) for c in what]
             claims += [c.liveness_claim() for c in claims if c.liveness_claim() is not None]
-            out.append(("done", check_algorithm_claims(claims, robots=robots, box=box, scheduler=scheduler, model=model)))
+            out.append(("done", check_algorithm_claims(claims, robots=robots, box=box, scheduler=scheduler, model=model,
+                                                        engine=init.get("engine", "fast"))))
     return out
 
 
-def suite_on_executor(executor, entries: Iterable, prof: dict, groups: dict) -> Iterator[tuple[object, tuple]]:
+def suite_on_executor(executor, entries: Iterable, prof: dict, groups: dict,
+                      engine: str = "fast") -> Iterator[tuple[object, tuple]]:
     """``(entry, outcome)`` in entry order, every unit run as its own task: a configuration
     entry's outcome is ``("done", (fields, cex, detail))``, ``("error", fields)`` or
     ``("bug", message)``; an algorithm entry's is ``("batch", key, results)`` for the first
@@ -128,7 +130,8 @@ def suite_on_executor(executor, entries: Iterable, prof: dict, groups: dict) -> 
             if key not in first_of:
                 first_of[key] = e.id
                 units.append(["algorithm", list(groups[key])])
-    results = executor.map(f"{__name__}:suite_units", {"profile": prof}, [[u] for u in units], ordered=True)
+    results = executor.map(f"{__name__}:suite_units", {"profile": prof, "engine": engine}, [[u] for u in units],
+                           ordered=True)
     try:
         unit_results = iter(results)
         for e in entries:
@@ -146,8 +149,10 @@ def suite_on_executor(executor, entries: Iterable, prof: dict, groups: dict) -> 
         results.close()
 
 
-def run_suite_on(executor, **kwargs) -> list[dict]:
-    """:func:`verifier.report.suite.run_suite` with every claim and bound a task of ``executor``."""
+def run_suite_on(executor, engine: str = "fast", **kwargs) -> list[dict]:
+    """:func:`verifier.report.suite.run_suite` with every claim and bound a task of ``executor``
+    (the engine travels to the workers by name)."""
     from .suite import run_suite
 
-    return run_suite(plan=lambda entries, prof, groups: suite_on_executor(executor, entries, prof, groups), **kwargs)
+    return run_suite(plan=lambda entries, prof, groups: suite_on_executor(executor, entries, prof, groups, engine),
+                     engine=engine, **kwargs)
