@@ -153,15 +153,17 @@ class RecordingOptions(dict):
         return super().get(name, default)
 
 
-def resolve_options(options: dict | None) -> RecordingOptions:
-    """Defaults of :data:`OPTIONS` overridden by ``options`` (values may be strings, as from a
-    command line: "0" becomes 0 where the option takes integers).  Unknown names or values
-    raise ValueError with a one-line message."""
-    out = RecordingOptions({name: spec[0] for name, spec in OPTIONS.items()})
+def resolve_options(options: dict | None, table: dict | None = None, model: str = "gathering") -> RecordingOptions:
+    """Defaults of :data:`OPTIONS` (or of ``table``, another model's table of the same form)
+    overridden by ``options`` (values may be strings, as from a command line: "0" becomes 0
+    where the option takes integers).  Unknown names or values raise ValueError with a
+    one-line message."""
+    table = OPTIONS if table is None else table
+    out = RecordingOptions({name: spec[0] for name, spec in table.items()})
     for name, value in (options or {}).items():
-        if name not in OPTIONS:
-            raise ValueError(f"unknown option {name!r} of model gathering (known: {', '.join(OPTIONS)})")
-        _, allowed, _ = OPTIONS[name]
+        if name not in table:
+            raise ValueError(f"unknown option {name!r} of model {model} (known: {', '.join(table)})")
+        _, allowed, _ = table[name]
         if isinstance(value, str) and value not in allowed and any(type(a) is int for a in allowed):
             try:
                 value = int(value)
@@ -176,6 +178,24 @@ def resolve_options(options: dict | None) -> RecordingOptions:
 
 def _d(a: Node, b: Node) -> int:
     return manhattan(a, b)
+
+
+def rule_of(ctx: Ctx, name: str, default):
+    """The function a model uses for the named step of the algorithm: ``default`` (the paper's
+    rule, defined in this module) unless the model replaces it (``ctx.overrides``, filled by a
+    model built on this one, e.g. :mod:`models.gathering_repaired`).  The hook points are
+    ``line_robot_may_step_off`` (:func:`line_robot_may_step_off`), ``interior_movers``
+    (:func:`interior_movers`), ``i3_no_target`` (:func:`i3_no_target`),
+    ``finalisation_target`` (:func:`finalisation_target`) and ``final_select``
+    (:func:`final_select`)."""
+    return ctx.overrides.get(name, default)
+
+
+def line_robot_may_step_off(ctx: Ctx, v: Node, m: Node) -> bool:
+    """Whether robot v on l may take the symmetry-breaking step at all, before the
+    movable-robot test (the symmetric-cases preamble: every robot on l may; the repaired
+    model replaces this)."""
+    return True
 
 
 # =============================================================================================
@@ -480,9 +500,11 @@ def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     gs = i1_guard_sets(ctx, M)
     literal = ctx.opts["i1_sym_online"] == "literal"
     interior = [v for v in ctx.nodes if _d(v, m) < ctx.k]
+    may_step_off = rule_of(ctx, "line_robot_may_step_off", line_robot_may_step_off)
     movers = step_off_line(
         ctx,
-        lambda v: (literal or is_movable(ctx, v, gs)) and not i1_keeps_line_robot(ctx, v, m, interior),
+        lambda v: (may_step_off(ctx, v, m) and (literal or is_movable(ctx, v, gs))
+                   and not i1_keeps_line_robot(ctx, v, m, interior)),
         lambda w: literal or _d(w, m) <= ctx.k,
         lambda w: (_d(w, m), ctx.view(w)),
     )
@@ -530,6 +552,13 @@ def stop_distance(ctx: Ctx, cls: str) -> int:
     return ctx.opts["stop_distance"]
 
 
+def interior_movers(ctx: Ctx, t: Node, interior: list[Node]):
+    """I2/I3 Case 1: the robots that may move towards t (the interior robots of IR not on t)
+    and the order among them, "the robot closest to the target", minimum view in case of ties
+    (the repaired model replaces this)."""
+    return [v for v in interior if v != t], lambda v: (_d(v, t), ctx.view(v))
+
+
 def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
               cls: str = "I2") -> tuple[list[Node], str, int]:
     """The snapshot form of the I2/I3 cases.  Interior = strictly inside IR(R); a boundary
@@ -549,7 +578,8 @@ def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
     rank_d = lambda v: (_d(v, t), ctx.view(v))  # noqa: E731
     rank_v = lambda v: (ctx.view(v),)  # noqa: E731
     if len(interior) >= min_interior:
-        return select([v for v in interior if v != t], rank_d), "closest-interior", 1
+        cands, rank = rule_of(ctx, "interior_movers", interior_movers)(ctx, t, interior)
+        return select(cands, rank), "closest-interior", 1
     movable_boundary = [v for v in ctx.ir_boundary() if is_movable(ctx, v, gs)]
     if interior:
         if interior_approaches and len(interior) == 1:
@@ -595,6 +625,19 @@ def i3_symmetry_breaking(ctx: Ctx) -> Plan | None:
                 extra={"axis": ctx.axis.axis})
 
 
+def i3_no_target(ctx: Ctx, shape: str, how: str) -> Plan:
+    """I3 when the target selection chooses no node (finding F1): the text has no move, so
+    everybody stays; with ``i3_sym_break=no-target`` the symmetry-breaking step of
+    :func:`i3_symmetry_breaking` where a robot on l can take it."""
+    if ctx.opts["i3_sym_break"] == "no-target":
+        plan = i3_symmetry_breaking(ctx)
+        if plan is not None:
+            plan.extra.update(target_by=how, shape=shape)
+            return plan
+    return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=how,
+                extra={"shape": shape})
+
+
 def i3_creating_multiplicity(ctx: Ctx) -> Plan:
     """I3, Creating Multiplicity Phase: for every shape the disconnected-step Cases 1-3 (the
     text sends the four-cycle's Cases 2-3 and the step-graph there; four-cycle Case 1 is the
@@ -609,13 +652,7 @@ def i3_creating_multiplicity(ctx: Ctx) -> Plan:
         return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=f"G_M is {shape}")
     t, how = i3_target_selection(ctx, shape)
     if t is None:
-        if ctx.opts["i3_sym_break"] == "no-target":
-            plan = i3_symmetry_breaking(ctx)
-            if plan is not None:
-                plan.extra.update(target_by=how, shape=shape)
-                return plan
-        return Plan("I3", "creating-multiplicity", "I3-no-target", None, note=how,
-                    extra={"shape": shape})
+        return rule_of(ctx, "i3_no_target", i3_no_target)(ctx, shape, how)
     sel, stage, case = ir_staged(ctx, t, 2, True, "I3")
     rule = f"I3-{_SHAPE[shape]}-case{case}"
     return Plan("I3", "creating-multiplicity", rule, t, move_towards(ctx, sel, t, "ir"),
@@ -679,6 +716,13 @@ def finalisation_target(ctx: Ctx) -> tuple[Node | None, str]:
     return None, "several multiplicities"
 
 
+def final_select(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
+    """The robots of ``pool`` that move towards t in the finalisation: those minimising the
+    paragraph's ``rank`` (:func:`models.gathering_core.select`; the repaired model replaces
+    this)."""
+    return select(pool, rank)
+
+
 def finalisation(ctx: Ctx) -> Plan:
     """The Finalisation paragraphs, by the class of the current configuration:
 
@@ -692,20 +736,22 @@ def finalisation(ctx: Ctx) -> Plan:
     * rotation, I4: every robot not on m moves (``i4_final=all``) or the closest orbit;
       rotation, I1: the closest orbit.
     """
-    t, how = finalisation_target(ctx)
+    t, how = rule_of(ctx, "finalisation_target", finalisation_target)(ctx)
     cls = algorithm_class(ctx.R)
     if t is None:
         return Plan(cls, "finalisation", "final-no-target", None, note=how)
     others = [v for v in ctx.nodes if v != t]
+    final_sel = rule_of(ctx, "final_select", final_select)
+    pick = lambda pool, rank: final_sel(ctx, t, pool, rank)  # noqa: E731
     rank_d = lambda v: (_d(v, t), ctx.view(v))  # noqa: E731
     sym = ctx.symmetry
     interior_first = [v for v in ctx.ir_interior() if v != t]
     if sym == "asymmetric":
         if cls == "I2":
             pool = interior_first if (ctx.opts["final_i2"] == "interior-first" and interior_first) else others
-            sel, rule = select(pool, rank_d), "final-I2"
+            sel, rule = pick(pool, rank_d), "final-I2"
         else:
-            sel, rule = select(others, rank_d), "final-I1-asym"
+            sel, rule = pick(others, rank_d), "final-I1-asym"
     elif sym == "reflection":
         if cls == "I1":
             mode = ctx.opts["i1_sym_rank"]
@@ -715,28 +761,30 @@ def finalisation(ctx: Ctx) -> Plan:
                 rank = lambda v: (ctx.dist_to_axis(v), _d(v, t), ctx.view(v))  # noqa: E731
             else:
                 rank = rank_d
-            sel, rule = select(others, rank), "final-I1-sym-line"
+            sel, rule = pick(others, rank), "final-I1-sym-line"
         else:
-            sel, rule = select(interior_first or others, rank_d), "final-I3"
+            sel, rule = pick(interior_first or others, rank_d), "final-I3"
     else:
         if cls == "I4" and ctx.opts["i4_final"] == "all":
             sel, rule = others, "final-I4"
         elif cls == "I4":
-            sel, rule = select(others, rank_d), "final-I4-closest"
+            sel, rule = pick(others, rank_d), "final-I4-closest"
         else:
-            sel, rule = select(others, rank_d), "final-I1-rot"
+            sel, rule = pick(others, rank_d), "final-I1-rot"
     return Plan(cls, "finalisation", rule, t, move_towards(ctx, sel, t, "none"), extra={"target_by": how})
 
 
 # =============================================================================================
 # The whole Compute step
 # =============================================================================================
-def plan_configuration(R: Configuration, opts: dict) -> Plan:
-    """What every robot does in configuration R (lambda labels only)."""
+def plan_configuration(R: Configuration, opts: dict, overrides: dict | None = None) -> Plan:
+    """What every robot does in configuration R (lambda labels only).  ``overrides``: the
+    steps a model built on this one replaces (:func:`rule_of`); none for the paper's model."""
     if len(R) == 1:
         (v,) = R.nodes
         return Plan("gathered", "gathered", "gathered", v)
     ctx = Ctx(R, opts)
+    ctx.overrides = dict(overrides or {})
     if R.has_multiplicity():
         return finalisation(ctx)
     if in_U(R, opts["u_reading"]):
@@ -757,9 +805,10 @@ class GatheringModel:
     name = "gathering"
     rules = RULES
     OPTIONS = OPTIONS  # name -> (default, allowed values, meaning): what --option NAME=VALUE sets
+    OVERRIDES: dict = {}  # the steps of the algorithm a model built on this one replaces (rule_of)
 
     def __init__(self, options: dict | None = None):
-        self.options = resolve_options(options)
+        self.options = resolve_options(options, self.OPTIONS, self.name)
         self._plans: dict[tuple, Plan] = {}
         self._decisions: dict = {}
 
@@ -771,14 +820,15 @@ class GatheringModel:
 
     def plan(self, R: Configuration) -> Plan:
         """The plan of configuration R in R's own coordinates (no canonicalisation)."""
-        return plan_configuration(R, self.options)
+        return plan_configuration(R, self.options, self.OVERRIDES)
 
     def _canonical_plan(self, key: tuple) -> Plan:
         plan = self._plans.get(key)
         if plan is None:
             if len(self._plans) > 200_000:
                 self._plans.clear()
-            plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), self.options)
+            plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), self.options,
+                                      self.OVERRIDES)
             self._plans[key] = plan
         return plan
 

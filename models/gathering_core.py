@@ -74,6 +74,7 @@ class Ctx:
         self._mer = mer(R)
         self._frames = key_frames(R)
         self._views: dict[Node, tuple] = {}
+        self.overrides: dict = {}  # steps replaced by a model built on Gathering() (gathering.rule_of)
 
     # -- symmetry ------------------------------------------------------------------------
     @property

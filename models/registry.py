@@ -2,7 +2,8 @@
 
 A factory takes the options dict and returns an object with ``name``, ``rules`` (list of
 rule names, for coverage) and ``compute(snapshot) -> Decision``.  ``gathering`` is the
-paper's algorithm (:mod:`models.gathering`), loaded only when asked for.
+paper's algorithm (:mod:`models.gathering`), loaded only when asked for; ``gathering-repaired``
+the same with the named changes of :mod:`models.gathering_repaired` (``specs/repairs.md``).
 """
 
 from __future__ import annotations
@@ -22,6 +23,12 @@ def _gathering(options: dict):
     return GatheringModel(options)
 
 
+def _gathering_repaired(options: dict):
+    from models.gathering_repaired import GatheringRepairedModel
+
+    return GatheringRepairedModel(options)
+
+
 def _reference(cls_name: str) -> Callable[[dict], object]:
     def make(options: dict):
         from models import reference
@@ -33,6 +40,7 @@ def _reference(cls_name: str) -> Callable[[dict], object]:
 
 MODELS: dict[str, Callable[[dict], object]] = {
     "gathering": _gathering,
+    "gathering-repaired": _gathering_repaired,
     "stay": _reference("StayModel"),
     "line-gather": _reference("LineGatherModel"),
     "min-view-step": _reference("MinViewStepModel"),
