@@ -1,0 +1,198 @@
+"""The repaired Gathering() (issue 17, ``models/gathering_repaired.py``, ``specs/repairs.md``).
+
+* with ``repairs=0`` it is the paper's model, decision for decision;
+* each change, on a configuration where it decides otherwise than the paper, worked out by
+  hand (drawings: top row first, ``o`` a robot, ``2`` a multiplicity, ``*`` the target);
+* the paper model's counterexamples at 9 robots, box 4 (the smallest of each class, property
+  and kind, none with a certificate) verify under the repaired model, except the 3x3 square,
+  which is the configuration that resists (``specs/repairs.md``);
+* a seeded sample of the 9-robot 4x4 box verifies.
+"""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from click.testing import CliRunner
+
+from models.gathering import GatheringModel
+from models.gathering_repaired import OPTIONS, REPAIRS, GatheringRepairedModel
+from models.registry import load_model
+from verifier.cli import main
+from verifier.modelcheck.engine import Checker
+from verifier.modelcheck.sweep import config_key, initial_configurations
+from verifier.paper.configuration import Configuration, parse_config
+from verifier.paper.definitions import centrality, minmax_nodes
+from verifier.paper.impossibility import admits_certificate
+from verifier.paper.symmetry import automorphisms
+
+SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+
+# The first trace of every (class, property, kind) of the paper model's committed sweep
+# (results/checker/traces-n9-b4/), the square apart; plus the smallest I1 dead end after it.
+PAPER_COUNTEREXAMPLES = {
+    "I1 multiplicity": "0,0 0,1 0,2 1,0 1,1 1,3 2,0 3,0 3,3",
+    "I1 fair cycle / optimality": "0,0 0,1 1,0 1,2 2,0 2,3 3,0 3,2 3,3",
+    "I1 dead end (after the square)": "0,0 0,1 0,2 1,0 1,2 1,3 2,0 3,0 3,3",
+    "I2 dead end / multiplicity": "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,3",
+    "I3 dead end": "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3",
+    "I3 multiplicity": "0,0 0,1 0,2 1,0 1,3 2,0 2,3 3,1 3,2",
+    "lemma 37": "0,0 1,0 1,1 2,0 2,1 2,2 3,1 3,2 3,3",
+}
+
+
+def C(text: str) -> Configuration:
+    return parse_config(text)
+
+
+def plans(R: Configuration):
+    return GatheringModel().plan(R), GatheringRepairedModel().plan(R)
+
+
+def verdict(model, R: Configuration) -> str:
+    return Checker(model, "async", options=dict(model.options)).run(R).verdict
+
+
+def test_registered_and_options_listed():
+    m = load_model("gathering-repaired")
+    assert m.name == "gathering-repaired" and m.options["repairs"] == len(REPAIRS)
+    assert [r["id"] for r in REPAIRS] == [f"R{i}" for i in range(1, len(REPAIRS) + 1)]
+    # the option table is the paper's, with the defaults of the option changes swapped in
+    from models.gathering import OPTIONS as PAPER
+
+    assert set(OPTIONS) == set(PAPER) | {"repairs"}
+    changed = {n for n in PAPER if OPTIONS[n][0] != PAPER[n][0]}
+    assert changed == {r["option"][0] for r in REPAIRS if "option" in r}
+    out = CliRunner().invoke(main, ["options", "--model", "gathering-repaired"])
+    assert out.exit_code == 0 and "repairs" in out.output
+    bad = CliRunner().invoke(main, ["run", SQUARE, "--model", "gathering-repaired", "--option", "repairs=99"])
+    assert bad.exit_code == 2 and bad.output.startswith("Error:")
+
+
+def test_zero_changes_is_the_paper_model():
+    """``repairs=0`` gives the paper's plan on random configurations (with and without
+    multiplicities) and on every configuration below."""
+    rng = random.Random(17)
+    paper, zero = GatheringModel(), GatheringRepairedModel({"repairs": 0})
+    assert zero.options["i1_sym_rank"] == "line" and zero.options["i3_sym_break"] == "none"
+    cases = [C(c) for c in PAPER_COUNTEREXAMPLES.values()]
+    for _ in range(40):
+        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(5, 12))}
+        cases.append(Configuration(cells))
+    for R in cases:
+        a, b = paper.plan(R), zero.plan(R)
+        assert (a.rule, a.target, a.movers) == (b.rule, b.target, b.movers)
+
+
+def test_r2_a_robot_on_the_target_stays_on_l():
+    """Anti-diagonal axis x + y = 3, V_M = {(2,1)} = m, a robot on m:
+        ..oo
+        .o.o        paper: the robot on m, (2,1), steps off l (its free neighbours
+        o.*.        (2,0), (3,1)); it comes back at once (finding F3's cycle).
+        oo.o        repaired: no robot on m leaves it; the pair (1,0), (3,2) moves.
+    """
+    R = C("0,0 1,0 3,0 0,1 2,1 1,2 3,2 2,3 3,3")
+    assert minmax_nodes(R) == [(2, 1)] and len(automorphisms(R)) == 1
+    p, r = plans(R)
+    assert p.rule == "I1-sym-robot-on-line" and set(p.movers) == {(2, 1)}
+    assert (2, 1) not in r.movers and set(r.movers) == {(1, 0), (3, 2)}
+
+
+def test_r4_the_multiplicity_of_minimum_weak_centrality():
+    """Singles (0,0), (0,2), multiplicities (1,1), (2,1) (finding F6's state):
+        o..
+        .22         weak centrality of (1,1): 2 + 2 + 1 = 5; of (2,1): 3 + 3 + 1 = 7
+        o..         paper: two Weber nodes (0,1), (1,1): no target; repaired: (1,1).
+    """
+    R = Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 2, (2, 1): 2})
+    assert (centrality(R, (1, 1)), centrality(R, (2, 1))) == (5, 7)
+    p, r = plans(R)
+    assert p.rule == "final-no-target" and p.target is None
+    assert r.target == (1, 1) and r.extra["target_by"] == "weber-multiplicity" and r.movers
+
+
+def test_r5_the_interior_robot_whose_move_keeps_the_asymmetry():
+    """I2, V_M = {(1,2), (2,1)}, target (2,1):
+        .o.o
+        oo..        paper: (1,0) steps to (1,1), which makes the configuration symmetric in
+        ..*o        y = x with the two candidates mirror images (no target; finding F1);
+        ooo.        repaired: (2,0) steps onto the target, the configuration stays asymmetric.
+    """
+    R = C("0,0 0,2 1,0 1,2 1,3 2,0 2,1 3,1 3,3")
+    p, r = plans(R)
+    assert p.target == r.target == (2, 1)
+    assert p.movers == {(1, 0): [[(1, 1)], [(2, 0)]]}
+    assert automorphisms(R.move((1, 0), (1, 1)))
+    assert set(r.movers) == {(2, 0)} and r.movers[(2, 0)][0] == [(2, 1)]
+    assert not automorphisms(R.move((2, 0), (2, 1)))
+
+
+def test_r6_blocked_pair_waits_and_neighbours_of_the_target_step_on_it():
+    """I3, axis x + y = 3, target (2,1) (lemma 37's counterexample):
+        ...o
+        ..oo        paper: the pair (1,0), (3,2) moves; each step lands on a robot, so
+        .o*o        two multiplicities appear off the target, (2,0) and (3,1);
+        ooo.        repaired: the pair next to the occupied target, (2,0), (3,1), steps onto it.
+    """
+    R = C("0,0 1,0 1,1 2,0 2,1 2,2 3,1 3,2 3,3")
+    p, r = plans(R)
+    assert set(p.movers) == {(1, 0), (3, 2)}
+    assert all(w in R.nodes for groups in p.movers.values() for g in groups for w in g)
+    assert r.movers == {(2, 0): [[(2, 1)]], (3, 1): [[(2, 1)]]}
+
+
+def test_r7_a_robot_on_l_steps_onto_a_candidate():
+    """I3, axis y = x, V_M = {(1,2), (2,1)} mirror images (no target in the paper):
+        ...o
+        ooo.        (1,1) on l has both candidates as neighbours; it steps onto one (the
+        oO*.        robot's frame picks: both are min-max nodes), making the multiplicity
+        ooo.        there.  The paper's model never moves (a dead end at C(0)).
+    """
+    R = C("0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3")
+    p, r = plans(R)
+    assert p.rule == "I3-no-target" and not p.movers
+    assert r.rule == "I3-line-onto-candidate" and r.movers == {(1, 1): [[(1, 2), (2, 1)]]}
+
+
+def test_r8_finalisation_blocked_robot_goes_last():
+    """Multiplicity on (2,1); the paper's I2 finalisation moves the interior robot (1,0)
+    whose steps (1,1), (2,0) are both occupied; repaired: a robot with a free step goes first.
+        ...o
+        ..oo
+        .o2.
+        ooo.
+    """
+    R = Configuration({(0, 0): 1, (1, 0): 1, (1, 1): 1, (2, 0): 1, (2, 1): 2, (2, 2): 1, (3, 2): 1, (3, 3): 1})
+    p, r = plans(R)
+    assert p.rule == r.rule == "final-I2" and p.target == r.target == (2, 1)
+    assert set(p.movers) == {(1, 0)}
+    for v in r.movers:
+        assert any(w == (2, 1) or w not in R.nodes for g in r.movers[v] for w in g)
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_COUNTEREXAMPLES))
+def test_paper_counterexamples_verify_under_the_repaired_model(name):
+    R = C(PAPER_COUNTEREXAMPLES[name])
+    assert not admits_certificate(R)
+    assert verdict(GatheringModel(), R) == "violation"
+    assert verdict(GatheringRepairedModel(), R) == "verified"
+
+
+def test_the_square_resists():
+    """The 3x3 square (Theorem 3's counterexample, finding F7) still dead-ends: once the four
+    edge robots are on m, the four corners are equivalent under all eight symmetries, each
+    corner's two steps lie on axes and are shared with a neighbouring corner, and the
+    adversary pairs two corners on one node next to m; the state {m, that node}, both
+    multiplicities, has a partitive automorphism."""
+    R = C(SQUARE)
+    assert not admits_certificate(R)
+    assert verdict(GatheringRepairedModel(), R) == "violation"
+    assert admits_certificate(Configuration({(1, 1): 2, (1, 2): 2}))
+
+
+def test_seeded_sample_of_the_nine_robot_box_verifies():
+    configs = [R for R in initial_configurations(9, 4) if config_key(R) != SQUARE]
+    model = GatheringRepairedModel()
+    for R in random.Random(2026).sample(configs, 12):
+        assert verdict(model, R) == "verified", config_key(R)

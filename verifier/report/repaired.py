@@ -1,0 +1,219 @@
+"""The repaired Gathering() of issue 17: its domain, what each change fixes, its REPORT section.
+
+* :func:`split_by_certificate`: sweep lines with and without an impossibility certificate
+  (:func:`verifier.paper.impossibility.admits_certificate`); the repaired model's domain is the
+  configurations without one.
+* :func:`repair_steps`: for configurations the paper's model fails on, the number of changes
+  of ``specs/repairs.md`` after which each one verifies (the first k with ``repairs=k``).
+* :func:`repaired_section`: the section "A repaired algorithm" of ``results/REPORT.md``, from the
+  committed sweeps of ``results/checker/`` (``algorithm-gathering-repaired-*.jsonl`` beside the
+  paper model's ``algorithm-gathering-*.jsonl``) and ``repairs-steps-n9-b4-async.json``.
+
+Run ``python -m verifier.report.repaired steps`` to recompute the steps file (its docstring
+in :func:`main`).
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import re
+from collections import Counter
+from pathlib import Path
+
+from models.gathering_repaired import REPAIRS
+
+from ..modelcheck.engine import Checker, Oracle
+from ..paper.configuration import parse_config
+from ..paper.impossibility import admits_certificate
+
+CHECKER_DIR = Path("results") / "checker"
+STEPS_FILE = "repairs-steps-n9-b4-async.json"
+SWEEP_RE = re.compile(r"^algorithm-(gathering(?:-repaired)?)-n(\d+)-b(\d+)(-sample\d+-seed\d+)?-async\.jsonl(\.gz)?$")
+
+
+def read_lines(path: Path) -> list[dict]:
+    """The lines of a sweep file (``.jsonl`` or ``.jsonl.gz``)."""
+    opener = gzip.open if str(path).endswith(".gz") else open
+    with opener(path, "rt", encoding="utf-8") as fh:
+        return [json.loads(raw) for raw in fh if raw.strip()]
+
+
+def split_by_certificate(lines: list[dict]) -> tuple[list[dict], list[dict]]:
+    """(without certificate, with certificate): the repaired model's domain and the excluded
+    configurations (ungatherable by any algorithm, ``specs/impossibility.md``)."""
+    inside, outside = [], []
+    for line in lines:
+        (outside if admits_certificate(parse_config(line["config"])) else inside).append(line)
+    return inside, outside
+
+
+def repair_steps(configs: list[str], scheduler: str = "async", max_states: int = 200_000) -> dict[str, int | None]:
+    """For each configuration, the smallest k in 1..len(REPAIRS) such that the repaired model
+    with ``repairs=k`` verifies it (None if even all changes do not).  Incremental: a
+    configuration verified at k is not run at k + 1 (the last verdict is the one that counts;
+    the full sweeps check the final model on every configuration)."""
+    from models.registry import load_model
+
+    first: dict[str, int | None] = {c: None for c in configs}
+    todo = list(configs)
+    for k in range(1, len(REPAIRS) + 1):
+        options = {"repairs": k}
+        model = load_model("gathering-repaired", options)
+        oracle = Oracle(model)
+        left = []
+        for c in todo:
+            res = Checker(model, scheduler, options=options, oracle=oracle, max_states=max_states).run(parse_config(c))
+            if res.verdict == "verified":
+                first[c] = k
+            else:
+                left.append(c)
+        todo = left
+    return first
+
+
+def _sweeps(checker_dir: Path) -> dict[tuple, Path]:
+    out = {}
+    for f in sorted(checker_dir.iterdir()) if checker_dir.is_dir() else []:
+        m = SWEEP_RE.match(f.name)
+        if m:
+            out[(m.group(1), int(m.group(2)), int(m.group(3)), m.group(4) or "")] = f
+    return out
+
+
+def _count(lines: list[dict]) -> Counter:
+    c: Counter = Counter()
+    for line in lines:
+        c[(line["class"], line["verdict"])] += 1
+        c[("all", line["verdict"])] += 1
+    return c
+
+
+def _classes(*counters: Counter) -> list[str]:
+    names = sorted({cls for c in counters for cls, _ in c if cls != "all"})
+    return names + ["all"]
+
+
+def sweep_table(paper: list[dict] | None, repaired: list[dict]) -> list[str]:
+    """Markdown rows: per class, configurations in the domain, violations of the paper's model
+    (if its sweep is given) and of the repaired one."""
+    rc = _count(repaired)
+    pc = _count(paper) if paper is not None else None
+    rows = ["| class | configurations | paper: violation | repaired: verified | repaired: violation | repaired: unknown |",
+            "|---|---|---|---|---|---|"]
+    for cls in _classes(rc, *( [pc] if pc else [])):
+        total = sum(v for (c, _), v in rc.items() if c == cls)
+        p = str(pc[(cls, "violation")]) if pc is not None else "not run"
+        rows.append(f"| {cls} | {total} | {p} | {rc[(cls, 'verified')]} | {rc[(cls, 'violation')]} | "
+                    f"{rc[(cls, 'unknown')] + rc[(cls, 'error')]} |")
+    return rows
+
+
+def _violations(lines: list[dict]) -> list[str]:
+    out = []
+    for line in lines:
+        if line["verdict"] != "verified":
+            props = ", ".join(f"{p} ({'/'.join(k)})" for p, k in sorted(line.get("violations", {}).items()))
+            out.append(f"`{line['config']}` ({line['class']}, {line['verdict']}: {props or 'no property'})")
+    return out
+
+
+def repaired_section(results_dir: Path | str = "results") -> list[str]:
+    """The section "A repaired algorithm" of REPORT.md, as lines, from the committed files.
+    Says so when a file it needs is missing instead of failing."""
+    checker = Path(results_dir) / "checker"
+    sweeps = _sweeps(checker)
+    lines = ["## A repaired algorithm", ""]
+    lines.append("Model `gathering-repaired` (`models/gathering_repaired.py`): the paper's Gathering() with the "
+                 "changes of `specs/repairs.md`, in order, each amending one paragraph of Section 4; everything "
+                 "else is the paper's model. Domain: initial configurations without an impossibility "
+                 "certificate (partitive or min-max, `specs/impossibility.md`); those with one are ungatherable "
+                 "by any algorithm and are counted apart.")
+    lines.append("")
+    for r in REPAIRS:
+        how = (f"option `{r['option'][0]}={r['option'][1]}`" if "option" in r else f"replaces `{r['hook'][0]}`")
+        lines.append(f"- **{r['id']}** ({r['paragraph']}): {r['change']} ({how}).")
+    lines.append("")
+    steps_path = checker / STEPS_FILE
+    if steps_path.exists():
+        steps = json.loads(steps_path.read_text(encoding="utf-8"))
+        first = steps["first"]
+        lines.append(f"What each change fixes: the {len(first)} configurations of 9 robots in the 4x4 box on which "
+                     f"the paper's model violates a property under {steps['scheduler'].upper()} (none has a "
+                     "certificate), by the number of changes after which each one verifies "
+                     f"(`{steps['command']}`):")
+        lines.append("")
+        lines.append("| changes applied | verified from here on (new) | smallest new one (fewest states) | still violating |")
+        lines.append("|---|---|---|---|")
+        left = len(first)
+        for k, r in enumerate(REPAIRS, start=1):
+            new = sorted((c for c, v in first.items() if v == k), key=lambda c: (c,))
+            left -= len(new)
+            smallest = f"`{steps['smallest'][str(k)]}`" if steps.get("smallest", {}).get(str(k)) else ""
+            lines.append(f"| R1-{r['id'][1:]} | {len(new)} | {smallest} | {left} |")
+        lines.append("")
+    else:
+        lines.append(f"(`checker/{STEPS_FILE}` is not committed: no per-change table.)")
+        lines.append("")
+    repaired_keys = sorted(k for k in sweeps if k[0] == "gathering-repaired")
+    if not repaired_keys:
+        lines.append("No sweep of the repaired model is committed under `results/checker/`.")
+        lines.append("")
+        return lines
+    for key in repaired_keys:
+        _, n, box, sample = key
+        rep_all = read_lines(sweeps[key])
+        rep, rep_cert = split_by_certificate(rep_all)
+        paper_path = sweeps.get(("gathering", n, box, sample))
+        paper = split_by_certificate(read_lines(paper_path))[0] if paper_path else None
+        what = f"{n} robots, {box}x{box} box" + (f", sample {sample[1:]}" if sample else "")
+        lines.append(f"### {what} (ASYNC)")
+        lines.append("")
+        lines.append(f"`checker/{sweeps[key].name}`: {len(rep_all)} initial configurations, {len(rep_cert)} with a "
+                     f"certificate (excluded), {len(rep)} in the domain."
+                     + ("" if paper_path else " The paper's model was not swept here."))
+        lines.append("")
+        lines += sweep_table(paper, rep)
+        lines.append("")
+        bad = _violations(rep)
+        if bad:
+            lines.append("Configurations of the domain on which the repaired model still violates a property:")
+            lines.append("")
+            lines += [f"- {b}" for b in bad]
+        else:
+            lines.append("No configuration of the domain violates a property under the repaired model.")
+        lines.append("")
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m verifier.report.repaired steps [SWEEP] [OUT]``: reads the paper model's
+    sweep (default ``results/checker/algorithm-gathering-n9-b4-async.jsonl``), runs
+    :func:`repair_steps` on its violations without a certificate and writes OUT (default
+    ``results/checker/repairs-steps-n9-b4-async.json``)."""
+    import sys
+
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args or args[0] != "steps":
+        print("Error: usage: python -m verifier.report.repaired steps [SWEEP] [OUT]", file=sys.stderr)
+        return 2
+    sweep = Path(args[1]) if len(args) > 1 else CHECKER_DIR / "algorithm-gathering-n9-b4-async.jsonl"
+    out = Path(args[2]) if len(args) > 2 else CHECKER_DIR / STEPS_FILE
+    lines, _ = split_by_certificate(read_lines(sweep))
+    configs = [line["config"] for line in lines if line["verdict"] != "verified"]
+    first = repair_steps(configs)
+    states = {line["config"]: line.get("states", 0) for line in lines}
+    smallest = {}
+    for k in range(1, len(REPAIRS) + 1):
+        mine = [c for c in configs if first[c] == k]
+        if mine:  # the fewest reachable states under the paper's model, then the text
+            smallest[str(k)] = min(mine, key=lambda c: (states[c], c))
+    data = {"command": "python -m verifier.report.repaired steps", "sweep": str(sweep), "scheduler": "async",
+            "first": first, "smallest": smallest, "changes": [r["id"] for r in REPAIRS]}
+    out.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    print(f"wrote {out}: {sum(1 for v in first.values() if v is not None)} of {len(first)} verified with all changes")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())
