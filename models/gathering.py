@@ -185,9 +185,8 @@ def rule_of(ctx: Ctx, name: str, default):
     rule, defined in this module) unless the model replaces it (``ctx.overrides``, filled by a
     model built on this one, e.g. :mod:`models.gathering_repaired`).  The hook points are
     ``line_robot_may_step_off`` (:func:`line_robot_may_step_off`), ``interior_movers``
-    (:func:`interior_movers`), ``i3_no_target`` (:func:`i3_no_target`),
-    ``finalisation_target`` (:func:`finalisation_target`) and ``final_select``
-    (:func:`final_select`)."""
+    (:func:`interior_movers`), ``i3_no_target`` (:func:`i3_no_target`) and
+    ``final_select`` (:func:`final_select`)."""
     return ctx.overrides.get(name, default)
 
 
@@ -736,7 +735,7 @@ def finalisation(ctx: Ctx) -> Plan:
     * rotation, I4: every robot not on m moves (``i4_final=all``) or the closest orbit;
       rotation, I1: the closest orbit.
     """
-    t, how = rule_of(ctx, "finalisation_target", finalisation_target)(ctx)
+    t, how = finalisation_target(ctx)
     cls = algorithm_class(ctx.R)
     if t is None:
         return Plan(cls, "finalisation", "final-no-target", None, note=how)

@@ -21,19 +21,17 @@ one is ungatherable by any algorithm and is excluded from the claims about this 
 
 from __future__ import annotations
 
-from verifier.paper.configuration import Configuration
-from verifier.paper.definitions import central_nodes, centrality, minmax_graph
+from verifier.paper.definitions import central_nodes, minmax_graph
 from verifier.paper.grid import Node, neighbours
-from verifier.paper.symmetry import automorphisms
 
 from .gathering import OPTIONS as PAPER_OPTIONS
 from .gathering import RULES as PAPER_RULES
-from .gathering import GatheringModel, final_select, finalisation_target, i3_no_target, interior_movers, line_robot_may_step_off
+from .gathering import GatheringModel, final_select, i3_no_target, interior_movers, line_robot_may_step_off
 from .gathering_core import Ctx, Plan, steps_towards
 
 
 # ---------------------------------------------------------------------------------------------
-# The replaced steps
+# The replaced steps (each reads ``repairs`` and falls back on the paper's rule below its number)
 # ---------------------------------------------------------------------------------------------
 def target_robot_stays_on_line(ctx: Ctx, v: Node, m: Node) -> bool:
     """Change R2 (symmetric-cases preamble of I1): a robot standing on the target m does not
@@ -44,80 +42,16 @@ def target_robot_stays_on_line(ctx: Ctx, v: Node, m: Node) -> bool:
     return v != m
 
 
-def weber_multiplicity_target(ctx: Ctx) -> tuple[Node | None, str]:
-    """Change R4 (finalisation with several multiplicities, I4 finalisation and Lemma 27):
-    the target is the multiplicity of minimum weak centrality (Section 3: every occupied node
-    counted once) among the multiplicities, when that minimum is unique; otherwise no target.
-    One multiplicity: the paper's rule (:func:`models.gathering.finalisation_target`)."""
-    if ctx.opts["repairs"] < 4:
-        return finalisation_target(ctx)
-    mults = [v for v in ctx.nodes if ctx.R.lam(v) == 2]
-    if len(mults) <= 1:
-        return finalisation_target(ctx)
-    cent = {v: centrality(ctx.R, v) for v in mults}
-    best = min(cent.values())
-    cs = [v for v in mults if cent[v] == best]
-    if len(cs) == 1:
-        return cs[0], "weber-multiplicity"
-    return None, "several multiplicities"
-
-
-def keeps_asymmetry(ctx: Ctx, v: Node, t: Node) -> bool:
-    """Whether some free step of v towards t (or the step onto t) leaves the configuration
-    without any non-trivial automorphism (:func:`verifier.paper.symmetry.automorphisms`)."""
-    for w in steps_towards(v, t):
-        if w != t and w in ctx.occupied:
-            continue
-        cells = {u: ctx.R.lam(u) for u in ctx.nodes if u != v}
-        cells[w] = 2 if w in cells else 1
-        if not automorphisms(Configuration(cells)):
-            return True
-    return False
-
-
-def free_step_first(ctx: Ctx, t: Node, interior: list[Node]):
-    """Changes R5 and R6 (I2 and I3, Case 1: the interior robot closest to the target moves).
-
-    R5: in an asymmetric configuration, the interior robots whose move keeps the configuration
-    asymmetric come first (:func:`keeps_asymmetry`).  R6: when the target is occupied, a robot
-    next to it may move too (it steps onto the target and creates the multiplicity there, so
-    the side of IR it leaves no longer matters); and the robots with a step towards t that is
-    free or is t come before those whose every step lands on a robot (in a symmetric
-    configuration the robot and its image would both land on robots: two multiplicities off
-    the target).  Then the paper's order (distance to t, then view;
-    :func:`models.gathering.interior_movers`)."""
-    cands, paper = interior_movers(ctx, t, interior)
-    n = ctx.opts["repairs"]
-    if n < 5:
-        return cands, paper
-    if n >= 6 and t in ctx.occupied:
+def neighbours_of_occupied_target(ctx: Ctx, t: Node, interior: list[Node]):
+    """Change R3 (I2 and I3, creating multiplicity, Case 1: the interior robot closest to the
+    target moves): when the target t holds a robot, the robots next to t may move too, in the
+    paper's order (distance to t, then view), so they come first; such a robot steps onto t and
+    creates the multiplicity there (which side of IR it leaves no longer matters).  Otherwise
+    the paper's rule (:func:`models.gathering.interior_movers`)."""
+    cands, rank = interior_movers(ctx, t, interior)
+    if ctx.opts["repairs"] >= 3 and t in ctx.occupied:
         cands = sorted(set(cands) | {v for v in neighbours(t) if v in ctx.occupied})
-
-    def key(v: Node) -> tuple:
-        stuck = n >= 6 and blocked(ctx, v, t)
-        breaks = ctx.symmetry == "asymmetric" and not keeps_asymmetry(ctx, v, t)
-        return (stuck, breaks) + tuple(paper(v))
-
-    return cands, key
-
-
-def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
-    """Whether every step of v towards t lands on a robot other than on t."""
-    return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
-
-
-def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
-    """Change R8 (every finalisation paragraph: the robots closest to the multiplicity move
-    towards it): the robots with a free step towards t (or the step onto t) come before those
-    whose every step lands on a robot, and if every robot of the paragraph's first group (the
-    interior robots of I2, I3) is blocked, the other robots may go; then the paragraph's own
-    order (:func:`models.gathering.final_select`)."""
-    if ctx.opts["repairs"] < 8:
-        return final_select(ctx, t, pool, rank)
-    if all(blocked(ctx, v, t) for v in pool):
-        # the paragraph's first group (e.g. the interior robots of I2) cannot move: the others
-        pool = [v for v in ctx.nodes if v != t]
-    return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+    return cands, rank
 
 
 def i3_candidates(ctx: Ctx, shape: str) -> list[Node]:
@@ -129,12 +63,12 @@ def i3_candidates(ctx: Ctx, shape: str) -> list[Node]:
 
 
 def onto_candidate(ctx: Ctx, shape: str, how: str) -> Plan:
-    """Change R7 (I3 when no target can be chosen, finding F1): a robot on l adjacent to one of
-    the candidate targets moves onto it, the one of minimum view if several can; the two
-    candidates are mirror images, so the robot's frame picks one (either is a min-max node),
-    and the multiplicity there breaks the symmetry.  If no robot on l is adjacent to a
-    candidate, the paper's model (:func:`models.gathering.i3_no_target`, with R3's step)."""
-    if ctx.opts["repairs"] >= 7:
+    """Change R4 (I3 when no target can be chosen, finding F1): a robot on l next to one of the
+    candidate targets moves onto it, the one of minimum view if several can; the two
+    candidates are mirror images, so the robot's frame picks one (both are min-max nodes), and
+    the multiplicity there ends the symmetry.  If no robot on l is next to a candidate, the
+    paper's rule (:func:`models.gathering.i3_no_target`: everybody stays)."""
+    if ctx.opts["repairs"] >= 4:
         cands = set(i3_candidates(ctx, shape))
         phi = ctx.axis
         near = {v: sorted(w for w in neighbours(v) if w in cands)
@@ -147,6 +81,24 @@ def onto_candidate(ctx: Ctx, shape: str, how: str) -> Plan:
     return i3_no_target(ctx, shape, how)
 
 
+def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Whether every step of v towards t lands on a robot other than on t."""
+    return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
+
+
+def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
+    """Change R5 (the finalisation paragraphs: the robots closest to the multiplicity move
+    towards it): a robot whose every step towards t lands on a robot (not on t) goes after
+    those with a free step; if every robot of the paragraph's first group (the interior robots
+    of I2, I3) is in that case, the other robots may go.  Then the paragraph's own order
+    (:func:`models.gathering.final_select`)."""
+    if ctx.opts["repairs"] < 5:
+        return final_select(ctx, t, pool, rank)
+    if all(blocked(ctx, v, t) for v in pool):
+        pool = [v for v in ctx.nodes if v != t]
+    return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+
+
 # ---------------------------------------------------------------------------------------------
 # The changes, in order
 # ---------------------------------------------------------------------------------------------
@@ -157,22 +109,13 @@ REPAIRS: list[dict] = [
     {"id": "R2", "hook": ("line_robot_may_step_off", target_robot_stays_on_line),
      "paragraph": "I1, symmetric cases, the preamble (a robot on l steps off l)",
      "change": "a robot standing on the target m never steps off l"},
-    {"id": "R3", "option": ("i3_sym_break", "no-target"),
-     "paragraph": "I3, target selection and creating multiplicity",
-     "change": "when no target can be chosen, a movable robot on l steps off l (as in I1)"},
-    {"id": "R4", "hook": ("finalisation_target", weber_multiplicity_target),
-     "paragraph": "finalisation with several multiplicities (I4 finalisation, Lemma 27)",
-     "change": "the target is the multiplicity of minimum weak centrality, when unique"},
-    {"id": "R5", "hook": ("interior_movers", free_step_first),
+    {"id": "R3", "hook": ("interior_movers", neighbours_of_occupied_target),
      "paragraph": "I2 and I3, creating multiplicity, Case 1 (the interior robot closest to the target moves)",
-     "change": "in an asymmetric configuration, an interior robot whose move keeps it asymmetric goes first"},
-    {"id": "R6", "hook": ("interior_movers", free_step_first),
-     "paragraph": "I2 and I3, creating multiplicity, Case 1 (the interior robot closest to the target moves)",
-     "change": "a robot next to an occupied target may step onto it; a robot whose every step lands on a robot goes last"},
-    {"id": "R7", "hook": ("i3_no_target", onto_candidate),
+     "change": "when the target holds a robot, the robots next to it step onto it first"},
+    {"id": "R4", "hook": ("i3_no_target", onto_candidate),
      "paragraph": "I3, target selection (two mirror-image candidates: finding F1)",
      "change": "a robot on l next to a candidate moves onto it and creates the multiplicity there"},
-    {"id": "R8", "hook": ("final_select", free_step_final),
+    {"id": "R5", "hook": ("final_select", free_step_final),
      "paragraph": "the finalisation paragraphs (the robots closest to the multiplicity move towards it)",
      "change": "a robot whose every step towards the multiplicity lands on a robot goes last"},
 ]

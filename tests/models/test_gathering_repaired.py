@@ -23,7 +23,7 @@ from verifier.cli import main
 from verifier.modelcheck.engine import Checker
 from verifier.modelcheck.sweep import config_key, initial_configurations
 from verifier.paper.configuration import Configuration, parse_config
-from verifier.paper.definitions import centrality, minmax_nodes
+from verifier.paper.definitions import minmax_nodes
 from verifier.paper.impossibility import admits_certificate
 from verifier.paper.symmetry import automorphisms
 
@@ -75,7 +75,7 @@ def test_zero_changes_is_the_paper_model():
     multiplicities) and on every configuration below."""
     rng = random.Random(17)
     paper, zero = GatheringModel(), GatheringRepairedModel({"repairs": 0})
-    assert zero.options["i1_sym_rank"] == "line" and zero.options["i3_sym_break"] == "none"
+    assert zero.options["i1_sym_rank"] == "line"
     cases = [C(c) for c in PAPER_COUNTEREXAMPLES.values()]
     for _ in range(40):
         cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(5, 12))}
@@ -83,6 +83,22 @@ def test_zero_changes_is_the_paper_model():
     for R in cases:
         a, b = paper.plan(R), zero.plan(R)
         assert (a.rule, a.target, a.movers) == (b.rule, b.target, b.movers)
+
+
+def test_r1_the_pair_closest_to_the_target_moves():
+    """Vertical axis x = 2, m = (2,2) (finding F4, 10 robots):
+        oo.oo
+        .....       paper ("closest to l", then view): the pair (1,0), (3,0), at distance 1
+        ..*..       from l and 3 from m; each step lands on the axis or on a robot;
+        oo.oo       repaired ("closest to m"): the pair (1,1), (3,1), at distance 2 from m,
+        oo.oo       whose steps (1,2), (3,2) are free and off the axis.
+    """
+    R = C("0,0 0,4 1,0 1,1 1,4 3,0 3,1 3,4 4,0 4,4")
+    assert minmax_nodes(R) == [(2, 2)]
+    p, r = plans(R)
+    assert p.rule == r.rule == "I1-sym-HV"
+    assert set(p.movers) == {(1, 0), (3, 0)} and set(r.movers) == {(1, 1), (3, 1)}
+    assert r.movers[(1, 1)][0] == [(1, 2)] and r.movers[(3, 1)][0] == [(3, 2)]
 
 
 def test_r2_a_robot_on_the_target_stays_on_l():
@@ -99,40 +115,11 @@ def test_r2_a_robot_on_the_target_stays_on_l():
     assert (2, 1) not in r.movers and set(r.movers) == {(1, 0), (3, 2)}
 
 
-def test_r4_the_multiplicity_of_minimum_weak_centrality():
-    """Singles (0,0), (0,2), multiplicities (1,1), (2,1) (finding F6's state):
-        o..
-        .22         weak centrality of (1,1): 2 + 2 + 1 = 5; of (2,1): 3 + 3 + 1 = 7
-        o..         paper: two Weber nodes (0,1), (1,1): no target; repaired: (1,1).
-    """
-    R = Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 2, (2, 1): 2})
-    assert (centrality(R, (1, 1)), centrality(R, (2, 1))) == (5, 7)
-    p, r = plans(R)
-    assert p.rule == "final-no-target" and p.target is None
-    assert r.target == (1, 1) and r.extra["target_by"] == "weber-multiplicity" and r.movers
-
-
-def test_r5_the_interior_robot_whose_move_keeps_the_asymmetry():
-    """I2, V_M = {(1,2), (2,1)}, target (2,1):
-        .o.o
-        oo..        paper: (1,0) steps to (1,1), which makes the configuration symmetric in
-        ..*o        y = x with the two candidates mirror images (no target; finding F1);
-        ooo.        repaired: (2,0) steps onto the target, the configuration stays asymmetric.
-    """
-    R = C("0,0 0,2 1,0 1,2 1,3 2,0 2,1 3,1 3,3")
-    p, r = plans(R)
-    assert p.target == r.target == (2, 1)
-    assert p.movers == {(1, 0): [[(1, 1)], [(2, 0)]]}
-    assert automorphisms(R.move((1, 0), (1, 1)))
-    assert set(r.movers) == {(2, 0)} and r.movers[(2, 0)][0] == [(2, 1)]
-    assert not automorphisms(R.move((2, 0), (2, 1)))
-
-
-def test_r6_blocked_pair_waits_and_neighbours_of_the_target_step_on_it():
+def test_r3_the_robots_next_to_an_occupied_target_step_onto_it():
     """I3, axis x + y = 3, target (2,1) (lemma 37's counterexample):
         ...o
-        ..oo        paper: the pair (1,0), (3,2) moves; each step lands on a robot, so
-        .o*o        two multiplicities appear off the target, (2,0) and (3,1);
+        ..oo        paper: the interior pair (1,0), (3,2) moves; each step lands on a robot,
+        .o*o        so two multiplicities appear off the target, (2,0) and (3,1);
         ooo.        repaired: the pair next to the occupied target, (2,0), (3,1), steps onto it.
     """
     R = C("0,0 1,0 1,1 2,0 2,1 2,2 3,1 3,2 3,3")
@@ -142,7 +129,7 @@ def test_r6_blocked_pair_waits_and_neighbours_of_the_target_step_on_it():
     assert r.movers == {(2, 0): [[(2, 1)]], (3, 1): [[(2, 1)]]}
 
 
-def test_r7_a_robot_on_l_steps_onto_a_candidate():
+def test_r4_a_robot_on_l_steps_onto_a_candidate():
     """I3, axis y = x, V_M = {(1,2), (2,1)} mirror images (no target in the paper):
         ...o
         ooo.        (1,1) on l has both candidates as neighbours; it steps onto one (the
@@ -155,7 +142,7 @@ def test_r7_a_robot_on_l_steps_onto_a_candidate():
     assert r.rule == "I3-line-onto-candidate" and r.movers == {(1, 1): [[(1, 2), (2, 1)]]}
 
 
-def test_r8_finalisation_blocked_robot_goes_last():
+def test_r5_finalisation_blocked_robot_goes_last():
     """Multiplicity on (2,1); the paper's I2 finalisation moves the interior robot (1,0)
     whose steps (1,1), (2,0) are both occupied; repaired: a robot with a free step goes first.
         ...o
