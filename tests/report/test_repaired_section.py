@@ -1,0 +1,85 @@
+"""The REPORT section "A repaired algorithm" (``verifier/report/repaired.py``): the domain split
+by certificate, the per-class table beside the paper model's, the per-change table, read from
+made-up sweep files whose counts are known, and from the committed sweeps."""
+
+from __future__ import annotations
+
+import gzip
+import json
+from pathlib import Path
+
+from models.gathering_repaired import REPAIRS
+from verifier.paper.configuration import parse_config
+from verifier.paper.impossibility import admits_certificate
+from verifier.report.repaired import read_lines, repaired_section, split_by_certificate
+
+ROOT = Path(__file__).resolve().parents[2]
+CERT = "0,0 0,1 0,2 1,0 1,1 2,0 2,1 3,0 3,1 3,2"  # 10 robots with a certificate (a U-gap kind)
+FREE_I2 = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,0 3,1"
+FREE_I1 = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+
+
+def line(config, cls, verdict, violations=None):
+    return {"config": config, "class": cls, "verdict": verdict, "violations": violations or {}, "states": 3}
+
+
+def write(path: Path, lines, gz=False):
+    text = "".join(json.dumps(x) + "\n" for x in lines)
+    if gz:
+        with gzip.open(path, "wt", encoding="utf-8") as fh:
+            fh.write(text)
+    else:
+        path.write_text(text, encoding="utf-8")
+
+
+def test_split_by_certificate():
+    assert admits_certificate(parse_config(CERT)) and not admits_certificate(parse_config(FREE_I2))
+    inside, outside = split_by_certificate([line(CERT, "I3", "violation"), line(FREE_I2, "I2", "verified")])
+    assert [x["config"] for x in inside] == [FREE_I2] and [x["config"] for x in outside] == [CERT]
+
+
+def test_section_from_made_up_sweeps(tmp_path):
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    write(checker / "algorithm-gathering-n10-b4-async.jsonl",
+          [line(CERT, "I3", "violation", {"gathering": ["dead-end"]}), line(FREE_I2, "I2", "violation",
+                                                                             {"multiplicity": ["state"]})])
+    write(checker / "algorithm-gathering-repaired-n10-b4-async.jsonl.gz",
+          [line(CERT, "I3", "violation", {"gathering": ["dead-end"]}), line(FREE_I2, "I2", "verified")], gz=True)
+    write(checker / "algorithm-gathering-repaired-n9-b4-async.jsonl",
+          [line(FREE_I1, "I1", "violation", {"gathering": ["dead-end"]})])
+    first = {FREE_I1: None, FREE_I2: 1}
+    (checker / "repairs-steps-n9-b4-async.json").write_text(json.dumps(
+        {"command": "python -m verifier.report.repaired steps", "scheduler": "async", "first": first,
+         "smallest": {"1": FREE_I2}}), encoding="utf-8")
+    text = "\n".join(repaired_section(tmp_path))
+    assert text.startswith("## A repaired algorithm")
+    for r in REPAIRS:
+        assert f"**{r['id']}**" in text
+    # 10 robots: one excluded, one in the domain; the paper fails on it, the repaired model not
+    assert "2 initial configurations, 1 with a certificate (excluded), 1 in the domain" in text
+    assert "| I2 | 1 | 1 | 1 | 0 | 0 |" in text and "| all | 1 | 1 | 1 | 0 | 0 |" in text
+    assert "No configuration of the domain violates a property under the repaired model." in text
+    # 9 robots: no paper sweep in the made-up directory; the square is listed
+    assert "The paper's model was not swept here." in text and "| I1 | 1 | not run | 0 | 1 | 0 |" in text
+    assert f"`{FREE_I1}` (I1, violation: gathering (dead-end))" in text
+    # per-change table: one configuration verified from R1 on, one left at the end
+    assert f"| R1-1 | 1 | `{FREE_I2}` | 1 |" in text
+    assert f"| R1-{len(REPAIRS)} | 0 |  | 1 |" in text
+
+
+def test_section_without_files(tmp_path):
+    text = "\n".join(repaired_section(tmp_path))
+    assert "No sweep of the repaired model is committed" in text and "is not committed" in text
+
+
+def test_section_from_the_committed_sweeps():
+    results = ROOT / "results"
+    path = results / "checker" / "algorithm-gathering-repaired-n9-b4-async.jsonl"
+    if not path.exists():  # the files come with the results commit
+        return
+    lines = read_lines(path)
+    bad = [x["config"] for x in lines if x["verdict"] != "verified"]
+    assert bad == [FREE_I1]  # only the square resists
+    text = "\n".join(repaired_section(results))
+    assert "### 9 robots, 4x4 box (ASYNC)" in text and "### 10 robots, 4x4 box (ASYNC)" in text
