@@ -12,6 +12,7 @@ from models.gathering_repaired import REPAIRS
 from verifier.paper.configuration import parse_config
 from verifier.paper.impossibility import admits_certificate
 from verifier.report.repaired import read_lines, repaired_section, split_by_certificate
+from verifier.report.results import write_report
 
 ROOT = Path(__file__).resolve().parents[2]
 CERT = "0,0 0,1 0,2 1,0 1,1 2,0 2,1 3,0 3,1 3,2"  # 10 robots with a certificate (a U-gap kind)
@@ -83,3 +84,13 @@ def test_section_from_the_committed_sweeps():
     assert bad == [FREE_I1]  # only the square resists
     text = "\n".join(repaired_section(results))
     assert "### 9 robots, 4x4 box (ASYNC)" in text and "### 10 robots, 4x4 box (ASYNC)" in text
+
+
+def test_write_report_appends_the_section_when_a_repaired_sweep_is_committed(tmp_path):
+    write_report({"records": []}, tmp_path / "REPORT.md")
+    assert "A repaired algorithm" not in (tmp_path / "REPORT.md").read_text(encoding="utf-8")
+    (tmp_path / "checker").mkdir()
+    write(tmp_path / "checker" / "algorithm-gathering-repaired-n9-b4-async.jsonl", [line(FREE_I2, "I2", "verified")])
+    write_report({"records": []}, tmp_path / "REPORT.md")
+    text = (tmp_path / "REPORT.md").read_text(encoding="utf-8")
+    assert "\n## A repaired algorithm\n" in text and "| I2 | 1 | not run | 1 | 0 | 0 |" in text

@@ -178,7 +178,8 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         lines.append("")
         bad = _violations(rep)
         if bad:
-            lines.append("Configurations of the domain on which the repaired model still violates a property:")
+            lines.append("Configurations of the domain on which the repaired model still violates a property "
+                         "(why they resist: `specs/repairs.md`, \"What resists\"):")
             lines.append("")
             lines += [f"- {b}" for b in bad]
         else:
