@@ -118,6 +118,9 @@ REPAIRS: list[dict] = [
     {"id": "R5", "hook": ("final_select", free_step_final),
      "paragraph": "the finalisation paragraphs: the robots closest to the multiplicity move towards it",
      "change": "a robot whose every step towards the multiplicity lands on a robot goes last"},
+    {"id": "R6", "option": ("i4_final", "closest"),
+     "paragraph": "I4, finalisation: every robot not on the centre moves",
+     "change": "only the robots closest to the centre move (their orbit), as in the I1 rotational rule"},
 ]
 
 

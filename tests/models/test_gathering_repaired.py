@@ -158,6 +158,20 @@ def test_r5_finalisation_blocked_robot_goes_last():
         assert any(w == (2, 1) or w not in R.nodes for g in r.movers[v] for w in g)
 
 
+def test_r6_i4_finalisation_moves_the_closest_orbit_only():
+    """Half-turn about c = (2,2), a multiplicity on c (a state of the 5x5 sample):
+        ..o.o
+        .o...       paper ("every robot not on c moves"): all six robots;
+        ..2..       repaired: the closest orbit, (2,0) and (2,4) (distance 2, like
+        ...o.       (1,3) and (3,1); the view decides between the two orbits).
+        o.o..
+    """
+    R = Configuration({(2, 2): 2, (2, 4): 1, (2, 0): 1, (4, 4): 1, (0, 0): 1, (1, 3): 1, (3, 1): 1})
+    p, r = plans(R)
+    assert p.rule == "final-I4" and len(p.movers) == 6
+    assert r.rule == "final-I4-closest" and set(r.movers) == {(2, 0), (2, 4)}
+
+
 @pytest.mark.parametrize("name", sorted(PAPER_COUNTEREXAMPLES))
 def test_paper_counterexamples_verify_under_the_repaired_model(name):
     R = C(PAPER_COUNTEREXAMPLES[name])
