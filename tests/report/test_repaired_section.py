@@ -82,6 +82,10 @@ def test_section_from_the_committed_sweeps():
     lines = read_lines(path)
     bad = [x["config"] for x in lines if x["verdict"] != "verified"]
     assert bad == [FREE_I1]  # only the square resists
+    ten, excluded = split_by_certificate(read_lines(results / "checker" / "algorithm-gathering-repaired-n10-b4-async.jsonl"))
+    assert len(excluded) == 45 and len(ten) == 992
+    assert sorted(x["config"] for x in ten if x["verdict"] != "verified") == [
+        "0,0 0,1 0,2 1,0 1,2 1,3 2,0 2,1 3,1 3,3", "0,0 0,1 0,2 1,0 1,2 2,0 2,1 2,3 3,2 3,3"]  # specs/repairs.md
     text = "\n".join(repaired_section(results))
     assert "### 9 robots, 4x4 box (ASYNC)" in text and "### 10 robots, 4x4 box (ASYNC)" in text
 
