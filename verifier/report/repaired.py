@@ -167,7 +167,8 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         rep, rep_cert = split_by_certificate(rep_all)
         paper_path = sweeps.get(("gathering", n, box, sample))
         paper = split_by_certificate(read_lines(paper_path))[0] if paper_path else None
-        what = f"{n} robots, {box}x{box} box" + (f", sample {sample[1:]}" if sample else "")
+        m = re.match(r"-sample(\d+)-seed(\d+)", sample)
+        what = f"{n} robots, {box}x{box} box" + (f", a seeded sample of {m.group(1)} (seed {m.group(2)})" if m else "")
         lines.append(f"### {what} (ASYNC)")
         lines.append("")
         lines.append(f"`checker/{sweeps[key].name}`: {len(rep_all)} initial configurations, {len(rep_cert)} with a "
