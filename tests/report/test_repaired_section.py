@@ -65,8 +65,8 @@ def test_section_from_made_up_sweeps(tmp_path):
     assert "The paper's model was not swept here." in text and "| I1 | 1 | not run | 0 | 1 | 0 |" in text
     assert f"`{FREE_I1}` (I1, violation: gathering (dead-end))" in text
     # per-change table: one configuration verified from R1 on, one left at the end
-    assert f"| R1-1 | 1 | `{FREE_I2}` | 1 |" in text
-    assert f"| R1-{len(REPAIRS)} | 0 |  | 1 |" in text
+    assert f"| R1 | 1 | `{FREE_I2}` | 1 |" in text
+    assert f"| R1-R{len(REPAIRS)} | 0 |  | 1 |" in text
 
 
 def test_section_without_files(tmp_path):

@@ -151,7 +151,8 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
             new = sorted((c for c, v in first.items() if v == k), key=lambda c: (c,))
             left -= len(new)
             smallest = f"`{steps['smallest'][str(k)]}`" if steps.get("smallest", {}).get(str(k)) else ""
-            lines.append(f"| R1-{r['id'][1:]} | {len(new)} | {smallest} | {left} |")
+            label = "R1" if k == 1 else f"R1-{r['id']}"
+            lines.append(f"| {label} | {len(new)} | {smallest} | {left} |")
         lines.append("")
     else:
         lines.append(f"(`checker/{STEPS_FILE}` is not committed: no per-change table.)")
