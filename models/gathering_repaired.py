@@ -162,7 +162,3 @@ class GatheringRepairedModel(GatheringModel):
                 dict.__setitem__(self.options, name, PAPER_OPTIONS[name][0])
         self.options.consulted.clear()
 
-
-def applied_repairs(options: dict) -> list[str]:
-    """The ids of the changes a model with these resolved options applies."""
-    return [r["id"] for r in REPAIRS[: options["repairs"]]]
