@@ -80,7 +80,7 @@ def assert_agree(R, scheduler, model=MODEL, oracles=ORACLES, **kw):
 
 def test_named_configurations_are_found():
     names = named_configurations()
-    assert len(names) >= 20
+    assert len(names) >= 10  # the report is regenerated; algorithm.md alone names more than ten
     assert "0,0 0,4 1,4 2,0 2,1 2,3 3,4 4,0 4,4" in names  # written across a line break in algorithm.md
 
 
