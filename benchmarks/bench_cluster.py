@@ -158,6 +158,8 @@ def render(data: dict) -> str:
     for r in data["batches"]:
         lines.append(f"| {r['batch']} | {r['configurations']} | {r['wall_seconds']} | {r['check_seconds']} | "
                      f"{r['overhead_fraction'] * 100:.1f}% |")
+    for note in data.get("notes", []):
+        lines += ["", note]
     if data.get("ratio"):
         r = data["ratio"]
         lines += ["", "## Two workers against one (side by side in this run, alternately)", "",
@@ -174,7 +176,8 @@ def render(data: dict) -> str:
                       f"for the sweep, {r['ratio_command']} for the whole command (cluster start included)."]
     if data.get("ratio_first_pair"):
         f = data["ratio_first_pair"]
-        lines += ["", f"An earlier pair (2 workers first, then 1, no CPU seconds recorded): sweep wall "
+        lines += ["", f"A first pair, while other jobs ran on the machine (2 workers first, then 1; "
+                      f"no CPU seconds recorded): sweep wall "
                       f"{f['workers 2']['sweep_wall_seconds']} s with 2 workers, {f['workers 1']['sweep_wall_seconds']} s "
                       f"with 1, ratio {f['ratio_sweep']}."]
     lines += ["", "## What larger sweeps would cost", "",
