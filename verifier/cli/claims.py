@@ -20,6 +20,7 @@ from ..claims.dispatch import (DEFAULT_MEMORY, DEFAULT_TIMEOUT, MAX_BOX, METHODS
 from ..paper.configuration import Configuration
 from ..claims.registry import Claim, UnknownClaim
 from ..claims.verdict import EncodingBug, SolverDisagreement, Verdict
+from ..claims import interrupts
 from ..claims.interrupts import Interrupted
 from ..report.catalogue import (algorithm_claim, algorithm_claims, all_claims, get_claim, is_algorithm_claim,
                                  unknown_claim_hint)
@@ -476,7 +477,10 @@ def claims(box, method, robots, only, render_only, resume, out_dir, write_result
             written += 1
             mark = "" if v.verdict == "holds" else "  <--"
             click.echo(f"[{i:2d}/{len(selected)}] {c.id:30s} {v.verdict:15s} {v.seconds:8.2f} s{mark}")
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Exception) as exc:
+        if not isinstance(exc, KeyboardInterrupt) and not interrupts.seen():
+            raise
+        # an interrupt, also one that surfaced as another error (inside a z3 call through ctypes)
         raise Interrupted(f"stopped at {c.id if c else 'the start'}; the {written} entries checked before it "
                           f"are in {out / RUNS_JSON}") from None
     finally:
