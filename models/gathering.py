@@ -762,6 +762,7 @@ class GatheringModel:
         self.options = resolve_options(options)
         self._plans: dict[tuple, Plan] = {}
         self._decisions: dict = {}
+        self._cleared = False
 
     def consulted_options(self) -> set[str]:
         """The names of the options that the Compute step (or :meth:`plan`) has read since
@@ -773,11 +774,32 @@ class GatheringModel:
         """The plan of configuration R in R's own coordinates (no canonicalisation)."""
         return plan_configuration(R, self.options)
 
+    def planned(self) -> list[tuple] | None:
+        """The canonical keys of every configuration planned since this model was created, in
+        the order first planned (every snapshot a Compute step answered maps to one of
+        them), or None when the cache was cleared and some are missing.  With
+        :meth:`plan_with`, what the readings check (``verifier.modelcheck.readings``) uses to
+        tell that two option combinations decide alike on every configuration reached."""
+        return None if self._cleared else list(self._plans)
+
+    def planned_plan(self, key: tuple) -> Plan:
+        """The plan this model computed for the canonical key (one of :meth:`planned`)."""
+        return self._plans[key]
+
+    @staticmethod
+    def plan_with(key: tuple, options: dict) -> tuple[Plan, set[str]]:
+        """The plan of the canonical configuration ``key`` under ``options`` (resolved as by
+        the constructor), and the names of the options read to compute it."""
+        opts = resolve_options(options)
+        plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), opts)
+        return plan, set(opts.consulted)
+
     def _canonical_plan(self, key: tuple) -> Plan:
         plan = self._plans.get(key)
         if plan is None:
             if len(self._plans) > 200_000:
                 self._plans.clear()
+                self._cleared = True
             plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), self.options)
             self._plans[key] = plan
         return plan

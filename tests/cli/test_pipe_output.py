@@ -5,6 +5,7 @@ through ``cat``."""
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import re
@@ -56,7 +57,9 @@ def check_suite_rows(out: str, results: Path) -> None:
 
 def check_table(out: str, summary: dict) -> None:
     assert ESC not in out and "━" not in out
-    table = [line for line in out.splitlines() if line.startswith("|")]
+    lines = out.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("|"))
+    table = list(itertools.takewhile(lambda line: line.startswith("|"), lines[start:]))  # the first table
     assert len({line.count("|") for line in table}) == 1  # every row complete on its line
     assert len(table[0]) > 80  # the header is longer than a narrow terminal, and whole
     body = table[2:]

@@ -72,6 +72,58 @@ def paper_hypotheses(R: Configuration, model) -> dict:
             "met": not notes, "notes": notes}
 
 
+READINGS_OPTION = click.option(
+    "--readings", type=click.Choice(["default", "all"]), default="default", show_default=True,
+    help="default: the model's options as given; all: every combination of the options the exploration "
+         "reads (iterated until closed), a table reading -> verdict and a summary robust / reading-dependent "
+         "/ verified (verify algorithm: for every violating configuration).")
+
+
+def _run_readings(config, model, model_name, scheduler, opts, properties, claims, max_states, u_scope, as_json):
+    """``verify run --readings all``: :func:`verifier.modelcheck.readings.check_readings`."""
+    from ..modelcheck.readings import ReadingsError, check_readings, counterexample_category, cube_text, reading_text
+
+    try:
+        res = check_readings(config, scheduler, model_name, fixed=opts, properties=properties, claims=claims,
+                             max_states=max_states, checker_options={"u_scope": u_scope})
+    except ReadingsError as exc:
+        raise UserError(str(exc)) from None
+    hyp = paper_hypotheses(config, model)
+    cat = counterexample_category(config, res["summary"]) if res["violating_under"] else None
+    if as_json:
+        click.echo(json.dumps({**res, "category": cat, "hypotheses": hyp}, sort_keys=True))
+    else:
+        click.echo(render_ascii(config))
+        click.echo("")
+        fixed = f", fixed {reading_text(opts, model_name)}" if opts else ""
+        click.echo(f"model {model_name}, scheduler {scheduler}: {res['combinations']} combinations of "
+                   f"{', '.join(res['varied']) or 'no option'}{fixed}; {res['explored']} explored, the others decide "
+                   "alike on every configuration reached")
+        for note in hyp["notes"]:
+            click.echo(f"note: {note}")
+        click.echo("")
+        click.echo("| reading (non-default values) | combinations | verdict | violated | states |")
+        click.echo("|---|---|---|---|---|")
+        for c in res["classes"]:
+            viol = ", ".join(f"{p} ({', '.join(k)})" for p, k in sorted(c["violated"].items())) or "-"
+            click.echo(f"| {reading_text(c['options'], model_name)} | {c['combinations']} | {c['verdict']} | {viol} | "
+                       f"{c['states']} |")
+        click.echo("")
+        line = f"summary: {res['summary']}"
+        if res["summary"] == "reading-dependent":
+            line += f" (violates under {res['violating_under']} of {res['combinations']}; gathers under: " + \
+                    "; ".join(cube_text(c) for c in res["saved_by"]) + ")"
+        elif res["summary"] == "robust":
+            line += f" (violates under all {res['combinations']}; under every one: {', '.join(res['robust_properties'])})"
+        click.echo(line)
+        if cat:
+            click.echo(f"category: {cat['label']}")
+        if not res["closed"]:
+            click.echo("note: an exploration reached the state bound, so the options it would read are not all known")
+    if res["violating_under"]:
+        raise SystemExit(1)
+
+
 def _check_distinct(config: Configuration):
     if config.has_multiplicity():
         raise UserError("an initial configuration has robots on distinct nodes (Section 2): no multiplicity")
@@ -91,8 +143,9 @@ def _check_distinct(config: Configuration):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 @export_option("each violation's trace (JSON, ASCII, and an HTML page to step through)")
 @click.option("--show-trace/--no-show-trace", default=True, help="Print the ASCII trace of each violation.")
+@READINGS_OPTION
 def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, max_states, u_scope, as_json,
-            export_dir, show_trace):
+            export_dir, show_trace, readings):
     """Model-check every execution of the model from the initial configuration CONFIG."""
     from ..modelcheck.engine import Checker
     from ..modelcheck.trace import build_trace, render_trace
@@ -108,6 +161,13 @@ def run_cmd(config, scheduler, model_name, option_pairs, properties, claim_ids, 
             if cid not in known:
                 raise UserError(f"unknown algorithm claim {c!r}; known: {', '.join(known)}")
             claims.append(known[cid].as_property())
+    if readings == "all":
+        if export_dir:
+            raise UserError("--export writes the traces of one reading: use it with --readings default "
+                            "(and --option NAME=VALUE for the reading wanted)")
+        _run_readings(config, model, model_name, scheduler, opts, _properties(properties), claims, max_states,
+                      u_scope, as_json)
+        return
     checker = Checker(model, scheduler, properties=_properties(properties), claims=claims, max_states=max_states,
                       options={**opts, "u_scope": u_scope})
     res = checker.run(config)
@@ -189,8 +249,12 @@ def replay_cmd(trace_file, as_json, quiet):
 @export_option("traces: the first per class, property and kind (all with --export-all)")
 @click.option("--export-all", is_flag=True)
 @click.option("--json", "as_json", is_flag=True)
+@READINGS_OPTION
+@click.option("--readings-max-states", type=click.IntRange(1), default=None,
+              help="With --readings all: the state bound of each exploration under another reading "
+                   "[default: --max-states].")
 def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
-                  export_dir, export_all, as_json):
+                  export_dir, export_all, as_json, readings, readings_max_states):
     """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
@@ -199,6 +263,8 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     if robots > box * box:
         raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
     _model(model_name, option_pairs)  # validate name and options before starting workers
+    if readings_max_states is not None and readings != "all":
+        raise UserError("--readings-max-states bounds the explorations of --readings all; give --readings all")
     from models.registry import parse_options
 
     opts = parse_options(option_pairs)
@@ -222,7 +288,8 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     try:
         with prog:
             summary = sweep(robots, box, scheduler, model_name, opts, workers, resume, out, max_states, progress,
-                            export=export_dir, export_all=export_all)
+                            export=export_dir, export_all=export_all, readings=readings,
+                            readings_max_states=readings_max_states)
     except KeyboardInterrupt:
         raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
     if report:

@@ -19,6 +19,7 @@ from collections import Counter, defaultdict
 from typing import Iterable
 
 from .engine import Checker, Oracle
+from .readings import sweep_readings
 from ..paper.classes import CLASSES, configuration_class
 from ..paper.configuration import Configuration
 
@@ -38,14 +39,16 @@ def config_key(R: Configuration) -> str:
 
 
 def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int, export: str | None,
-                 claims: dict | None = None):
+                 claims: dict | None = None, readings: str = "default", readings_max_states: int | None = None):
     """Set up a worker.  ``claims``: the algorithm claims it may be asked about, by id (handed
-    over at the fork, not pickled)."""
+    over at the fork, not pickled).  ``readings``: ``all`` checks every violating
+    configuration under every combination of options (:mod:`.readings`)."""
     from models.registry import load_model
 
     model = load_model(model_name, options)
     _WORKER.update(model=model, name=model_name, options=options, scheduler=scheduler, max_states=max_states,
-                   oracle=Oracle(model), export=export, claims=dict(claims or {}))
+                   oracle=Oracle(model), export=export, claims=dict(claims or {}), readings=readings,
+                   readings_max_states=readings_max_states or max_states)
 
 
 def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
@@ -67,6 +70,9 @@ def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
     line.update(verdict=res.verdict, states=res.states, transitions=res.transitions,
                 seconds=round(time.perf_counter() - t0, 4),
                 violations=_by_property(res.violations), rules=res.rule_counts)
+    if res.violations and not claims:
+        line.update(sweep_readings(R, w.get("readings", "default"), w["scheduler"], w["name"], w["options"],
+                                   w.get("readings_max_states") or w["max_states"]))
     if res.violations:
         traces = []
         for v in res.violations:
@@ -126,14 +132,17 @@ def read_done(path: str) -> dict:
 def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gathering", options: dict | None = None,
           workers: int = 1, resume: bool = False, out: str | None = None, max_states: int = 200_000,
           progress=None, on_line=None, limit: int | None = None, export: str | None = None,
-          export_all: bool = False) -> dict:
+          export_all: bool = False, readings: str = "default", readings_max_states: int | None = None) -> dict:
     """Check every initial configuration; return the summary (see :func:`summarise`).
 
     ``progress(total, done_before)`` returns a callable advanced once per configuration.
     The results file holds one summary line per configuration (no traces).  With
     ``export``, traces are written there as JSON and ASCII: the first one (in enumeration
     order of completion) for each class, property and kind, or all of them with
-    ``export_all``.
+    ``export_all``.  Every violating configuration gets its ``category`` and, with
+    ``readings="all"``, its ``readings`` (:func:`verifier.modelcheck.readings.sweep_readings`);
+    a resumed line without them is redone; ``readings_max_states`` bounds each of those
+    explorations (default ``max_states``).
     """
     options = dict(options or {})
     out = out or default_out(robots, box, scheduler, model)
@@ -153,6 +162,8 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
             for line in done.values():
                 fh.write(json.dumps(line, sort_keys=True) + "\n")
         os.replace(tmp, out)
+    if readings == "all":
+        done = {k: v for k, v in done.items() if v.get("verdict") != "violation" or "readings" in v}
     todo = [R for R in configs if config_key(R) not in done]
     advance = progress(len(configs), len(configs) - len(todo)) if progress else None
     lines = {k: v for k, v in done.items()}
@@ -173,14 +184,15 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
                 on_line(line)
 
         if workers <= 1:
-            _init_worker(model, options, scheduler, max_states, None)
+            _init_worker(model, options, scheduler, max_states, None, None, readings, readings_max_states)
             for R in todo:
                 record(check_configuration(R))
         else:
             import multiprocessing as mp
 
             ctx = mp.get_context("fork")
-            with ctx.Pool(workers, initializer=_init_worker, initargs=(model, options, scheduler, max_states, None)) as pool:
+            with ctx.Pool(workers, initializer=_init_worker, initargs=(model, options, scheduler, max_states, None, None, readings,
+                                                                               readings_max_states)) as pool:
                 try:
                     for line in pool.imap_unordered(_work, [(config_key(R),) for R in todo], chunksize=1):
                         record(line)
@@ -190,7 +202,8 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     wall = time.perf_counter() - t1
     keys = [config_key(R) for R in configs]
     summary = summarise([lines[k] for k in keys if k in lines], model_rules(model, options))
-    summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options,
+    summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options, readings=readings,
+                   readings_max_states=(readings_max_states or max_states) if readings == "all" else None,
                    configurations=len(configs), enumeration_seconds=round(enum_seconds, 3),
                    wall_seconds=round(wall, 3), out=out, resumed=len(done))
     return summary
@@ -228,7 +241,16 @@ def summarise(lines: Iterable[dict], rules: list) -> dict:
                                       "by_property": Counter(), "states": 0, "seconds": 0.0})
     rule_counts: Counter = Counter()
     first: dict = {}
+    categories: Counter = Counter()
+    robust: list = []
     for ln in lines:
+        if ln.get("category"):
+            categories[(ln["class"], ln["category"]["certificate"], ln["category"]["robustness"])] += 1
+            rd = ln.get("readings") or {}
+            robust.append({"config": ln["config"], "class": ln["class"], "category": ln["category"]["label"],
+                           "violations": ln.get("violations", {}), "summary": rd.get("summary", "defaults only"),
+                           "combinations": rd.get("combinations"), "saved_by": rd.get("saved_by", []),
+                           "robust_properties": rd.get("robust_properties", [])})
         r = rows[ln["class"]]
         r["configurations"] += 1
         r[ln["verdict"]] = r.get(ln["verdict"], 0) + 1
@@ -262,7 +284,24 @@ def summarise(lines: Iterable[dict], rules: list) -> dict:
         "rule_counts": dict(sorted(rule_counts.items())),
         "rules_never": [r for r in rules if r not in rule_counts],
         "first_violation": {f"{c} {p}": cfg for (c, p), cfg in sorted(first.items())},
+        "categories": category_table(categories),
+        "violating": robust,
     }
+
+
+def category_table(counts: Counter) -> list[dict]:
+    """The violating configurations by class, certificate category and robustness (issue 11,
+    item 4; :func:`verifier.modelcheck.readings.counterexample_category`), with a total per
+    category over the classes."""
+    order = {c: i for i, c in enumerate(CLASSES)}
+    rows = [{"class": c, "certificate": cert, "robustness": rob, "configurations": n}
+            for (c, cert, rob), n in counts.items()]
+    tot: Counter = Counter()
+    for (_, cert, rob), n in counts.items():
+        tot[(cert, rob)] += n
+    rows += [{"class": "all", "certificate": cert, "robustness": rob, "configurations": n} for (cert, rob), n in tot.items()]
+    return sorted(rows, key=lambda r: (r["class"] == "all", order.get(r["class"], 99), r["class"], r["certificate"],
+                                       r["robustness"]))
 
 
 def render_table(summary: dict) -> str:
@@ -279,6 +318,23 @@ def render_table(summary: dict) -> str:
     out.append("")
     out.append("A configuration counts once per property; 'dead end' and 'fair cycle' split the gathering column "
                "(a configuration may have both).")
+    if summary.get("categories"):
+        out += ["", render_categories(summary)]
+    return "\n".join(out)
+
+
+def render_categories(summary: dict) -> str:
+    """The violating configurations by category (``verifier.modelcheck.readings``): a flaw
+    of U (a certificate: no algorithm gathers them on a min-max node) or of Gathering(),
+    crossed with robust / reading-dependent (``defaults only`` without ``--readings all``)."""
+    out = ["| class | certificate | readings | violating configs |", "|---|---|---|---|"]
+    for r in summary["categories"]:
+        out.append(f"| {r['class']} | {r['certificate']} | {r['robustness']} | {r['configurations']} |")
+    out.append("")
+    out.append("'ungatherable, not in U': the configuration has a partitive automorphism or a min-max certificate "
+               "(verify analyze; specs/impossibility.md) yet is outside U, so the failure is U's, not Gathering()'s. "
+               "'robust': a violation under every combination of the options the exploration reads; "
+               "'reading-dependent': some combination gathers with every property kept.")
     return "\n".join(out)
 
 
@@ -288,7 +344,10 @@ def render_report(summary: dict) -> str:
         f" --model {summary['model']}",
         "",
         f"Options: {summary['options'] or 'defaults'}.  {summary['configurations']} initial configurations "
-        f"(up to symmetry); wall time {summary['wall_seconds']} s.",
+        f"(up to symmetry); wall time {summary['wall_seconds']} s."
+        + (f"  Readings: every violating configuration under every combination of the options its explorations "
+           f"read, each exploration bounded at {summary['readings_max_states']} states (cut short with a violation "
+           f"found: violation; without: unknown)." if summary.get("readings") == "all" else ""),
         "",
         render_table(summary),
         "",
@@ -299,6 +358,17 @@ def render_report(summary: dict) -> str:
         lines.append(f"- `{r}`: {c}")
     lines.append("")
     lines.append("Rules never exercised: " + (", ".join(f"`{r}`" for r in summary["rules_never"]) or "none"))
+    if any(v["summary"] != "defaults only" for v in summary.get("violating", [])):
+        lines += ["", "## Every violating configuration under every reading", "",
+                  "| config | class | category | violated (defaults) | under every reading | gathers under |",
+                  "|---|---|---|---|---|---|"]
+        for v in summary["violating"]:
+            viol = ", ".join(f"{p} ({', '.join(k)})" for p, k in sorted(v["violations"].items()))
+            saved = "; ".join(" ".join(f"{k}={x}" for k, x in sorted(c.items())) or "defaults" for c in v["saved_by"])
+            lines.append(f"| `{v['config']}` | {v['class']} | {v['category']} | {viol} | "
+                         f"{', '.join(v['robust_properties']) or '-'} | {saved or '-'} |")
+        lines += ["", "'gathers under': the combinations (an option left out takes any value) under which no "
+                      "property is violated."]
     if summary["first_violation"]:
         lines += ["", "## First violating configuration per class and property", ""]
         for k, cfg in summary["first_violation"].items():
