@@ -449,3 +449,29 @@ def sweep_readings(R, readings: str, scheduler: str, model: str, options: dict, 
         robustness = res["summary"]
     out["category"] = counterexample_category(R, robustness)
     return out
+
+
+def claim_readings(claim, R, scheduler: str = "async", model: str = "gathering", max_states: int = 2000) -> dict:
+    """An algorithm claim's counterexample R under every reading: robust when the claim
+    (``claim.violated_by``) fails under every combination, reading-dependent when it holds
+    under some (``saved_by``: those, as :func:`cubes`).  The claim's own properties only
+    (``claim.builtin`` and ``claim.as_property()``), each exploration bounded at
+    ``max_states`` (a run cut short without the claim failing counts as unknown)."""
+    res = check_readings(R, scheduler, model, properties=list(claim.builtin), claims=[claim.as_property()],
+                         max_states=max_states)
+    fails = [any(claim.violated_by(p) for p in r["violated"]) for r in res["rows"]]
+    complete = {i: c["complete"] for i, c in enumerate(res["classes"])}
+    holds = [not f and complete[r["class"]] for f, r in zip(fails, res["rows"])]
+    if all(fails):
+        summary = "robust"
+    elif any(fails) and any(holds):
+        summary = "reading-dependent"
+    elif all(holds):
+        summary = "verified"
+    else:
+        summary = "unknown"
+    values = {k: v for k, v in option_values(model).items()}
+    saved = [r["options"] for r, h in zip(res["rows"], holds) if h] if summary == "reading-dependent" else []
+    return {"claim": claim.id, "summary": summary, "varied": res["varied"], "combinations": res["combinations"],
+            "explored": res["explored"], "failing_under": sum(fails), "saved_by": cubes(saved, values),
+            "max_states": max_states}

@@ -371,9 +371,12 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
     return lines
 
 
-def write_report(data: dict, path: Path, findings: dict[str, str] | None = None) -> None:
+def write_report(data: dict, path: Path, findings: dict[str, str] | None = None, lead_inputs: tuple | None = None) -> None:
     """REPORT.md: what fails first (:func:`summary_lines`), then each profile's verdict tables
-    by section with the explanation of every verdict that is not 'holds'.  A profile after
+    by section with the explanation of every verdict that is not 'holds'.  Between them, the
+    lead of the part on Gathering() (:func:`verifier.report.headline.section4_lead`, from
+    ``lead_inputs`` = (readings sweep lines, u-gaps document), by default the committed
+    ones).  A profile after
     the first (quick after full) explains only the verdicts that differ from the first's; the
     others point back to it."""
     findings = load_findings() if findings is None else findings
@@ -402,6 +405,9 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
     else:
         lines.append("No claim fails at the bounds checked.")
     lines.append("")
+    from .headline import load_lead_inputs, section4_lead
+
+    lines += section4_lead(recs, *(lead_inputs if lead_inputs is not None else load_lead_inputs(ROOT)))
     profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
     first = {r["id"]: r for r in recs if profiles and r["profile"] == profiles[0]}
     for profile in profiles:

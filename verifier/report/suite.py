@@ -305,6 +305,17 @@ def _algo_key(bound: dict) -> tuple:
     return (bound.get("robots", 9), bound.get("box", 4), bound.get("scheduler", "async"), bound.get("model", "gathering"))
 
 
+def _counterexample_readings(claim, robots, scheduler: str, model) -> dict | None:
+    """The counterexample under every reading of the model's options
+    (:func:`verifier.modelcheck.readings.claim_readings`): robust or reading-dependent, for
+    the REPORT's lead (:mod:`.headline`).  None for a model given as an object."""
+    from ..modelcheck.readings import claim_readings
+
+    if not isinstance(model, str):
+        return None
+    return claim_readings(claim, Configuration([tuple(p) for p in robots]), scheduler, model)
+
+
 def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = None,
                         group: list[str] | None = None) -> tuple[dict, dict | None, object]:
     """Model-check one algorithm claim.  With ``batch`` (a cache) and ``group`` (the ids of
@@ -345,6 +356,7 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
         fields["message"] = res["counterexample"].get("message")
         fields["fails"] = trace_fails(res["counterexample"]["trace"])
         fields["command"] = command
+        fields["readings"] = _counterexample_readings(claim, res["counterexample"]["robots"], scheduler, model)
     detail = {k: res.get(k) for k in ("concerns", "matching", "checked", "incomplete", "configurations")}
     if res_beside is not None:
         b = {"claim": beside.id, "property": ", ".join(beside.builtin), "verdict": res_beside["verdict"],
