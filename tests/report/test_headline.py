@@ -73,3 +73,25 @@ def test_missing_sweep_is_said(tmp_path):
     p = tmp_path / "x.jsonl"
     p.write_text("\n".join(json.dumps(x) for x in LINES) + "\n")
     assert read_lines(p) == LINES
+
+
+def test_counterexample_files_carry_the_category(tmp_path):
+    """An algorithm counterexample's JSON, HTML page and TikZ carry its category and readings."""
+    from pathlib import Path
+    from types import SimpleNamespace
+
+    from verifier.modelcheck.readings import counterexample_category
+    from verifier.paper.configuration import Configuration
+    from verifier.report import results
+
+    trace = json.loads(Path(results.ROOT / "results/counterexamples/lemma-37.json").read_text())
+    cat = counterexample_category(Configuration([tuple(p) for p in trace["initial"]]), "reading-dependent")
+    rd = {"summary": "reading-dependent", "combinations": 6, "varied": ["step"], "saved_by": [{"step": "view"}]}
+    entry = SimpleNamespace(id="lemma 37", statement="s", reading="r")
+    results.write_profile_counterexample(entry, trace, {"category": cat, "readings": rd}, tmp_path)
+    base = tmp_path / "counterexamples" / results.slug("lemma 37")
+    assert json.loads(base.with_suffix(".json").read_text())["category"] == cat
+    assert cat["label"] == "no certificate, Gathering() fails; reading-dependent"
+    html = base.with_suffix(".html").read_text()
+    assert cat["label"] in html and "holds under: step=view" in html
+    assert base.with_suffix(".tikz").read_text().startswith(f"% category: {cat['label']}\n")

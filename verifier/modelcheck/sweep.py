@@ -214,6 +214,8 @@ def _export_traces(directory: str, line: dict, traces: list, exported: set, expo
 
     os.makedirs(directory, exist_ok=True)
     for tr in traces:
+        if line.get("category"):
+            tr = {**tr, "category": line["category"], **({"readings": line["readings"]} if "readings" in line else {})}
         key = (line["class"], tr["property"], tr["kind"])
         if key in exported and not export_all:
             continue

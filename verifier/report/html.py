@@ -232,6 +232,16 @@ def trace_page(trace: dict, title: str = "") -> str:
                 if trace.get("loop_start") is not None else "")))]
     if claim:
         rows += _claim_rows_algorithm(claim, initial)
+    cat = trace.get("category")
+    if isinstance(cat, dict) and cat.get("label"):
+        rows.append(("category", _e(cat["label"])))
+    rd = trace.get("readings")
+    if isinstance(rd, dict) and rd.get("summary"):
+        saved = "; ".join(" ".join(f"{k}={v}" for k, v in sorted(c.items())) or "any reading"
+                          for c in rd.get("saved_by") or [])
+        rows.append(("readings", _e(f"{rd['summary']} over {rd.get('combinations')} combinations of "
+                                    f"{', '.join(rd.get('varied') or []) or 'no option'}"
+                                    + (f"; holds under: {saved}" if saved else ""))))
     violation = (f"<b>{_e(prop)}</b> ({_e(kind)}: {_e(KIND_TEXT.get(kind, kind))}): {_e(msg)}")
     frames[-1].facts.append(("violation", violation))
     return render_page(head, rows, frames, violation)

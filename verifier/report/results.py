@@ -86,7 +86,10 @@ def write_counterexample_files(base: Path, payload: dict, formats: Iterable[str]
     write_text(jpath, text)
     inp = picture_of if picture_of is not None else load_export_input(text)
     for fmt in formats:
-        write_text(base.parent / f"{base.name}.{fmt}", page(payload) if fmt == "html" else export(inp, fmt))
+        text = page(payload) if fmt == "html" else export(inp, fmt)
+        if fmt == "tikz" and isinstance(payload.get("category"), dict):
+            text = f"% category: {payload['category']['label']}\n" + text
+        write_text(base.parent / f"{base.name}.{fmt}", text)
     return jpath
 
 
@@ -183,6 +186,9 @@ def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str
     else:
         payload = dict(cex)
         payload.setdefault("claim", entry.id)
+        for k in ("category", "readings"):  # an algorithm counterexample: flaw of U or of Gathering(), robust or not
+            if (detail or {}).get(k):
+                payload.setdefault(k, detail[k])
     return repo_path(write_counterexample_files(base, payload, ("svg", "tikz", "html")))
 
 

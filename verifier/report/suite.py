@@ -357,7 +357,14 @@ def run_algorithm_claim(entry: SuiteClaim, bound: dict, batch: dict | None = Non
         fields["fails"] = trace_fails(res["counterexample"]["trace"])
         fields["command"] = command
         fields["readings"] = _counterexample_readings(claim, res["counterexample"]["robots"], scheduler, model)
+        from ..modelcheck.readings import counterexample_category
+
+        fields["category"] = counterexample_category(Configuration([tuple(p) for p in res["counterexample"]["robots"]]),
+                                                     (fields["readings"] or {}).get("summary"))
     detail = {k: res.get(k) for k in ("concerns", "matching", "checked", "incomplete", "configurations")}
+    for k in ("category", "readings"):
+        if fields.get(k):
+            detail[k] = fields[k]  # carried into the counterexample's files
     if res_beside is not None:
         b = {"claim": beside.id, "property": ", ".join(beside.builtin), "verdict": res_beside["verdict"],
              "statement": beside.statement, "reading": beside.reading}
