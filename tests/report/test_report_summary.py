@@ -173,7 +173,7 @@ def test_compare_reads_the_new_fields_only_where_committed(small_run):
 def test_report_opens_with_what_fails(small_run):
     by, report, _ = small_run
     assert report.index("## What fails") < report.index("## Profile `t`")
-    summary = report.split("## What fails")[1].split("## Profile")[0]
+    summary = report.split("## What fails")[1].split("\n## ")[0]  # up to the next section
     lines = [ln for ln in summary.splitlines() if ln.startswith("- **")]
     failing = {r["id"] for r in by.values() if r["verdict"] == "counterexample"}
     named = {ln[4:].split("**")[0].split(",")[0] for ln in lines}
