@@ -172,6 +172,25 @@ class _Plans:
         return beh, names
 
 
+_SHARED: dict[str, _Plans] = {}
+
+
+def _shared_plans(model: str) -> _Plans | None:
+    """One :class:`_Plans` per model for the whole process (a plan depends only on the
+    configuration and the values of the options it read, so the configurations of a sweep
+    share them); emptied beyond 100,000 configurations.  None for a model that cannot plan
+    a configuration on its own (``plan_with``)."""
+    from models.registry import load_model
+
+    p = _SHARED.get(model)
+    if p is None or len(p.entries) > 100_000:
+        plan_with = getattr(load_model(model), "plan_with", None)
+        if plan_with is None:
+            return None
+        p = _SHARED[model] = _Plans(plan_with)
+    return p
+
+
 class _Space:
     """The combinations of the varied options as the bits of a Python integer: combination i
     (in the order of :func:`combinations`) is bit i; ``eq[name][value]`` has the bits of the
@@ -243,8 +262,7 @@ def check_readings(R, scheduler: str = "async", model: str = "gathering", fixed:
         raise ReadingsError(f"unknown option {bad[0]!r} of model {model}")
     free = {k: v for k, v in values.items() if k not in fixed}
     defaults = {k: v[0] for k, v in values.items()}
-    plan_with = getattr(load_model(model), "plan_with", None)
-    plans = _Plans(plan_with) if plan_with is not None and not explore_all else None
+    plans = None if explore_all else _shared_plans(model)
     t0 = time.perf_counter()
     varied: set[str] = set()
     runs: dict[tuple, dict] = {}  # combination (non-default values) -> its exploration
@@ -313,7 +331,7 @@ def check_readings(R, scheduler: str = "async", model: str = "gathering", fixed:
                             **{k: v for k, v in run.items() if k not in ("assign", "reached")}})
     out = {"mode": mode, "model": model, "scheduler": scheduler, "fixed": fixed, "varied": sorted(varied),
            "combinations": len(rows), "explored": len(runs), "closed": closed, "rows": rows,
-           "classes": out_classes, "plans_compared": plans.computed if plans is not None else 0,
+           "classes": out_classes,
            "seconds": round(time.perf_counter() - t0, 3)}
     out.update(readings_summary(rows, free))
     return out
