@@ -95,3 +95,16 @@ def test_counterexample_files_carry_the_category(tmp_path):
     html = base.with_suffix(".html").read_text()
     assert cat["label"] in html and "holds under: step=view" in html
     assert base.with_suffix(".tikz").read_text().startswith(f"% category: {cat['label']}\n")
+
+
+def test_report_block_names_the_category():
+    from verifier.report.results import _block
+
+    rec = {"id": "lemma 38", "verdict": "counterexample", "family": "algorithm", "box": 4, "robots": [9, 9],
+           "method": "model-checker (async, gathering)", "reading": "r", "statement": "s",
+           "category": {"label": "no certificate, Gathering() fails; reading-dependent"},
+           "readings": {"summary": "reading-dependent", "combinations": 6, "varied": ["step"], "failing_under": 4,
+                        "saved_by": [{"step": "view"}]}}
+    text = "\n".join(_block(rec, {}))
+    assert ("Category: no certificate, Gathering() fails; reading-dependent (under 6 combinations of step: "
+            "fails under 4; holds under step=view).") in text

@@ -358,6 +358,17 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
             if b.get("counterexample"):
                 text += f"; trace [{_rel(b['counterexample'])}]({_rel(b['counterexample'])})"
         lines += ["", text + "."]
+    if isinstance(r.get("category"), dict):
+        rd = r.get("readings") or {}
+        text = f"Category: {r['category']['label']}"
+        if rd.get("summary"):
+            text += (f" (under {rd.get('combinations')} combinations of {', '.join(rd.get('varied') or []) or 'no option'}: "
+                     f"fails under {rd.get('failing_under')}")
+            if rd.get("saved_by"):
+                text += "; holds under " + "; ".join(" ".join(f"{k}={v}" for k, v in sorted(c.items())) or "any reading"
+                                                     for c in rd["saved_by"][:4])
+            text += ")"
+        lines += ["", text + "."]
     if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
         lines += ["", f"Why: {findings[r['id']]}"]
     if r.get("counterexample_robots"):
