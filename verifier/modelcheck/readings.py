@@ -16,6 +16,11 @@ exploration of the latter reads only options of S, on which the two agree), so t
 over S covers every combination.  An exploration cut short by the state bound (verdict
 ``unknown``) may not have read everything; the result then says ``closed: false`` for it.
 
+The closed set is not small (the 3x3 square reads 11 options: 10,368 combinations), so a
+combination is explored only when it behaves differently from every explored one on the
+configurations that one reached (:func:`behaviour`, :func:`check_readings`): the 3x3 square
+needs 24 explorations.  ``specs/algorithm.md`` section 12 has the argument and the figures.
+
 Options fixed by the caller (``fixed``, from ``--option NAME=VALUE``) are held at their
 value and never varied: the table answers "under every reading of the *other* options".
 
@@ -52,8 +57,8 @@ from .engine import Checker
 #: the two modes of ``--readings``
 READINGS_MODES = ("default", "all")
 
-#: at most this many combinations are explored for one configuration (a guard; the closure
-#: stays far below it for the models of this project)
+#: at most this many combinations in the table of one configuration (a guard: the product of
+#: every option of Gathering() has 1,492,992; the closures seen in the 9-robot sweep, about 10^4)
 MAX_COMBINATIONS = 100_000
 
 
@@ -462,9 +467,14 @@ def sweep_readings(R, readings: str, scheduler: str, model: str, options: dict, 
     out: dict = {}
     robustness = None
     if readings == "all":
-        res = check_readings(R, scheduler, model, fixed=options, max_states=max_states)
-        out["readings"] = compact(res)
-        robustness = res["summary"]
+        try:
+            res = check_readings(R, scheduler, model, fixed=options, max_states=max_states)
+        except ReadingsError as exc:  # too many combinations: said in the line, the sweep goes on
+            out["readings"] = {"summary": "unknown", "error": str(exc), "saved_by": [], "robust_properties": []}
+            robustness = "unknown"
+        else:
+            out["readings"] = compact(res)
+            robustness = res["summary"]
     out["category"] = counterexample_category(R, robustness)
     return out
 
