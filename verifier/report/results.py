@@ -86,7 +86,10 @@ def write_counterexample_files(base: Path, payload: dict, formats: Iterable[str]
     write_text(jpath, text)
     inp = picture_of if picture_of is not None else load_export_input(text)
     for fmt in formats:
-        write_text(base.parent / f"{base.name}.{fmt}", page(payload) if fmt == "html" else export(inp, fmt))
+        text = page(payload) if fmt == "html" else export(inp, fmt)
+        if fmt == "tikz" and isinstance(payload.get("category"), dict):
+            text = f"% category: {payload['category']['label']}\n" + text
+        write_text(base.parent / f"{base.name}.{fmt}", text)
     return jpath
 
 
@@ -183,6 +186,9 @@ def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str
     else:
         payload = dict(cex)
         payload.setdefault("claim", entry.id)
+        for k in ("category", "readings"):  # an algorithm counterexample: flaw of U or of Gathering(), robust or not
+            if (detail or {}).get(k):
+                payload.setdefault(k, detail[k])
     return repo_path(write_counterexample_files(base, payload, ("svg", "tikz", "html")))
 
 
@@ -352,6 +358,17 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
             if b.get("counterexample"):
                 text += f"; trace [{_rel(b['counterexample'])}]({_rel(b['counterexample'])})"
         lines += ["", text + "."]
+    if isinstance(r.get("category"), dict):
+        rd = r.get("readings") or {}
+        text = f"Category: {r['category']['label']}"
+        if rd.get("summary"):
+            text += (f" (under {rd.get('combinations')} combinations of {', '.join(rd.get('varied') or []) or 'no option'}: "
+                     f"fails under {rd.get('failing_under')}")
+            if rd.get("saved_by"):
+                text += "; holds under " + "; ".join(" ".join(f"{k}={v}" for k, v in sorted(c.items())) or "any reading"
+                                                     for c in rd["saved_by"][:4])
+            text += ")"
+        lines += ["", text + "."]
     if r["id"] in findings and r["verdict"] not in ("holds", "witness"):
         lines += ["", f"Why: {findings[r['id']]}"]
     if r.get("counterexample_robots"):
@@ -371,9 +388,12 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
     return lines
 
 
-def write_report(data: dict, path: Path, findings: dict[str, str] | None = None) -> None:
+def write_report(data: dict, path: Path, findings: dict[str, str] | None = None, lead_inputs: tuple | None = None) -> None:
     """REPORT.md: what fails first (:func:`summary_lines`), then each profile's verdict tables
-    by section with the explanation of every verdict that is not 'holds'.  A profile after
+    by section with the explanation of every verdict that is not 'holds'.  Between them, the
+    lead of the part on Gathering() (:func:`verifier.report.headline.section4_lead`, from
+    ``lead_inputs`` = (readings sweep lines, u-gaps document), by default the committed
+    ones).  A profile after
     the first (quick after full) explains only the verdicts that differ from the first's; the
     others point back to it."""
     findings = load_findings() if findings is None else findings
@@ -402,6 +422,9 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None)
     else:
         lines.append("No claim fails at the bounds checked.")
     lines.append("")
+    from .headline import load_lead_inputs, section4_lead
+
+    lines += section4_lead(recs, *(lead_inputs if lead_inputs is not None else load_lead_inputs(ROOT)))
     profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
     first = {r["id"]: r for r in recs if profiles and r["profile"] == profiles[0]}
     for profile in profiles:
