@@ -79,6 +79,7 @@ class AlgorithmClaim:
     tags: tuple = field(default=())
     builtin: tuple = ()  # checker properties (verifier.modelcheck.engine.PROPERTY_NAMES) that make up the claim
     liveness: tuple = ()  # checker properties checked beside the claim on its configurations (see the docstring)
+    cls: str | None = None  # the class of C(0) the hypothesis asks for (I1-I4), None for several; the sweep enumerates only it
 
     def violated_by(self, prop: str) -> bool:
         """Does a violation of checker property ``prop`` refute this claim?"""
@@ -99,7 +100,7 @@ class AlgorithmClaim:
             f"{self.id.capitalize()}'s liveness part: every fair execution reaches a final configuration.",
             self.concerns, self.hypothesis, _no_anchor, _never,
             f"the checker's property {names} on the initial configurations of {self.id} ({self.concerns})",
-            min_robots=self.min_robots, section=self.section, builtin=tuple(self.liveness))
+            min_robots=self.min_robots, section=self.section, builtin=tuple(self.liveness), cls=self.cls)
 
 
 # ---------------------------------------------------------------------------------------
@@ -125,6 +126,7 @@ def in_class(name: str, kind: str | None = None, parity: str | None = None) -> C
             return False
         return _cls(R) == name
 
+    hyp.cls = name
     return hyp
 
 
@@ -256,7 +258,8 @@ def _no_anchor(R: Configuration) -> set:
 # The registry
 # ---------------------------------------------------------------------------------------
 def _c(id, statement, concerns, hyp, anchor, check, reading, notes=(), liveness=()):
-    return AlgorithmClaim(id, statement, concerns, hyp, anchor, check, reading, tuple(notes), liveness=liveness)
+    return AlgorithmClaim(id, statement, concerns, hyp, anchor, check, reading, tuple(notes), liveness=liveness,
+                          cls=getattr(hyp, "cls", None))
 
 
 GATHERS = ("gathering",)

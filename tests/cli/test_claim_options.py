@@ -64,7 +64,7 @@ def test_help_lists_the_options_that_apply_first():
     conf = _sections(run("lemma", "12", "--help").output)
     assert conf[0][0].startswith("Options for lemma 12, one of the configuration claims")
     assert {"--method", "--timeout", "--box"} <= set(conf[0][1]) and "--scheduler" not in conf[0][1]
-    assert conf[1][1] == ["--scheduler", "--model", "--workers"]
+    assert conf[1][1] == ["--scheduler", "--model", "--workers", "--max-states"]
     plain = _sections(run("lemma", "--help").output)  # no claim named: configuration first
     assert plain[0][0].startswith("Options for configuration claims") and "--method" in plain[0][1]
 

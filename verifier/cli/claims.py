@@ -154,7 +154,7 @@ def _claim_options(f):
         click.option("--box", type=int, default=None,
                      help="Side of the box (nodes); default 7, or 4 for an algorithm claim."),
         click.option("--robots", default=None, metavar="N|A-B",
-                     help="Number of robots, or an inclusive range (an algorithm claim takes one number)."),
+                     help="Number of robots, or an inclusive range."),
         click.option("--method", type=click.Choice(METHODS), default="smt", show_default=True,
                      help="smt (the solver of --solver), enum (every configuration up to symmetry), or both (must agree)."),
         *_cap_option_list(),
@@ -163,6 +163,8 @@ def _claim_options(f):
                      help="The model under verification (models/registry.py)."),
         click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
                      help="Worker processes."),
+        click.option("--max-states", type=click.IntRange(min=1), default=200_000, show_default=True,
+                     help="States explored per initial configuration; past it that configuration is 'unknown'."),
         click.option("--json", "as_json", is_flag=True, help="Print one JSON object."),
         export_option("the counterexample / witness (JSON and SVG; a trace also as TikZ)"),
     ]
@@ -171,19 +173,20 @@ def _claim_options(f):
     return f
 
 
-def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir) -> None:
+def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers, as_json, export_dir,
+                          max_states: int = 200_000) -> None:
     """``verify lemma 28 --robots 9 --box 5``: the model checker on every initial
-    configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim)."""
-    from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims
+    configuration of the box in the claim's class (verifier.modelcheck.sweep.check_algorithm_claim;
+    ``--robots A-B`` a range of robot counts)."""
+    from ..modelcheck.sweep import check_algorithm_claim, check_algorithm_claims, robots_text
 
     claim = algorithm_claim(cid)
     box = 4 if box is None else box
-    rng = parse_robots(robots)
-    if rng is not None and rng[0] != rng[1]:
-        raise UserError("an algorithm claim takes a single number of robots (--robots 9)")
-    n = rng[0] if rng else claim.min_robots
-    if box < 1 or n < 1 or n > box * box:
-        raise UserError(f"impossible bound: {n} robots on distinct nodes in a {box}x{box} box")
+    rng = parse_robots(robots) or (claim.min_robots, claim.min_robots)
+    if box < 1 or rng[0] > box * box:
+        raise UserError(f"impossible bound: {rng[0]} robots on distinct nodes in a {box}x{box} box")
+    rng = (rng[0], min(rng[1], box * box))
+    n = rng[0] if rng[0] == rng[1] else rng
     try:
         from models.registry import load_model
 
@@ -191,7 +194,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
     except Exception as exc:  # unknown model name
         raise UserError(f"cannot load model {model_name!r}: {exc}") from None
     beside = claim.liveness_claim()
-    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name)
+    kw = dict(robots=n, box=box, scheduler=scheduler, model=model_name, max_states=max_states)
     if workers > 1 or beside is None:
         res = check_algorithm_claim(claim, workers=workers, **kw)
         res_b = check_algorithm_claim(beside, workers=workers, **kw) if beside is not None else None
@@ -213,7 +216,9 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
     if as_json:
         out = {"claim": cid, "box": box, "method": "model-checker", "verdict": res["verdict"],
                "seconds": res["seconds"], "robots": n, "scheduler": scheduler, "model": model_name,
+               "max_states": max_states, "class": claim.cls, "enumerated": res.get("enumerated"),
                "configurations": res["configurations"], "matching": res["matching"], "states": res["states"],
+               "incomplete": res.get("incomplete"),
                "counterexample": cx_json(res),
                "statement": claim.statement, "reading": claim.reading, "exported": path,
                "fails": trace_fails(res["trace"]) if res["counterexample"] else None,
@@ -225,8 +230,10 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
         return
     click.echo(f"{cid}: {claim.statement}")
     click.echo(f"reading:   {claim.reading}")
-    click.echo(f"concerns:  {claim.concerns}; {n} robots in a {box}x{box} box, {scheduler}, model {model_name}")
-    click.echo(f"checked:   {res['matching']} of {res['configurations']} initial configurations, {res['states']} states")
+    click.echo(f"concerns:  {claim.concerns}; {robots_text(n)} robots in a {box}x{box} box, {scheduler}, "
+               f"model {model_name}, at most {max_states} states per configuration")
+    click.echo(f"checked:   {res['matching']} of {res['configurations']} initial configurations ({res.get('enumerated')}), "
+               f"{res['states']} states" + (f"; {res['incomplete']} past the state bound" if res.get("incomplete") else ""))
     click.echo(f"verdict:   {res['verdict']}  ({res['seconds']:.2f} s)")
     if res["counterexample"]:
         R = Configuration([tuple(p) for p in res["counterexample"]["robots"]])
@@ -249,7 +256,7 @@ def run_algorithm_command(cid: str, box, robots, scheduler, model_name, workers,
 
 FAMILY_OPTIONS = {
     "configuration": ("method", "timeout", "memory", "solver"),
-    "algorithm": ("scheduler", "model_name", "workers"),
+    "algorithm": ("scheduler", "model_name", "workers", "max_states"),
 }
 """The options that apply to one family of claims only (the others apply to both)."""
 
@@ -325,14 +332,14 @@ def make_claim_command(word: str) -> click.Command:
     @_claim_options
     @click.pass_context
     def command(ctx, number, box, method, robots, timeout, as_json, export_dir, scheduler, model_name, workers, solver,
-                memory):
+                memory, max_states):
         cid = " ".join(f"{word} {number}".lower().split())
         family = claim_family(cid)
         if family is None:
             raise UserError(unknown_claim_hint(cid))
         refuse_other_family(ctx, cid, family)
         if family == "algorithm":
-            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir)
+            run_algorithm_command(cid, box, robots, scheduler, model_name, workers, as_json, export_dir, max_states)
             return
         box = 7 if box is None else box
         claim = get_claim(cid)

@@ -174,8 +174,10 @@ def replay_cmd(trace_file, as_json, quiet):
 
 
 @click.command("algorithm")
-@click.option("--robots", type=click.IntRange(1), required=True)
+@click.option("--robots", required=True, metavar="N|A-B", help="Number of robots, or an inclusive range.")
 @click.option("--box", type=click.IntRange(1), required=True)
+@click.option("--class", "cls", type=click.Choice(["I1", "I2", "I3", "I4", "U"]), default=None,
+              help="Only the initial configurations of this class (I3, I4, U built from orbits of their symmetries).")
 @click.option("--scheduler", type=SCHEDULER, default="async", show_default=True)
 @click.option("--model", "model_name", default="gathering", show_default=True)
 @click.option("--option", "option_pairs", multiple=True, metavar="NAME=VALUE",
@@ -189,21 +191,26 @@ def replay_cmd(trace_file, as_json, quiet):
 @export_option("traces: the first per class, property and kind (all with --export-all)")
 @click.option("--export-all", is_flag=True)
 @click.option("--json", "as_json", is_flag=True)
-def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
+def algorithm_cmd(robots, box, cls, scheduler, model_name, option_pairs, workers, resume, out, max_states, report,
                   export_dir, export_all, as_json):
-    """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box."""
+    """Model-check every initial configuration of ROBOTS robots inside a BOX x BOX box
+    (with --class, those of one class)."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from ..modelcheck.sweep import render_report, render_table, sweep
+    from ..modelcheck.sweep import render_report, render_table, sweep, sweep_stem
+    from .params import parse_robots
 
-    if robots > box * box:
-        raise UserError(f"{robots} robots do not fit on distinct nodes of a {box} x {box} box")
+    lo, hi = parse_robots(robots)
+    if lo > box * box:
+        raise UserError(f"{lo} robots do not fit on distinct nodes of a {box} x {box} box")
+    hi = min(hi, box * box)
+    robots = lo if lo == hi else (lo, hi)
     _model(model_name, option_pairs)  # validate name and options before starting workers
     from models.registry import parse_options
 
     opts = parse_options(option_pairs)
     if out is None:
-        out = os.path.join(SCRATCH_DIR, f"algorithm-{model_name}-n{robots}-b{box}-{scheduler}.jsonl")
+        out = os.path.join(SCRATCH_DIR, sweep_stem(robots, box, scheduler, model_name, cls) + ".jsonl")
     prog = ProgressBar(TextColumn("[progress.description]{task.description}"), BarColumn(), MofNCompleteColumn(),
                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[info]}"),
                        transient=False, enabled=not as_json)
@@ -222,7 +229,7 @@ def algorithm_cmd(robots, box, scheduler, model_name, option_pairs, workers, res
     try:
         with prog:
             summary = sweep(robots, box, scheduler, model_name, opts, workers, resume, out, max_states, progress,
-                            export=export_dir, export_all=export_all)
+                            export=export_dir, export_all=export_all, cls=cls)
     except KeyboardInterrupt:
         raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
     if report:

@@ -25,12 +25,49 @@ from ..paper.configuration import Configuration
 _WORKER: dict = {}
 
 
-def initial_configurations(robots: int, box: int) -> list[Configuration]:
-    """Every configuration of ``robots`` robots on distinct nodes inside the box, up to
-    symmetry, in the deterministic order of :mod:`verifier.paper.enumeration`."""
-    from ..paper.enumeration import configurations
+def robot_range(robots) -> tuple[int, int]:
+    """``robots`` as an inclusive range: a number N is N-N, a pair (A, B) is A-B."""
+    if isinstance(robots, int):
+        return robots, robots
+    lo, hi = robots
+    return int(lo), int(hi)
 
-    return [R for _, _, R in configurations(box, robots, robots)]
+
+def robots_text(robots) -> str:
+    lo, hi = robot_range(robots)
+    return str(lo) if lo == hi else f"{lo}-{hi}"
+
+
+def initial_configurations(robots, box: int, cls: str | None = None) -> list[Configuration]:
+    """Every configuration of ``robots`` robots (a number or an inclusive range) on distinct
+    nodes inside the box, up to symmetry, in the deterministic order of
+    :mod:`verifier.paper.enumeration`; with ``cls`` (I1-I4, U) only those of that class
+    (:func:`verifier.paper.enumeration.class_configurations`, which builds the symmetric
+    classes from orbits)."""
+    from ..paper.enumeration import class_configurations, configurations
+
+    lo, hi = robot_range(robots)
+    if cls is None:
+        return [R for _, _, R in configurations(box, lo, hi)]
+    return [R for _, _, R in class_configurations(box, cls, lo, hi)]
+
+
+def enumerated_text(cls: str | None) -> str:
+    """What the ``configurations`` count of a claim's result counts."""
+    if cls is None:
+        return "all of the box"
+    from ..paper.enumeration import GENERATORS
+
+    how = "built from orbits of its symmetries" if cls in GENERATORS else "filtered from all of the box"
+    return f"class {cls}, {how}"
+
+
+def claims_class(claims) -> str | None:
+    """The one class of initial configurations that every claim speaks of (its ``cls``), or
+    None when they speak of several or one of them of no single class (Lemma 41, Theorem 3:
+    the whole of I \\ U)."""
+    classes = {getattr(c, "cls", None) for c in claims}
+    return classes.pop() if len(classes) == 1 else None
 
 
 def config_key(R: Configuration) -> str:
@@ -102,8 +139,13 @@ def _work_claim(args):
     return line
 
 
-def default_out(robots: int, box: int, scheduler: str, model: str) -> str:
-    return os.path.join("results", "checker", f"algorithm-{model}-n{robots}-b{box}-{scheduler}.jsonl")
+def default_out(robots, box: int, scheduler: str, model: str, cls: str | None = None) -> str:
+    return os.path.join("results", "checker", sweep_stem(robots, box, scheduler, model, cls) + ".jsonl")
+
+
+def sweep_stem(robots, box: int, scheduler: str, model: str, cls: str | None = None) -> str:
+    """``algorithm-MODEL-nN-bB-SCHEDULER`` (``nA-B`` for a range, ``-CLASS`` for a class)."""
+    return f"algorithm-{model}-n{robots_text(robots)}-b{box}-{scheduler}" + (f"-{cls}" if cls else "")
 
 
 def read_done(path: str) -> dict:
@@ -123,11 +165,12 @@ def read_done(path: str) -> dict:
     return done
 
 
-def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gathering", options: dict | None = None,
+def sweep(robots, box: int, scheduler: str = "async", model: str = "gathering", options: dict | None = None,
           workers: int = 1, resume: bool = False, out: str | None = None, max_states: int = 200_000,
           progress=None, on_line=None, limit: int | None = None, export: str | None = None,
-          export_all: bool = False) -> dict:
-    """Check every initial configuration; return the summary (see :func:`summarise`).
+          export_all: bool = False, cls: str | None = None) -> dict:
+    """Check every initial configuration (``robots``: a number or an inclusive range; with
+    ``cls``, only those of that class); return the summary (see :func:`summarise`).
 
     ``progress(total, done_before)`` returns a callable advanced once per configuration.
     The results file holds one summary line per configuration (no traces).  With
@@ -136,10 +179,10 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     ``export_all``.
     """
     options = dict(options or {})
-    out = out or default_out(robots, box, scheduler, model)
+    out = out or default_out(robots, box, scheduler, model, cls)
     os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
     t0 = time.perf_counter()
-    configs = initial_configurations(robots, box)
+    configs = initial_configurations(robots, box, cls)
     if limit is not None:
         configs = configs[:limit]
     enum_seconds = time.perf_counter() - t0
@@ -190,7 +233,7 @@ def sweep(robots: int, box: int, scheduler: str = "async", model: str = "gatheri
     wall = time.perf_counter() - t1
     keys = [config_key(R) for R in configs]
     summary = summarise([lines[k] for k in keys if k in lines], model_rules(model, options))
-    summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options,
+    summary.update(robots=robots_text(robots), box=box, cls=cls, scheduler=scheduler, model=model, options=options,
                    configurations=len(configs), enumeration_seconds=round(enum_seconds, 3),
                    wall_seconds=round(wall, 3), out=out, resumed=len(done))
     return summary
@@ -284,8 +327,9 @@ def render_table(summary: dict) -> str:
 
 def render_report(summary: dict) -> str:
     lines = [
-        f"# verify algorithm --robots {summary['robots']} --box {summary['box']} --scheduler {summary['scheduler']}"
-        f" --model {summary['model']}",
+        f"# verify algorithm --robots {summary['robots']} --box {summary['box']}"
+        + (f" --class {summary['cls']}" if summary.get("cls") else "")
+        + f" --scheduler {summary['scheduler']} --model {summary['model']}",
         "",
         f"Options: {summary['options'] or 'defaults'}.  {summary['configurations']} initial configurations "
         f"(up to symmetry); wall time {summary['wall_seconds']} s.",
@@ -309,11 +353,14 @@ def render_report(summary: dict) -> str:
 # ---------------------------------------------------------------------------------------
 # verify lemma 25..41
 # ---------------------------------------------------------------------------------------
-def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async", model="gathering",
+def check_algorithm_claim(claim, robots, box: int, scheduler: str = "async", model="gathering",
                           options: dict | None = None, max_states: int = 200_000, progress=None,
                           workers: int = 1) -> dict:
     """Run the model checker on every initial configuration of the box meeting the claim's
     hypothesis; verdict ``holds`` | ``counterexample`` | ``vacuous`` | ``unknown``.
+    ``robots``: a number or an inclusive range (A, B).  A claim about one class (its ``cls``)
+    is checked on the configurations of that class alone (:func:`initial_configurations`),
+    which gives the same verdict and counterexample as filtering the whole box.
 
     ``claim`` is an algorithm claim (``specs.claims_algorithm.AlgorithmClaim``, handed over by
     :mod:`verifier.report.catalogue`): its ``id``, ``statement``, ``reading``, ``concerns``,
@@ -341,7 +388,8 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
         res["seconds"] = res.pop("batch_seconds")
         return res
     t0 = time.perf_counter()
-    configs = initial_configurations(robots, box)
+    cls = claims_class([claim])
+    configs = initial_configurations(robots, box, cls)
     matched = checked = states = 0
     unknown = 0
     counterexample = None
@@ -391,6 +439,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
         "method": "model-checker",
         "verdict": verdict,
         "configurations": len(configs),
+        "enumerated": enumerated_text(cls),
         "matching": matched,
         "checked": checked,
         "incomplete": unknown,
@@ -401,7 +450,7 @@ def check_algorithm_claim(claim, robots: int, box: int, scheduler: str = "async"
     }
 
 
-def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: str = "async",
+def check_algorithm_claims(claims: Iterable, robots, box: int, scheduler: str = "async",
                            model="gathering", options: dict | None = None, max_states: int = 200_000,
                            progress=None) -> dict[str, dict]:
     """:func:`check_algorithm_claim` for several claims in one pass over the box.
@@ -422,7 +471,8 @@ def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: s
     else:
         model_name, mobj = getattr(model, "name", "model"), model
     t0 = time.perf_counter()
-    configs = initial_configurations(robots, box)
+    cls = claims_class(claims)
+    configs = initial_configurations(robots, box, cls)
     oracle = Oracle(mobj)
     acc = {c.id: {"matched": 0, "checked": 0, "incomplete": 0, "states": 0, "counterexample": None, "seconds": 0.0}
            for c in claims}
@@ -471,7 +521,8 @@ def check_algorithm_claims(claims: Iterable, robots: int, box: int, scheduler: s
         out[c.id] = {
             "claim": c.id, "statement": c.statement, "reading": c.reading, "concerns": c.concerns,
             "robots": robots, "box": box, "scheduler": scheduler, "model": model_name, "method": "model-checker",
-            "verdict": verdict, "configurations": len(configs), "matching": a["matched"], "checked": a["checked"],
+            "verdict": verdict, "configurations": len(configs), "enumerated": enumerated_text(cls),
+            "matching": a["matched"], "checked": a["checked"],
             "incomplete": a["incomplete"], "states": a["states"], "seconds": round(a["seconds"], 3),
             "counterexample": a["counterexample"],
             "trace": a["counterexample"]["trace"] if a["counterexample"] else None,
