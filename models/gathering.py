@@ -128,6 +128,33 @@ RULES: list[str] = [
     "final-no-target",
 ]
 
+UNREACHABLE_RULES: dict[str, str] = {
+    "I1-C2-sub3": (
+        "C2 puts a robot within distance 1 of the empty boundary B of the MED M (radius k, centre m). That robot "
+        "is not on B, and it is in the closed M, so its distance to m is at most k; two nodes at the same distance "
+        "k from m are an even distance apart (at least 2), so it is not at distance k either: it is at distance "
+        "k - 1, an interior robot. Subcase 3 (no interior robot) never holds under C2."),
+    "I1-C3-sub2": (
+        "C3 leaves two opposite boundaries of M empty, each with a robot within distance 1 of it; as for "
+        "I1-C2-sub3 both robots are interior. One robot within distance 1 of two opposite boundaries (say x + y = "
+        "c + k and x + y = c - k) would need 2k <= 2, i.e. k <= 1, and a diamond of radius 1 holds at most 5 "
+        "robots: with n >= 6 robots the two are distinct, so Subcase 1 (at least two interior robots) holds."),
+    "I2-no-target": (
+        "I2 is asymmetric with |V_M| >= 2: by Theorem 1 G_M is a step-graph, a disconnected step-graph or a "
+        "four-cycle (the configuration claim 'theorem 1', checked by z3 up to box 17), so the shape has a rule; "
+        "and the tie-break ends without a target only when two candidates have equal views, which needs two key "
+        "frames, while an asymmetric configuration has exactly one (Observation 5, a registered claim)."),
+    "I3-sym-robot-on-line": (
+        "only i3_symmetry_breaking returns it, and i3_creating_multiplicity calls that only under option "
+        "i3_sym_break=no-target; the default (none) is the text, which has no such step."),
+    "final-I4-closest": (
+        "the I4 finalisation moves the closest orbit only under option i4_final=closest; under the default "
+        "(i4_final=all, every robot moves) the rule is final-I4. Coverage is taken under the default options."),
+}
+"""The rules of :data:`RULES` that no configuration reaches (under the default options), with
+the argument; ``tests/models/test_unreachable_rules.py`` checks each argument, and ``verify
+coverage`` quotes it for a rule that no sweep fires."""
+
 _SHAPE = {"disconnected-step": "ds", "step": "step", "four-cycle": "fc"}
 
 
@@ -756,6 +783,7 @@ class GatheringModel:
 
     name = "gathering"
     rules = RULES
+    unreachable = UNREACHABLE_RULES
     OPTIONS = OPTIONS  # name -> (default, allowed values, meaning): what --option NAME=VALUE sets
 
     def __init__(self, options: dict | None = None):
