@@ -50,7 +50,7 @@ def test_class_claim_gives_the_verdict_of_the_whole_box():
         b = check_algorithm_claim(whole, robots, box, "async", LineGatherModel())
         assert a["verdict"] == b["verdict"] and a["matching"] == b["matching"] > 0, cid
         assert (a["counterexample"] or {}).get("robots") == (b["counterexample"] or {}).get("robots")
-        assert a["configurations"] < b["configurations"] or claim.cls == "I1"
+        assert a["configurations"] < b["configurations"] or claim.cls == "I1"  # I1: the whole box either way
 
 
 def test_claims_name_their_class():

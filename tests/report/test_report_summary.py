@@ -252,3 +252,19 @@ def test_the_committed_report_agrees_with_its_commands():
             assert f"reproduce: `{x['command']}`" in report and f"`{' '.join(f'{a},{b}' for a, b in want)}`" in report
     if not checked:
         pytest.skip("results/claims.json predates the reproduction commands (regenerate results/)")
+
+
+def test_an_extra_run_with_rerun_is_checked_again(tmp_path):
+    """rerun = true: no file; verify all checks the claim at that bound on its class (the 21 I4
+    configurations of 10 robots in the 4x4 box: their centre is not a node, the robots stay,
+    so no target is ever reported and Lemma 39 holds there; its C(0) count is the class's)."""
+    p = tmp_path / "b.toml"
+    p.write_text('[[extra_runs]]\nclaim = "lemma 39"\nrobots = 10\nbox = 4\nrerun = true\n'
+                 'command = "verify lemma 39 --robots 10 --box 4"\n')
+    (run,) = load_extra_runs(p)
+    x = reread_extra_run(run)
+    assert (x["verdict"], x["box"], x["robots"], x["source"]) == ("holds", 4, [10, 10], "re-run")
+    assert "21 initial configurations (class I4" in x["reason"]
+    p.write_text('[[extra_runs]]\nclaim = "lemma 39"\nbox = 4\ncommand = "y"\n')
+    with pytest.raises(SuiteError, match="no 'file'"):
+        load_extra_runs(p)

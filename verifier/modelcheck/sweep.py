@@ -63,11 +63,16 @@ def enumerated_text(cls: str | None) -> str:
 
 
 def claims_class(claims) -> str | None:
-    """The one class of initial configurations that every claim speaks of (its ``cls``), or
-    None when they speak of several or one of them of no single class (Lemma 41, Theorem 3:
-    the whole of I \\ U)."""
+    """The one symmetric class (I3, I4; built from orbits) of initial configurations that
+    every claim speaks of (its ``cls``), or None: when they speak of several, of none (Lemma
+    41, Theorem 3: the whole of I \\ U), or of I1 or I2, whose configurations are found by
+    filtering the whole box anyway, and the claim's hypothesis tests |V_M| and the kind of
+    G_M before the (slower) class."""
+    from ..paper.enumeration import GENERATORS
+
     classes = {getattr(c, "cls", None) for c in claims}
-    return classes.pop() if len(classes) == 1 else None
+    cls = classes.pop() if len(classes) == 1 else None
+    return cls if cls in GENERATORS else None
 
 
 def config_key(R: Configuration) -> str:

@@ -265,7 +265,7 @@ def failures(rec: dict) -> list[dict]:
             out.append({"what": rec["id"], "bound": f"{_bound_text(x)} ({x.get('method')}, committed run; "
                                                     f"{rec['verdict']} at the profile's {_bound_text(rec)})",
                         "robots": x.get("counterexample_robots"), "fails": x.get("fails") or [],
-                        "command": x["command"], "trace": x["file"] if algo else None})
+                        "command": x["command"], "trace": x.get("file") if algo else None})
     b = rec.get("beside") or {}
     if b.get("verdict") == "counterexample":
         out.append({"what": f"{rec['id']}, its liveness part ({b['property']})",
@@ -309,7 +309,8 @@ def _verdict_cell(r: dict) -> str:
     v = r["verdict"]
     cell = f"**{v}**" if v not in ("holds", "witness") else v
     for x in r.get("extra_runs") or []:
-        cell += f"; {_bound_text(x)} (committed run): **{x['verdict']}**"
+        src = "re-run" if x.get("source") == "re-run" else "committed run"
+        cell += f"; {_bound_text(x)} ({src}): " + (f"**{x['verdict']}**" if x["verdict"] != "holds" else "holds")
     b = r.get("beside")
     if b:
         bv = b["verdict"]
@@ -337,10 +338,13 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
     if r.get("fails"):
         lines += ["", "What fails: " + "; ".join(f"{p['part']}: {p['text']}" for p in r["fails"]) + "."]
     for x in r.get("extra_runs") or []:
-        text = f"At {_bound_text(x)} (a committed run, `{x['command']}`): **{x['verdict']}**"
-        if x["verdict"] == "counterexample":
+        what = "re-run by verify all" if x.get("source") == "re-run" else "a committed run"
+        text = f"At {_bound_text(x)} ({what}, `{x['command']}`): **{x['verdict']}**"
+        if x["verdict"] == "counterexample" and x.get("file"):
             text += (f", from `{_pairs(x['counterexample_robots'])}`: {x.get('message')}; the trace "
                      f"[{_rel(x['file'])}]({_rel(x['file'])}) replays ({x.get('replay')})")
+        elif x["verdict"] == "counterexample":
+            text += f", from `{_pairs(x['counterexample_robots'])}`: {x.get('message')} ({x.get('reason')})"
         else:
             text += f" ({x.get('reason')})"
         lines += ["", text + "."]

@@ -71,7 +71,7 @@ def load_extra_runs(path: str | os.PathLike = DEFAULT_BOUNDS) -> list[dict]:
     known = set(all_claims()) | set(algorithm_claims())
     out = []
     for i, r in enumerate(runs):
-        missing = [k for k in ("claim", "box", "file", "command") if k not in r]
+        missing = [k for k in ("claim", "box", "command") + (() if r.get("rerun") else ("file",)) if k not in r]
         if missing:
             raise SuiteError(f"bounds file {path}: extra run {i + 1} has no {missing[0]!r}")
         cid = " ".join(str(r["claim"]).lower().split())
@@ -96,6 +96,8 @@ def reread_extra_run(run: dict) -> dict:
     from ..modelcheck.trace import TraceError, load_trace, replay
 
     cid, box = run["claim"], run["box"]
+    if run.get("rerun"):
+        return rerun_extra_run(run)
     path = ROOT / run["file"]
     out = {"box": box, "file": run["file"], "command": run["command"], "source": "committed run"}
 
@@ -133,6 +135,35 @@ def reread_extra_run(run: dict) -> dict:
         return unknown("the committed configuration is not a counterexample inside the bound")
     return {**out, "verdict": "counterexample", "counterexample_robots": [list(p) for p in R.robots()],
             "fails": claim.failing_parts(R)}
+
+
+def rerun_extra_run(run: dict) -> dict:
+    """An extra run with ``rerun = true`` (an algorithm claim whose verdict at the larger bound
+    is not a counterexample, so no file can carry it): checked again, at its bound, every time
+    (:func:`verifier.modelcheck.sweep.check_algorithm_claim` on the claim's class; ``robots``
+    a number or ``[A, B]``, ``max_states``, ``workers``).  The bound must stay cheap: the
+    command says what it costs."""
+    from ..modelcheck.sweep import check_algorithm_claim
+
+    cid, box = run["claim"], run["box"]
+    if cid not in algorithm_claims():
+        raise SuiteError(f"extra run of {cid}: rerun = true is for algorithm claims")
+    claim = algorithm_claim(cid)
+    robots = run.get("robots", claim.min_robots)
+    lo, hi = (robots, robots) if isinstance(robots, int) else tuple(robots)
+    scheduler, model = run.get("scheduler", "async"), run.get("model", "gathering")
+    res = check_algorithm_claim(claim, lo if lo == hi else (lo, hi), box, scheduler, model,
+                                max_states=run.get("max_states", 200_000), workers=run.get("workers", 1))
+    out = {"box": box, "robots": [lo, hi], "file": None, "command": run["command"], "source": "re-run",
+           "method": f"model-checker ({scheduler}, {model})", "verdict": res["verdict"],
+           "reason": (f"re-run by verify all: {res['matching']} initial configurations ({res.get('enumerated')}), "
+                      f"{res['states']} states, at most {run.get('max_states', 200_000)} each"
+                      + (f", {res['incomplete']} past it" if res.get("incomplete") else ""))}
+    if res.get("counterexample"):
+        cx = res["counterexample"]
+        out.update(counterexample_robots=cx["robots"], message=cx.get("message"), fails=trace_fails(cx["trace"]),
+                   replay=cx.get("replay"))
+    return out
 
 
 def bound_for(prof: dict, family: str, claim_id: str) -> dict:
