@@ -46,7 +46,9 @@ Readings shared by every entry
 * **Lemma 41**: no reachable configuration is in U (literal reading of Corollaries 2-4), for
   C(0) in I \\ U.
 * Every hypothesis includes "C(0) is not in U" (literal reading) and the class of C(0);
-  the paper assumes n >= 9 (``min_robots``).
+  the paper assumes n >= 9 (``min_robots``).  ``AlgorithmClaim.cls`` names that class (None
+  for Lemma 41 and Theorem 3); the sweep enumerates only the configurations of an I3 or I4
+  claim's class, built from orbits of their symmetries (same verdicts as filtering the box).
 """
 
 from __future__ import annotations
