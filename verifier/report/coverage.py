@@ -175,14 +175,18 @@ def boundary_sample(n: int, box: int, rng: random.Random, cls: str | None = None
     cells = [(x, y) for x in range(box) for y in range(box)]
     us = [x + y for x, y in cells]
     ws = [x - y for x, y in cells]
-    u0 = rng.randint(min(us), max(us) - 2)
-    u1 = rng.randint(u0 + 2, max(us))
-    w0 = rng.randint(min(ws), max(ws) - 2)
-    w1 = rng.randint(w0 + 2, max(ws))
-    inside = [c for c, u, w in zip(cells, us, ws) if u0 < u < u1 and w0 < w < w1]
-    edge = [c for c, u, w in zip(cells, us, ws) if (u in (u0, u1) and w0 <= w <= w1) or (w in (w0, w1) and u0 <= u <= u1)]
     j = rng.choice((0, 1, 1, 2))
-    if len(edge) + min(j, len(inside)) < n:
+    for _ in range(20):  # a rectangle whose boundary inside the box holds the robots
+        u0 = rng.randint(min(us), max(us) - 2)
+        u1 = rng.randint(u0 + 2, max(us))
+        w0 = rng.randint(min(ws), max(ws) - 2)
+        w1 = rng.randint(w0 + 2, max(ws))
+        inside = [c for c, u, w in zip(cells, us, ws) if u0 < u < u1 and w0 < w < w1]
+        edge = [c for c, u, w in zip(cells, us, ws)
+                if (u in (u0, u1) and w0 <= w <= w1) or (w in (w0, w1) and u0 <= u <= u1)]
+        if len(edge) + min(j, len(inside)) >= n:
+            break
+    else:
         return None
     if cls in ("I3", "I4", "U"):
         half_turn = lambda c: (box - 1 - c[0], box - 1 - c[1])  # noqa: E731
@@ -264,7 +268,7 @@ def directed_search(missing: Iterable[str], model, robots=(9, 12), boxes=(4, 8),
                     if not complete:
                         st.method = f"exhaustive (first {exhaustive_limit} of the class)"
                 st.seconds = round(time.time() - t0, 2)
-                if st.looked:
+                if gen is not None:
                     stages.append(st)
                 if complete or not any(rule_class(r) == cls for r in todo):
                     continue
