@@ -89,13 +89,15 @@ def test_claims_listing():
 def test_algorithm_claim_through_the_claims_cli():
     """verify lemma N for N in 25..41 runs the model checker on the claim's class.  With the
     correct-on-its-class reference model line-gather, Lemma 41 holds on 4 robots in a 4x4 box;
-    a range of robots and an impossible bound are one-line errors."""
+    a range of robots covers both counts; an impossible bound is a one-line error."""
     r = run("lemma", "41", "--robots", "4", "--box", "4", "--model", "line-gather", "--json")
     assert r.exit_code == 0, r.output
     out = json.loads(r.output)
     assert out["verdict"] == "holds" and out["method"] == "model-checker" and out["matching"] > 0
-    for args, frag in [(("lemma", "41", "--robots", "3-4"), "single number"),
-                       (("lemma", "41", "--robots", "17", "--box", "4"), "impossible bound"),
+    both = json.loads(run("lemma", "41", "--robots", "3-4", "--box", "4", "--model", "line-gather", "--json").output)
+    three = json.loads(run("lemma", "41", "--robots", "3", "--box", "4", "--model", "line-gather", "--json").output)
+    assert both["robots"] == [3, 4] and both["matching"] == three["matching"] + out["matching"]
+    for args, frag in [(("lemma", "41", "--robots", "17", "--box", "4"), "impossible bound"),
                        (("lemma", "41", "--model", "nope", "--box", "3"), "cannot load model")]:
         r = run(*args)
         assert r.exit_code == 2 and "Traceback" not in r.output, r.output
