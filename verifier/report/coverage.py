@@ -339,10 +339,14 @@ def coverage(sweeps: list[str], model_name: str = "gathering", options: dict | N
             c.status, c.argument = "unreachable", unreachable[r]
         else:
             c.status = "not-found"
-            c.searched = ({"bound": f"{robots[0]}-{robots[1]} robots, boxes {boxes[0]}-{boxes[1]} (class {rule_class(r)})",
-                           "stopped": search_info["stopped"]} if search_info and rule_class(r) in CLASS_ORDER
-                          else {"bound": "the sweeps only (a finalisation rule needs a multiplicity: not searched "
-                                         "from initial configurations)", "stopped": "not searched"})
+            if rule_class(r) not in CLASS_ORDER:
+                c.searched = {"bound": "the sweeps only (a finalisation rule needs a multiplicity: not searched "
+                                       "from initial configurations)", "stopped": "not searched"}
+            elif search_info is None:
+                c.searched = {"bound": "the sweeps only", "stopped": "no directed search was run (--no-search)"}
+            else:
+                c.searched = {"bound": f"{robots[0]}-{robots[1]} robots, boxes {boxes[0]}-{boxes[1]} (class {rule_class(r)})",
+                              "stopped": search_info["stopped"]}
     table = []
     for r in rules:
         c = cov[r]
