@@ -268,3 +268,12 @@ def test_an_extra_run_with_rerun_is_checked_again(tmp_path):
     p.write_text('[[extra_runs]]\nclaim = "lemma 39"\nbox = 4\ncommand = "y"\n')
     with pytest.raises(SuiteError, match="no 'file'"):
         load_extra_runs(p)
+
+
+def test_extra_run_profiles_are_validated(tmp_path):
+    p = tmp_path / "b.toml"
+    p.write_text('[[extra_runs]]\nclaim = "lemma 39"\nbox = 4\nrerun = true\ncommand = "y"\nprofiles = "full"\n')
+    with pytest.raises(SuiteError, match="profiles must be a list"):
+        load_extra_runs(p)
+    p.write_text('[[extra_runs]]\nclaim = "lemma 39"\nbox = 4\nrerun = true\ncommand = "y"\nprofiles = ["full"]\n')
+    assert load_extra_runs(p)[0]["profiles"] == ["full"]

@@ -79,6 +79,8 @@ def load_extra_runs(path: str | os.PathLike = DEFAULT_BOUNDS) -> list[dict]:
             raise SuiteError(f"bounds file {path}: extra run {i + 1}: {unknown_claim_hint(cid)}")
         if not isinstance(r["box"], int) or r["box"] < 1:
             raise SuiteError(f"bounds file {path}: extra run {i + 1}: box must be a positive integer")
+        if "profiles" in r and not (isinstance(r["profiles"], list) and all(isinstance(p, str) for p in r["profiles"])):
+            raise SuiteError(f"bounds file {path}: extra run {i + 1}: profiles must be a list of profile names")
         out.append({**r, "claim": cid})
     return out
 
@@ -449,7 +451,7 @@ def _run_entry(e: SuiteClaim, prof: dict, profile: str, out: Path | None, batch:
         b["counterexample"] = write_profile_counterexample(
             SuiteClaim(b["claim"], e.section, b["statement"], b["reading"], e.family), beside_trace, None, out, profile)
     rec = profile_record(e, profile, fields, cex, cex_file)
-    extras = [reread_extra_run(r) for r in extra_runs if r["claim"] == e.id]
+    extras = [reread_extra_run(r) for r in extra_runs if r["claim"] == e.id and profile in r.get("profiles", [profile])]
     if extras:
         rec["extra_runs"] = extras
     return rec
