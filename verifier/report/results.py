@@ -310,6 +310,8 @@ def _verdict_cell(r: dict) -> str:
     cell = f"**{v}**" if v not in ("holds", "witness") else v
     for x in r.get("extra_runs") or []:
         src = "re-run" if x.get("source") == "re-run" else "committed run"
+        if "(async" not in (x.get("method") or "(async"):  # another scheduler: say which
+            src += ", " + x["method"]
         cell += f"; {_bound_text(x)} ({src}): " + (f"**{x['verdict']}**" if x["verdict"] != "holds" else "holds")
     b = r.get("beside")
     if b:
