@@ -241,3 +241,26 @@ def test_theorem3_batch_agrees_with_single_claims():
         assert (batch[cid]["counterexample"] or {}).get("robots") == (one["counterexample"] or {}).get("robots")
     assert [batch[c]["verdict"] for c in ids] == ["holds", "holds", "counterexample"]
     assert batch["theorem 3"]["counterexample"]["robots"] == [[0, 0], [0, 1], [1, 0], [2, 0]]
+
+
+def test_summary_of_an_unfinished_sweep_file(tmp_path):
+    """The table of an interrupted sweep counts exactly the lines in its file and says PARTIAL."""
+    from verifier.modelcheck.sweep import render_report, summary_of_file
+
+    out = str(tmp_path / "sweep.jsonl")
+    full = sweep(2, 4, "async", "min-view-step", out=out)
+    n = full["configurations"]
+    lines = open(out).read().splitlines()
+    with open(out, "w") as fh:
+        fh.write("\n".join(lines[: n // 3]) + "\n")
+    part = summary_of_file(out, 2, 4, "async", "min-view-step")
+    assert part["partial"] and part["done"] == n // 3 and part["configurations"] == n
+    total = next(r for r in part["table"] if r["class"] == "all")
+    kept = [json.loads(x) for x in lines[: n // 3]]
+    assert total["configurations"] == n // 3
+    assert total["violation"] == sum(ln["verdict"] == "violation" for ln in kept)
+    text = render_report(part)
+    assert f"PARTIAL: {n // 3} of {n} configurations" in text and "not measured" in text
+    with open(out, "w") as fh:  # the whole file again: not partial
+        fh.write("\n".join(lines) + "\n")
+    assert not summary_of_file(out, 2, 4, "async", "min-view-step")["partial"]

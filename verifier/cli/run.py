@@ -16,6 +16,16 @@ from .params import (CONFIG, SCHEDULER, SCRATCH_DIR, UserError, check_extent, cl
 from ..paper.configuration import Configuration, render_ascii
 
 
+def _write_partial_report(report: str, out: str, robots, box: int, scheduler: str, model_name: str, opts: dict,
+                          cls) -> None:
+    """The report of an interrupted sweep: the table of the lines in its results file, marked PARTIAL."""
+    from ..modelcheck.sweep import render_report, summary_of_file
+
+    os.makedirs(os.path.dirname(report) or ".", exist_ok=True)
+    with open(report, "w", encoding="utf-8") as fh:
+        fh.write(render_report(summary_of_file(out, robots, box, scheduler, model_name, opts, cls)))
+
+
 def _model(name: str, option_pairs):
     from models.registry import ModelError, load_model, parse_options
 
@@ -310,7 +320,10 @@ def algorithm_cmd(robots, box, cls, scheduler, model_name, option_pairs, workers
                             sample=sample, seed=seed, readings=readings, readings_max_states=readings_max_states,
                             cls=cls)
     except KeyboardInterrupt:
-        raise UserError("interrupted; the results so far are kept: rerun with --resume") from None
+        if report and sample is None:  # a sample's table would need the sample's own size
+            _write_partial_report(report, out, robots, box, scheduler, model_name, opts, cls)
+        raise UserError("interrupted; the results so far are kept" + (f" (table of them in {report})" if report else "")
+                        + ": rerun with --resume") from None
     except ClusterError as exc:
         raise UserError(f"{exc}: rerun with --resume") from None
     if report:

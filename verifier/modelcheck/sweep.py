@@ -461,6 +461,21 @@ def render_categories(summary: dict) -> str:
     return "\n".join(out)
 
 
+def summary_of_file(out: str, robots, box: int, scheduler: str = "async", model: str = "gathering",
+                    options: dict | None = None, cls: str | None = None, total: int | None = None) -> dict:
+    """The summary (:func:`summarise`) of what a results file holds, for a sweep that did not finish
+    (interrupted, or still running): ``done`` of ``configurations`` lines, ``partial`` when fewer
+    than the box has (``total``: that count, enumerated when not given)."""
+    options = dict(options or {})
+    done = read_done(out)
+    if total is None:
+        total = len(initial_configurations(robots, box, cls))
+    summary = summarise(list(done.values()), model_rules(model, options))
+    summary.update(robots=robots_text(robots), box=box, cls=cls, scheduler=scheduler, model=model, options=options,
+                   configurations=total, done=len(done), partial=len(done) < total, wall_seconds=None, out=out)
+    return summary
+
+
 def render_report(summary: dict) -> str:
     lines = [
         f"# verify algorithm --robots {summary['robots']} --box {summary['box']}"
@@ -468,11 +483,14 @@ def render_report(summary: dict) -> str:
         + f" --scheduler {summary['scheduler']} --model {summary['model']}",
         "",
         f"Options: {summary['options'] or 'defaults'}.  {summary['configurations']} initial configurations "
-        f"(up to symmetry); wall time {summary['wall_seconds']} s."
+        f"(up to symmetry); wall time "
+        + (f"{summary['wall_seconds']} s." if summary.get("wall_seconds") is not None else "not measured (partial run).")
         + (f"  Readings: every violating configuration under every combination of the options its explorations "
            f"read, each exploration bounded at {summary['readings_max_states']} states (cut short with a violation "
            f"found: violation; without: unknown)." if summary.get("readings") == "all" else ""),
         "",
+        *([f"PARTIAL: {summary['done']} of {summary['configurations']} configurations done (the table counts those); "
+           f"complete it with the same command and --resume.", ""] if summary.get("partial") else []),
         render_table(summary),
         "",
         "## Rule coverage (reachable states in which the rule fires for some robot)",

@@ -93,6 +93,18 @@ def robust_lemma(records: list[dict]) -> dict | None:
     return min(cands, key=lambda r: size_key(r["counterexample_robots"]), default=None)
 
 
+def sweep_extent(lines: list[dict], robots: list[int]) -> str:
+    """One line: how much of its box the committed readings sweep covers (a partial sweep says so,
+    so that no count below is read as the whole box's)."""
+    from ..modelcheck.sweep import initial_configurations
+
+    total = sum(len(initial_configurations(n, 4)) for n in robots)
+    if len(lines) >= total:
+        return f"The readings sweep (`{READINGS_SWEEP}`) covers all {total} initial configurations of the 4x4 box."
+    return (f"The readings sweep (`{READINGS_SWEEP}`) is PARTIAL: {len(lines)} of the {total} initial configurations "
+            f"of the 4x4 box (complete it with `{READINGS_COMMAND} --resume`); every count below is of those.")
+
+
 def section4_lead(records: list[dict], lines: list[dict] | None, gaps: dict | None) -> list[str]:
     """The Markdown lines of the lead (module docstring)."""
     out = ["## Gathering() (Section 4): the strongest findings", ""]
@@ -106,6 +118,8 @@ def section4_lead(records: list[dict], lines: list[dict] | None, gaps: dict | No
         out.append(f"No readings sweep is committed (`{READINGS_SWEEP}`; made by `{READINGS_COMMAND}`).")
     else:
         n9 = sorted({len(_pts(ln["config"])) for ln in lines})
+        out.append(sweep_extent(lines, n9))
+        out.append("")
         flaws = robust_flaws(lines)
         for title, _tag in KINDS:
             ln = flaws[title]

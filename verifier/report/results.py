@@ -188,7 +188,7 @@ def write_profile_counterexample(entry, cex, detail, out_dir: Path, profile: str
         payload.setdefault("claim", entry.id)
         for k in ("category", "readings"):  # an algorithm counterexample: flaw of U or of Gathering(), robust or not
             if (detail or {}).get(k):
-                payload.setdefault(k, detail[k])
+                payload[k] = detail[k]  # the check just made decides, not what a trace carried
     return repo_path(write_counterexample_files(base, payload, ("svg", "tikz", "html")))
 
 
