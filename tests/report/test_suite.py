@@ -123,3 +123,21 @@ def test_quick_profile_reproduces_the_committed_verdicts():
     assert all("new claim" in d for d in new)
     assert compare(committed, [r for r in fresh if r["id"] in known], "quick") == []
     assert DEFAULT_RESULTS == ROOT / "results"
+
+
+def test_a_run_of_some_claims_keeps_the_others_of_its_profile(tmp_path):
+    """verify all --family algorithm (or --only) replaces the records it re-ran, in place, and keeps
+    the profile's other records (it once dropped every configuration record)."""
+    path = tmp_path / "claims.json"
+    conf = [{"id": f"lemma {i}", "profile": "quick", "family": "configuration", "verdict": "holds"} for i in (1, 2)]
+    algo = [{"id": "lemma 37", "profile": "quick", "family": "algorithm", "verdict": "holds"}]
+    merge_results(path, "quick", conf + algo)
+    rerun = [{"id": "lemma 37", "profile": "quick", "family": "algorithm", "verdict": "counterexample"},
+             {"id": "lemma 38", "profile": "quick", "family": "algorithm", "verdict": "holds"}]
+    data = merge_results(path, "quick", rerun)
+    assert [(r["id"], r["verdict"]) for r in data["records"]] == [
+        ("lemma 1", "holds"), ("lemma 2", "holds"), ("lemma 37", "counterexample"), ("lemma 38", "holds")]
+    again = merge_results(path, "quick", [{"id": "lemma 2", "profile": "quick", "family": "configuration",
+                                           "verdict": "counterexample"}])
+    assert [(r["id"], r["verdict"]) for r in again["records"]][:2] == [("lemma 1", "holds"), ("lemma 2", "counterexample")]
+    assert len(again["records"]) == 4

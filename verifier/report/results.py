@@ -213,10 +213,21 @@ def write_partial(out: Path, profile: str, records: list[dict]) -> None:
 
 
 def merge_results(path: Path, profile: str, records: list[dict]) -> dict:
-    """Replace the records of ``profile`` in the results file, keeping the other profile's."""
-    old = [r for r in read_records(path) if r.get("profile") != profile]
+    """Put the records of a run of ``profile`` into the results file: each replaces the record of
+    the same claim in place, new claims follow; the claims the run did not check (a run with
+    ``--only`` or ``--family``) and the other profile's records are kept."""
+    new = {r["id"]: r for r in records}
+    merged, placed = [], set()
+    for r in read_records(path):
+        if r.get("profile") == profile and r.get("id") in new:
+            merged.append(new[r["id"]])
+            placed.add(r["id"])
+        else:
+            merged.append(r)
+    merged += [r for r in records if r["id"] not in placed]
     order = {"full": 0, "quick": 1}
-    merged = sorted(old + records, key=lambda r: order.get(r["profile"], 2))  # stable: run order kept
+    families = {"configuration": 0, "algorithm": 1}
+    merged.sort(key=lambda r: (order.get(r["profile"], 2), families.get(r.get("family"), 2)))  # stable
     data = {"tool": "minmax-verify", "paper": "Min-Max Gathering on Infinite Grid", "records": merged}
     write_json(path, data)
     return data
