@@ -10,8 +10,8 @@
   paper model's ``algorithm-gathering-*.jsonl``) and ``repairs-steps-n9-b4-async.json``.
 
 Run ``python -m verifier.report.repaired steps`` to recompute the steps file, and
-``python -m verifier.report.repaired sample ...`` for a seeded sample of a box
-(:func:`sample_sweep`; the docstring of :func:`main`).
+``verify algorithm --sample N --seed S`` for a seeded sample of a box (the same sample for every
+model).
 """
 
 from __future__ import annotations
@@ -190,48 +190,6 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
     return lines
 
 
-def sample_sweep(robots: int, box: int, size: int, seed: int, model: str, out: Path, workers: int = 2,
-                 options: dict | None = None, scheduler: str = "async") -> dict:
-    """The sweep of :func:`verifier.modelcheck.sweep.sweep` on a seeded sample: ``size``
-    initial configurations drawn with ``random.Random(seed)`` from the box's enumeration (the
-    same sample for every model), checked in enumeration order; one JSON line each in ``out``.
-    Returns the summary of :func:`verifier.modelcheck.sweep.summarise`."""
-    import random
-    import time
-
-    from ..modelcheck import sweep as S
-
-    configs = S.initial_configurations(robots, box)
-    picked = sorted(random.Random(seed).sample(range(len(configs)), min(size, len(configs))))
-    keys = [S.config_key(configs[i]) for i in picked]
-    options = dict(options or {})
-    t0 = time.perf_counter()
-    lines = []
-    with open(out, "w", encoding="utf-8") as fh:
-        def record(line):
-            line.pop("traces", None)
-            fh.write(json.dumps(line, sort_keys=True) + "\n")
-            fh.flush()
-            lines.append(line)
-
-        if workers <= 1:
-            S._init_worker(model, options, scheduler, 200_000, None)
-            for k in keys:
-                record(S._work((k,)))
-        else:
-            import multiprocessing as mp
-
-            with mp.get_context("fork").Pool(workers, initializer=S._init_worker,
-                                             initargs=(model, options, scheduler, 200_000, None)) as pool:
-                for line in pool.imap(S._work, [(k,) for k in keys], chunksize=4):
-                    record(line)
-    summary = S.summarise(lines, S.model_rules(model, options))
-    summary.update(robots=robots, box=box, scheduler=scheduler, model=model, options=options,
-                   configurations=len(keys), wall_seconds=round(time.perf_counter() - t0, 3),
-                   sample={"size": len(keys), "seed": seed, "of": len(configs)})
-    return summary
-
-
 def main(argv: list[str] | None = None) -> int:
     """``python -m verifier.report.repaired steps [SWEEP] [OUT]``: reads the paper model's
     sweep (default ``results/checker/algorithm-gathering-n9-b4-async.jsonl``), runs
@@ -240,29 +198,8 @@ def main(argv: list[str] | None = None) -> int:
     import sys
 
     args = list(sys.argv[1:] if argv is None else argv)
-    if args and args[0] == "sample":
-        import argparse
-
-        ap = argparse.ArgumentParser(prog="python -m verifier.report.repaired sample")
-        for name, typ in (("--robots", int), ("--box", int), ("--size", int), ("--seed", int), ("--workers", int)):
-            ap.add_argument(name, type=typ, required=name != "--workers", default=2)
-        ap.add_argument("--model", default="gathering-repaired")
-        ap.add_argument("--out", required=True)
-        ap.add_argument("--report", required=True)
-        a = ap.parse_args(args[1:])
-        from ..modelcheck.sweep import render_report
-
-        summary = sample_sweep(a.robots, a.box, a.size, a.seed, a.model, Path(a.out), a.workers)
-        head = (f"Seeded sample: {summary['sample']['size']} of the {summary['sample']['of']} initial configurations "
-                f"(random.Random({a.seed}).sample over the enumeration order), made by `python -m "
-                f"verifier.report.repaired {' '.join(args)}`.\n\n")
-        title, _, rest = render_report(summary).partition("\n")
-        Path(a.report).write_text(title + "\n\n" + head + rest.lstrip("\n"), encoding="utf-8")
-        print(f"wrote {a.out} and {a.report}")
-        return 0
     if not args or args[0] != "steps":
-        print("Error: usage: python -m verifier.report.repaired steps [SWEEP] [OUT] | sample --robots N --box B "
-              "--size K --seed S [--model M] --out FILE --report FILE", file=sys.stderr)
+        print("Error: usage: python -m verifier.report.repaired steps [SWEEP] [OUT]", file=sys.stderr)
         return 2
     sweep = Path(args[1]) if len(args) > 1 else CHECKER_DIR / "algorithm-gathering-n9-b4-async.jsonl"
     out = Path(args[2]) if len(args) > 2 else CHECKER_DIR / STEPS_FILE
