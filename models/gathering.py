@@ -839,6 +839,7 @@ class GatheringModel:
         self._plans: dict[tuple, Plan] = {}
         self._decisions: dict = {}
         self._canon: dict = {}
+        self._canon_all: dict = {}
         self._cleared = False
 
     def consulted_options(self) -> set[str]:
@@ -911,7 +912,48 @@ class GatheringModel:
 
     def _compute(self, snapshot: Snapshot) -> Decision:
         g, t, key = self._canonical_cells(snapshot.cells)
+        return self._decision(self._canonical_plan(key), g, t)
+
+    def compute_frames(self, rel: tuple, frames: tuple) -> list[Decision]:
+        """The decisions of one robot in each of the local ``frames`` (matrices ``(a, b, c,
+        d)``), ``rel`` being what it sees in the global axes (sorted ``(x, y, lambda)`` with
+        the robot at the origin): element f is exactly ``compute`` of the snapshot
+        ``{(a x + b y, c x + d y, lambda)}``, at the cost of one canonicalisation instead of
+        one per frame.
+
+        Why it is the same decision: the snapshots of ``rel`` in the frames F are the images
+        F(rel), and their images under the 8 symmetries are the images of rel, so they share
+        the canonical key; the symmetries h with h(rel) least give, for F(rel), exactly the
+        g = h F^-1 with g(F(rel)) least, with the same translation.  :func:`canonical_cells`
+        takes the first such g in SYMMETRIES order; so does this."""
+        # memoised up to translation, as in _canonical_cells: the robots of one configuration
+        # see translates of one view, with the same minimisers h and key; t moves with it
+        mx = min(c[0] for c in rel)
+        my = min(c[1] for c in rel)
+        shifted = tuple((x - mx, y - my, lam) for x, y, lam in rel)
+        hit = self._canon_all.get(shifted)
+        if hit is None:
+            if len(self._canon_all) > 400_000:
+                self._canon_all.clear()
+            hit = self._canon_all[shifted] = canonical_cells_all(shifted)
+        minimisers, key = hit
         plan = self._canonical_plan(key)
+        out = []
+        for a, b, c, d in frames:
+            inv = (a, c, b, d)  # frames are orthogonal: the inverse is the transpose
+            best = None
+            for h, t0 in minimisers:
+                g = _SYM_INDEX[_matmul((h.a, h.b, h.c, h.d), inv)]
+                if best is None or g[0] < best[0][0]:
+                    best = (g, h, t0)
+            (_, g), h, t0 = best
+            hx, hy = h((mx, my))
+            out.append(self._decision(plan, g, (t0[0] - hx, t0[1] - hy)))
+        return out
+
+    def _decision(self, plan: Plan, g, t: Node) -> Decision:
+        """The decision of the robot whose snapshot ``g`` maps, followed by the translation
+        ``t``, onto the canonical configuration of ``plan`` (so the robot is on ``t``)."""
         ginv = g.inverse()
 
         def local(c: Node) -> Node:
@@ -939,6 +981,40 @@ class GatheringModel:
         )
 
 
+def _matmul(m: tuple, n: tuple) -> tuple:
+    """The product of two 2x2 matrices given as ``(a, b, c, d)`` (row by row)."""
+    a, b, c, d = m
+    e, f, g, h = n
+    return (a * e + b * g, a * f + b * h, c * e + d * g, c * f + d * h)
+
+
+_SYM_INDEX = {(g.a, g.b, g.c, g.d): (i, g) for i, g in enumerate(SYMMETRIES)}
+"""matrix -> (position in SYMMETRIES, the symmetry)."""
+
+
+def canonical_cells_all(cells) -> tuple:
+    """``([(g, t), ...], key)``: every symmetry g (in SYMMETRIES order) that, followed by the
+    translation t, maps the cells onto their canonical key (the least image, as in
+    :func:`canonical_cells`); more than one when the cells are symmetric."""
+    pts = list(cells)
+    span = 1 + max(max(abs(x), abs(y)) for x, y, _ in pts) * 2
+    best = None
+    found: list = []
+    for g in SYMMETRIES:
+        a, b, c, d = g.a, g.b, g.c, g.d
+        xs = [a * x + b * y for x, y, _ in pts]
+        ys = [c * x + d * y for x, y, _ in pts]
+        xmin = min(xs)
+        ymin = min(ys)
+        code = sorted([((X - xmin) * span + Y - ymin) * 4 + p[2] for X, Y, p in zip(xs, ys, pts)])
+        if best is None or code < best:
+            best, found = code, [(g, (-xmin, -ymin))]
+        elif code == best:
+            found.append((g, (-xmin, -ymin)))
+    key = tuple((v // 4 // span, v // 4 % span, v % 4) for v in best)
+    return found, key
+
+
 def canonical_cells(cells) -> tuple:
     """(g, t, key): the canonical position of a snapshot's cells under the 8 symmetries and
     translations (the same choice as :func:`verifier.paper.symmetry.canonical_transform`: the
@@ -948,18 +1024,6 @@ def canonical_cells(cells) -> tuple:
     The images are compared as sorted lists of integers ``(x * span + y) * 4 + lambda``
     (0 <= y < span, 0 <= lambda < 4), whose order is the order of the (x, y, lambda) tuples, so
     only the least image is built as tuples."""
-    pts = list(cells)
-    span = 1 + max(max(abs(x), abs(y)) for x, y, _ in pts) * 2
-    best = None
-    for g in SYMMETRIES:
-        a, b, c, d = g.a, g.b, g.c, g.d
-        xs = [a * x + b * y for x, y, _ in pts]
-        ys = [c * x + d * y for x, y, _ in pts]
-        xmin = min(xs)
-        ymin = min(ys)
-        code = sorted([((X - xmin) * span + Y - ymin) * 4 + p[2] for X, Y, p in zip(xs, ys, pts)])
-        if best is None or code < best[2]:
-            best = (g, (-xmin, -ymin), code)
-    g, t, code = best
-    key = tuple((v // 4 // span, v // 4 % span, v % 4) for v in code)
+    found, key = canonical_cells_all(cells)
+    g, t = found[0]
     return g, t, key

@@ -201,6 +201,10 @@ class Oracle:
         self.rel_memo: dict = {}
         self.max_memo = max_memo
         self.calls = 0
+        # A model may answer the 8 frames of one view at once (``compute_frames(rel, MATS)``,
+        # element f equal to Compute of the snapshot in frame f), e.g. with one
+        # canonicalisation; the decisions are the same, only faster (tests/models).
+        self.frames_hook = callable(getattr(model, "compute_frames", None))
 
     def decide(self, cells: frozenset):
         dec = self.snap_memo.get(cells)
@@ -218,10 +222,15 @@ class Oracle:
         if ni is not None:
             return ni
         decisions, moves, targets, options, seen = [], [], [], [], set()
+        frames = self.model.compute_frames(rel, MATS) if self.frames_hook else None
+        if frames is not None:
+            self.calls += len(MATS)
         for f, (m, im) in enumerate(zip(MATS, INV_MATS)):
-            a, b, c, d = m
-            cells = frozenset((a * x + b * y, c * x + d * y, lam) for x, y, lam in rel)
-            dec = self.decide(cells)
+            if frames is not None:
+                dec = frames[f]
+            else:
+                a, b, c, d = m
+                dec = self.decide(frozenset((a * x + b * y, c * x + d * y, lam) for x, y, lam in rel))
             ia, ib, ic, id_ = im
             mx, my = dec.move
             mv = (ia * mx + ib * my, ic * mx + id_ * my)
