@@ -107,8 +107,16 @@ def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int
     """Set up a worker.  ``claims``: the algorithm claims it may be asked about, by id (handed
     over at the fork, not pickled).  ``readings``: ``all`` checks every violating
     configuration under every combination of options (:mod:`.readings`)."""
+    import gc
+
     from models.registry import load_model
 
+    # A worker's caches hold over a million objects after a few hundred configurations, and a
+    # full collection walks them all (about 2 s each, 12 % of a 5x5 sweep's time); the cyclic
+    # garbage of a run is young and the younger generations still collect it, so full
+    # collections are made 100 times rarer (measured: 4 % of the time in gc, the same number
+    # of live objects).
+    gc.set_threshold(gc.get_threshold()[0], gc.get_threshold()[1], 1000)
     model = load_model(model_name, options)
     _WORKER.update(model=model, name=model_name, options=options, scheduler=scheduler, max_states=max_states,
                    oracle=Oracle(model), export=export, claims=dict(claims or {}), engine=engine, readings=readings,
