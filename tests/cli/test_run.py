@@ -264,3 +264,27 @@ def test_summary_of_an_unfinished_sweep_file(tmp_path):
     with open(out, "w") as fh:  # the whole file again: not partial
         fh.write("\n".join(lines) + "\n")
     assert not summary_of_file(out, 2, 4, "async", "min-view-step")["partial"]
+
+
+def test_interrupted_algorithm_sweep_exits_130_and_keeps_its_file(tmp_path, monkeypatch, capsys):
+    """Ctrl-C during ``verify algorithm``: exit status 130 like every command, one line naming
+    the file kept and --resume, and the PARTIAL table of what the file holds."""
+    import verifier.modelcheck.sweep as sweep_module
+
+    out, report = tmp_path / "s.jsonl", tmp_path / "s.md"
+    real = sweep_module.sweep
+
+    def interrupted(*args, **kwargs):
+        kwargs["limit"] = 3
+        real(*args, **kwargs)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(sweep_module, "sweep", interrupted)
+    with pytest.raises(SystemExit) as exc:
+        main.main(["algorithm", "--robots", "2", "--box", "4", "--model", "min-view-step", "--out", str(out),
+                   "--report", str(report)], prog_name="verify")
+    assert exc.value.code == 130
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(out) in err[0] and "--resume" in err[0]
+    assert len(out.read_text().splitlines()) == 3
+    assert "PARTIAL: 3 of" in report.read_text()

@@ -8,6 +8,7 @@ import time
 
 import click
 
+from ..claims.interrupts import Interrupted
 from ..modelcheck.engine import PROPERTY_NAMES
 from ..report.catalogue import algorithm_claim, algorithm_claims, claim_properties
 from .output import ProgressBar
@@ -322,8 +323,8 @@ def algorithm_cmd(robots, box, cls, scheduler, model_name, option_pairs, workers
     except KeyboardInterrupt:
         if report and sample is None:  # a sample's table would need the sample's own size
             _write_partial_report(report, out, robots, box, scheduler, model_name, opts, cls)
-        raise UserError("interrupted; the results so far are kept" + (f" (table of them in {report})" if report else "")
-                        + ": rerun with --resume") from None
+        raise Interrupted(f"the results so far are kept in {out or 'the results file'}"
+                          + (f" (table of them in {report})" if report else "") + "; rerun with --resume") from None
     except ClusterError as exc:
         raise UserError(f"{exc}: rerun with --resume") from None
     if report:
