@@ -442,6 +442,9 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None,
     from .headline import load_lead_inputs, section4_lead
 
     lines += section4_lead(recs, *(lead_inputs if lead_inputs is not None else load_lead_inputs(ROOT)))
+    from .larger_box import larger_box_section  # issue 10: the committed 4x4 and 5x5 nine-robot sweeps
+
+    lines += larger_box_section(path.parent)
     profiles = sorted({r["profile"] for r in recs}, key=lambda p: ({"full": 0, "quick": 1}.get(p, 2), p))
     first = {r["id"]: r for r in recs if profiles and r["profile"] == profiles[0]}
     for profile in profiles:
