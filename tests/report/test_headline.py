@@ -60,9 +60,10 @@ def test_lemma_kind_needs_robust_and_no_certificate():
            "readings": {"summary": "robust", "combinations": 4, "varied": ["step"], "saved_by": []}}
     dep = {**rec, "id": "lemma 38", "readings": {"summary": "reading-dependent", "saved_by": [{"step": "view"}]}}
     assert robust_lemma([rec, dep])["id"] == "lemma 37"
-    text = "\n".join(section4_lead([rec, dep], LINES, None))
+    quick = {**dep, "profile": "quick"}  # the same counterexample found by a second profile: said once
+    text = "\n".join(section4_lead([rec, dep, quick], LINES, None))
     assert "**lemma**: lemma 37 fails from" in text and "No `results/u-gaps.json`" in text
-    assert "lemma 38: its counterexample holds under `step=view`" in text
+    assert text.count("lemma 38: reading-dependent; on its counterexample the lemma holds under `step=view`") == 1
     assert robust_lemma([dep]) is None
 
 

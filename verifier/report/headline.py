@@ -196,10 +196,14 @@ def section4_lead(records: list[dict], lines: list[dict] | None, gaps: dict | No
         out.append("")
         out.append(f"Every configuration with its readings: [checker/readings-n9-b4-async.md](checker/readings-n9-b4-async.md) "
                    f"(`{READINGS_COMMAND}`).")
-    for r in lemmas:
+    said = set()
+    for r in lemmas:  # one line per claim and counterexample, whichever profiles found it
         rd = r.get("readings") or {}
-        if rd.get("summary") == "reading-dependent":
-            out.append(f"- {r['id']}: its counterexample holds under {_saved(rd['saved_by'])}.")
+        seen = (r["id"], str(r.get("counterexample_robots")))
+        if rd.get("summary") == "reading-dependent" and seen not in said:
+            said.add(seen)
+            out.append(f"- {r['id']}: reading-dependent; on its counterexample the lemma holds under "
+                       f"{_saved(rd['saved_by'])}.")
     out.append("")
     return out
 
