@@ -899,30 +899,57 @@ def _product_lasso(keys, id_of, scc: set, s0: int, parent, tr: Transitions, max_
                 pid[nk] = j
                 pkeys.append(nk)
                 ppar.append((i, event))
-            out.append(j)
+            out.append((j, event))
             if reset:
                 resets.append((i, j, event))
         psucc.append(out)
         i += 1
+    return lasso_in_product(pkeys, psucc, ppar, resets, Checker._path(s0, keys, parent))
+
+
+def lasso_in_product(pkeys, psucc: list, ppar: list, resets: list, prefix: list, counters: bool = True):
+    """The fair-cycle violation of an explored fairness product, or None (shared by both engines).
+
+    ``pkeys[i]``: the product state i (the bit-free start is 0), ``psucc[i]``: its successors
+    ``(j, event)`` in exploration order, ``ppar[i]``: its breadth-first parent ``(i', event)``,
+    ``resets``: the edges ``(i, j, event)`` that clear the fairness bits, ``prefix``: the path from
+    C(0) to the start.  A reset edge u -> v inside one strongly connected component closes a fair
+    cycle: the one of least depth of u (then least u) is taken; the lasso runs start -> u (the
+    breadth-first tree), the reset u -> v, the breadth-first path v -> u inside the component and
+    the reset again, so every robot completes a cycle within one lap."""
     if not resets:
         return None
-    comp = tarjan_scc(len(pkeys), lambda v: psucc[v], lambda v: True)
+    comp = tarjan_scc(len(pkeys), lambda v: [w for w, _ in psucc[v]], lambda v: True)
     good = [(u, v, ev) for u, v, ev in resets if comp[u] == comp[v]]
     if not good:
         return None
-    u, v, ev = min(good, key=lambda e: (_pdepth(ppar, e[0]), e[0]))
-    # path s0 -> u in the product
-    seg = []
-    w = u
-    while ppar[w] is not None:
-        p, e = ppar[w]
-        seg.append((pkeys[p], e))
-        w = p
-    seg.reverse()
-    # the loop starts right after a reset (all bits clear, state v) and runs
-    # v -> ... -> u -(reset)-> v, so every robot completes a cycle within one lap
-    back = _bfs_path(pkeys, pid, v, u, comp, tr, scc, id_of) if v != u else []
-    prefix = Checker._path(s0, keys, parent)
+    pdepth = [0] * len(pkeys)
+    for w in range(1, len(pkeys)):
+        pdepth[w] = pdepth[ppar[w][0]] + 1
+    u, v, ev = min(good, key=lambda e: (pdepth[e[0]], e[0]))
+    seg = Checker._path(u, pkeys, ppar)
+    back = []
+    if v != u:  # breadth-first from v to u inside v's component
+        c = comp[v]
+        prev = {v: None}
+        queue = [v]
+        qi = 0
+        while qi < len(queue):
+            a = queue[qi]
+            qi += 1
+            if a == u:
+                break
+            for b, e in psucc[a]:
+                if comp[b] != c or b in prev:
+                    continue
+                prev[b] = (a, e)
+                queue.append(b)
+        w = u
+        while prev[w] is not None:
+            a, e = prev[w]
+            back.append((pkeys[a], e))
+            w = a
+        back.reverse()
     path = prefix + seg + [(pkeys[u], ev)] + back + [(pkeys[u], ev)]
     return Violation(
         "gathering",
@@ -932,39 +959,5 @@ def _product_lasso(keys, id_of, scc: set, s0: int, parent, tr: Transitions, max_
         loop_start=len(prefix) + len(seg) + 1,
         bits_from=len(prefix),
         final_key=pkeys[v],
+        counters=counters,
     )
-
-
-def _pdepth(ppar, v):
-    d = 0
-    while ppar[v] is not None:
-        v = ppar[v][0]
-        d += 1
-    return d
-
-
-def _bfs_path(pkeys, pid, src, dst, comp, tr, scc, id_of):
-    c = comp[src]
-    prev = {src: None}
-    queue = [src]
-    qi = 0
-    while qi < len(queue):
-        a = queue[qi]
-        qi += 1
-        if a == dst:
-            break
-        for event, recs, anchor, _ in tr.successors(pkeys[a], bits=True):
-            nk = canonical(recs, anchor)
-            b = pid.get(nk)
-            if b is None or comp[b] != c or b in prev:
-                continue
-            prev[b] = (a, event)
-            queue.append(b)
-    out = []
-    w = dst
-    while prev[w] is not None:
-        a, e = prev[w]
-        out.append((pkeys[a], e))
-        w = a
-    out.reverse()
-    return out

@@ -75,6 +75,7 @@ from ..engine import (
     Transitions,
     Violation,
     _product_lasso,
+    lasso_in_product,
     builtin_properties,
     canonical,
     in_U_cached,
@@ -824,52 +825,7 @@ class FastChecker(Checker):
                     resets.append((i, j, event))
             psucc.append(out)
             i += 1
-        if not resets:
-            return None
-        comp = tarjan_scc(len(pkeys), lambda v: [w for w, _ in psucc[v]], lambda v: True)
-        good = [(u, v, ev) for u, v, ev in resets if comp[u] == comp[v]]
-        if not good:
-            return None
-        pdepth = [0] * len(pkeys)
-        for w in range(1, len(pkeys)):
-            pdepth[w] = pdepth[ppar[w][0]] + 1
-        u, v, ev = min(good, key=lambda e: (pdepth[e[0]], e[0]))
-        prk = _RefKeys(pkeys)
-        seg = Checker._path(u, prk, ppar)
-        back = []
-        if v != u:  # breadth-first from v to u inside v's component, as the reference's _bfs_path
-            c = comp[v]
-            prev = {v: None}
-            queue = [v]
-            qi = 0
-            while qi < len(queue):
-                a = queue[qi]
-                qi += 1
-                if a == u:
-                    break
-                for b, e in psucc[a]:
-                    if comp[b] != c or b in prev:
-                        continue
-                    prev[b] = (a, e)
-                    queue.append(b)
-            w = u
-            while prev[w] is not None:
-                a, e = prev[w]
-                back.append((prk[a], e))
-                w = a
-            back.reverse()
-        prefix = Checker._path(s0, rkeys, parent)
-        path = prefix + seg + [(prk[u], ev)] + back + [(prk[u], ev)]
-        return Violation(
-            "gathering",
-            "fair-cycle",
-            "a fair cycle (every robot completes a Look-Compute-Move cycle in it) that never reaches a final configuration",
-            path,
-            loop_start=len(prefix) + len(seg) + 1,
-            bits_from=len(prefix),
-            final_key=prk[v],
-            counters=False,
-        )
+        return lasso_in_product(_RefKeys(pkeys), psucc, ppar, resets, Checker._path(s0, rkeys, parent), counters=False)
 
 
 __all__ = ["FastChecker", "PROPERTY_NAMES", "encode", "decode", "ref_key", "canonicalise"]
