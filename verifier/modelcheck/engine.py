@@ -877,7 +877,21 @@ def _project(key: Key) -> Key:
 
 
 def _product_lasso(keys, id_of, scc: set, s0: int, parent, tr: Transitions, max_states: int):
-    start = keys[s0]  # bits are 0 in the bit-free graph
+    def successors(key):
+        for event, recs, anchor, reset in tr.successors(key, bits=True):
+            yield event, canonical(recs, anchor), reset
+
+    product = explore_product(keys[s0], successors, lambda nk: id_of.get(_project(nk)) in scc, max_states)
+    if product == "unknown":
+        return product
+    return lasso_in_product(*product, Checker._path(s0, keys, parent))
+
+
+def explore_product(start, successors, inside, max_states: int):
+    """Breadth-first exploration of the fairness product from ``start`` (bits clear), kept to the
+    states for which ``inside(key)`` holds (their projection is in the component searched);
+    ``successors(key)`` yields ``(event, key, reset)``.  Returns ``(pkeys, psucc, ppar, resets)``
+    as :func:`lasso_in_product` takes them, or ``"unknown"`` past ``max_states`` states."""
     pid = {start: 0}
     pkeys = [start]
     ppar: list = [None]
@@ -885,11 +899,9 @@ def _product_lasso(keys, id_of, scc: set, s0: int, parent, tr: Transitions, max_
     resets: list = []
     i = 0
     while i < len(pkeys):
-        key = pkeys[i]
         out = []
-        for event, recs, anchor, reset in tr.successors(key, bits=True):
-            nk = canonical(recs, anchor)
-            if id_of.get(_project(nk)) not in scc:
+        for event, nk, reset in successors(pkeys[i]):
+            if not inside(nk):
                 continue
             j = pid.get(nk)
             if j is None:
@@ -904,7 +916,7 @@ def _product_lasso(keys, id_of, scc: set, s0: int, parent, tr: Transitions, max_
                 resets.append((i, j, event))
         psucc.append(out)
         i += 1
-    return lasso_in_product(pkeys, psucc, ppar, resets, Checker._path(s0, keys, parent))
+    return pkeys, psucc, ppar, resets
 
 
 def lasso_in_product(pkeys, psucc: list, ppar: list, resets: list, prefix: list, counters: bool = True):

@@ -75,6 +75,7 @@ from ..engine import (
     Transitions,
     Violation,
     _product_lasso,
+    explore_product,
     lasso_in_product,
     builtin_properties,
     canonical,
@@ -799,32 +800,11 @@ class FastChecker(Checker):
     def _lasso_async(self, keys, rkeys, scc: set, s0: int, parent):
         """The reference's ``_product_lasso`` (same product, same choices) on fast keys."""
         ids = self._ids
-        max_states = self.max_states
-        start = keys[s0]
-        pid = {start: 0}
-        pkeys = [start]
-        ppar: list = [None]
-        psucc: list = []
-        resets: list = []
-        i = 0
-        while i < len(pkeys):
-            out = []
-            for event, nk, reset in self._bit_successors(pkeys[i]):
-                if ids.get(self._project(nk)) not in scc:
-                    continue
-                j = pid.get(nk)
-                if j is None:
-                    if len(pkeys) >= max_states:
-                        return "unknown"
-                    j = len(pkeys)
-                    pid[nk] = j
-                    pkeys.append(nk)
-                    ppar.append((i, event))
-                out.append((j, event))
-                if reset:
-                    resets.append((i, j, event))
-            psucc.append(out)
-            i += 1
+        product = explore_product(keys[s0], self._bit_successors, lambda nk: ids.get(self._project(nk)) in scc,
+                                  self.max_states)
+        if product == "unknown":
+            return product
+        pkeys, psucc, ppar, resets = product
         return lasso_in_product(_RefKeys(pkeys), psucc, ppar, resets, Checker._path(s0, rkeys, parent), counters=False)
 
 
