@@ -212,8 +212,9 @@ def rule_of(ctx: Ctx, name: str, default):
     rule, defined in this module) unless the model replaces it (``ctx.overrides``, filled by a
     model built on this one, e.g. :mod:`models.gathering_repaired`).  The hook points are
     ``line_robot_may_step_off`` (:func:`line_robot_may_step_off`), ``interior_movers``
-    (:func:`interior_movers`), ``i3_no_target`` (:func:`i3_no_target`) and
-    ``final_select`` (:func:`final_select`)."""
+    (:func:`interior_movers`), ``unique_interior_approaches`` (:func:`unique_interior_approaches`),
+    ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`) and, in
+    :func:`models.gathering_core.ranked_steps`, ``step_contest``."""
     return ctx.overrides.get(name, default)
 
 
@@ -585,6 +586,12 @@ def interior_movers(ctx: Ctx, t: Node, interior: list[Node]):
     return [v for v in interior if v != t], lambda v: (_d(v, t), ctx.view(v))
 
 
+def unique_interior_approaches(ctx: Ctx, r: Node, t: Node, cls: str) -> bool:
+    """I2/I3 Case 2: whether the unique interior robot r moves towards t (it does until it is
+    within :func:`stop_distance` of t; the repaired model replaces this)."""
+    return r != t and _d(r, t) > stop_distance(ctx, cls)
+
+
 def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
               cls: str = "I2") -> tuple[list[Node], str, int]:
     """The snapshot form of the I2/I3 cases.  Interior = strictly inside IR(R); a boundary
@@ -610,7 +617,7 @@ def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
     if interior:
         if interior_approaches and len(interior) == 1:
             r = interior[0]
-            if r != t and _d(r, t) > stop_distance(ctx, cls):
+            if rule_of(ctx, "unique_interior_approaches", unique_interior_approaches)(ctx, r, t, cls):
                 return [r], "approach", 2
         return select(movable_boundary, rank_v), "enter", 2
     return select(movable_boundary, rank_v), "enter", 3

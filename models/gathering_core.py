@@ -264,6 +264,13 @@ def alignment_penalty(ctx: Ctx, v: Node, w: Node, t: Node) -> int:
     return 0 if horizontal_step == want_horizontal else 1
 
 
+def no_step_contest(ctx: Ctx, v: Node, w: Node, t: Node) -> int:
+    """The paper's step rule has no preference here (0); the repaired model's hook point
+    ``step_contest`` (:func:`models.gathering.rule_of`) ranks the steps of ``step=safe`` after
+    the collision test and before the IR test."""
+    return 0
+
+
 def ranked_steps(ctx: Ctx, v: Node, t: Node, structure: str = "ir") -> list[list[Node]]:
     """The steps of v towards t, grouped by preference (first group best).
 
@@ -284,6 +291,7 @@ def ranked_steps(ctx: Ctx, v: Node, t: Node, structure: str = "ir") -> list[list
     if not cands:
         return []
     mode = ctx.opts["step"]
+    contest = ctx.overrides.get("step_contest", no_step_contest)
     if mode == "frame":
         return [cands]
 
@@ -296,7 +304,7 @@ def ranked_steps(ctx: Ctx, v: Node, t: Node, structure: str = "ir") -> list[list
         outside = 0
         if structure == "ir" and not ctx.ir.contains(w):
             outside = 1
-        return (axis, collide, outside, align, ctx.view(w))
+        return (axis, collide, contest(ctx, v, w, t), outside, align, ctx.view(w))
 
     return group_by(cands, key)
 

@@ -8,7 +8,8 @@ paragraph's lemma survives).  A change is either
 * a reading the paper's model already offers as an option, made the default here
   (``option``: name and value), or
 * a replacement of one step of the algorithm (``hook``: the name of a hook point of
-  :func:`models.gathering.rule_of`, and the function defined below).
+  :func:`models.gathering.rule_of`, and the function defined below; ``also``: further hook
+  points the same change replaces).
 
 Option ``repairs=N`` applies only the first N changes (default: all), so the sweeps can show
 what each change does; the other options are those of the paper's model, with the changed
@@ -22,11 +23,18 @@ one is ungatherable by any algorithm and is excluded from the claims about this 
 from __future__ import annotations
 
 from verifier.paper.definitions import central_nodes, minmax_graph
-from verifier.paper.grid import Node, neighbours
+from verifier.paper.grid import Node, manhattan, neighbours
 
 from .gathering import OPTIONS as PAPER_OPTIONS
 from .gathering import RULES as PAPER_RULES
-from .gathering import GatheringModel, final_select, i3_no_target, interior_movers, line_robot_may_step_off
+from .gathering import (
+    GatheringModel,
+    final_select,
+    i3_no_target,
+    interior_movers,
+    line_robot_may_step_off,
+    unique_interior_approaches,
+)
 from .gathering_core import Ctx, Plan, steps_towards
 
 
@@ -52,6 +60,39 @@ def neighbours_of_occupied_target(ctx: Ctx, t: Node, interior: list[Node]):
     if ctx.opts["repairs"] >= 3 and t in ctx.occupied:
         cands = sorted(set(cands) | {v for v in neighbours(t) if v in ctx.occupied})
     return cands, rank
+
+
+def blocked_case1_last(ctx: Ctx, t: Node, interior: list[Node]):
+    """Change R9 (I2 and I3, creating multiplicity, Case 1): among the robots that may move
+    (:func:`neighbours_of_occupied_target`, change R3), a robot whose every step towards t lands
+    on a robot other than on t goes after those with a free step (the rule of change R5, in the
+    creating-multiplicity phase); then the paper's order.  If every candidate is blocked, the
+    order is the paper's."""
+    cands, rank = neighbours_of_occupied_target(ctx, t, interior)
+    if ctx.opts["repairs"] >= 9:
+        return cands, lambda v: (blocked(ctx, v, t),) + tuple(rank(v))
+    return cands, rank
+
+
+def blocked_robot_does_not_approach(ctx: Ctx, r: Node, t: Node, cls: str) -> bool:
+    """Change R9, Case 2 (the unique interior robot approaches the target): a unique interior
+    robot whose every step towards t lands on a robot other than on t does not move; a movable
+    boundary robot enters instead (the paragraph's next stage).  Otherwise the paper's rule
+    (:func:`models.gathering.unique_interior_approaches`)."""
+    if ctx.opts["repairs"] >= 9 and blocked(ctx, r, t):
+        return False
+    return unique_interior_approaches(ctx, r, t, cls)
+
+
+def contested_step(ctx: Ctx, v: Node, w: Node, t: Node) -> int:
+    """Change R10 (the step rule, "moves towards the target"): 1 if the free node w lies on a
+    shortest path from another robot u (not on t) to t, so that u, on this look or on an
+    earlier one, may be moving through w; such a step comes after an uncontested one.  The
+    target itself is never contested."""
+    if ctx.opts["repairs"] < 10 or w == t or w in ctx.occupied:
+        return 0
+    dw = manhattan(w, t)
+    return int(any(u != v and u != t and manhattan(u, w) + dw == manhattan(u, t) for u in ctx.nodes))
 
 
 def i3_candidates(ctx: Ctx, shape: str) -> list[Node]:
@@ -121,6 +162,20 @@ REPAIRS: list[dict] = [
     {"id": "R6", "option": ("i4_final", "closest"),
      "paragraph": "I4, finalisation: every robot not on the centre moves",
      "change": "only the robots closest to the centre move (their orbit), as in the I1 rotational rule"},
+    {"id": "R7", "option": ("i1_line_interior", "along"),
+     "paragraph": "I1, symmetric cases, the preamble and Case 1: an interior robot on a horizontal or vertical l",
+     "change": "an interior robot on l moves along l towards m instead of stepping off l"},
+    {"id": "R8", "option": ("final_i2", "closest"),
+     "paragraph": "I2, finalisation: the interior robots of IR first",
+     "change": "the robot closest to the multiplicity moves, interior or not (as in the I1 finalisation)"},
+    {"id": "R9", "hook": ("interior_movers", blocked_case1_last),
+     "also": [("unique_interior_approaches", blocked_robot_does_not_approach)],
+     "paragraph": "I2 and I3, creating multiplicity, Cases 1 and 2: the interior robot(s) closest to the target move",
+     "change": "a robot whose every step towards the target lands on a robot goes last (Case 1) or does not "
+               "approach (Case 2: a boundary robot enters), as R5 in the finalisation"},
+    {"id": "R10", "hook": ("step_contest", contested_step),
+     "paragraph": "moving towards the target (every phase): which of the two steps",
+     "change": "a free step that is also another robot's step towards the target comes after an uncontested one"},
 ]
 
 
@@ -148,7 +203,9 @@ class GatheringRepairedModel(GatheringModel):
     name = "gathering-repaired"
     rules = PAPER_RULES + ["I3-line-onto-candidate"]
     OPTIONS = OPTIONS
-    OVERRIDES = {r["hook"][0]: r["hook"][1] for r in REPAIRS if "hook" in r}
+    # a later change may replace a hook an earlier one replaced; its function calls the earlier
+    # one below its own number (R9 wraps R3's interior_movers)
+    OVERRIDES = {name: fn for r in REPAIRS if "hook" in r for name, fn in [r["hook"], *r.get("also", [])]}
 
     def __init__(self, options: dict | None = None):
         options = dict(options or {})
