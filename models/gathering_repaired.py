@@ -135,6 +135,11 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     (:func:`models.gathering.final_select`)."""
     if ctx.opts["repairs"] < 5:
         return final_select(ctx, t, pool, rank)
+    if ctx.opts["repairs"] >= 8:
+        # change R8: the robots next to the multiplicity step onto it before the paragraph's pool
+        near = [v for v in ctx.nodes if manhattan(v, t) == 1]
+        if near:
+            pool = near
     if all(blocked(ctx, v, t) for v in pool):
         pool = [v for v in ctx.nodes if v != t]
     return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
@@ -165,9 +170,9 @@ REPAIRS: list[dict] = [
     {"id": "R7", "option": ("i1_line_interior", "along"),
      "paragraph": "I1, symmetric cases, the preamble and Case 1: an interior robot on a horizontal or vertical l",
      "change": "an interior robot on l moves along l towards m instead of stepping off l"},
-    {"id": "R8", "option": ("final_i2", "closest"),
-     "paragraph": "I2, finalisation: the interior robots of IR first",
-     "change": "the robot closest to the multiplicity moves, interior or not (as in the I1 finalisation)"},
+    {"id": "R8", "hook": ("final_select", free_step_final),
+     "paragraph": "I2 and I3, finalisation: the interior robots of IR first",
+     "change": "a robot next to the multiplicity steps onto it first, interior or not (R3 in the finalisation)"},
     {"id": "R9", "hook": ("interior_movers", blocked_case1_last),
      "also": [("unique_interior_approaches", blocked_robot_does_not_approach)],
      "paragraph": "I2 and I3, creating multiplicity, Cases 1 and 2: the interior robot(s) closest to the target move",
