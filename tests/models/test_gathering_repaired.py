@@ -172,6 +172,91 @@ def test_r6_i4_finalisation_moves_the_closest_orbit_only():
     assert r.rule == "final-I4-closest" and set(r.movers) == {(2, 0), (2, 4)}
 
 
+def test_r7_an_interior_robot_on_l_moves_along_l():
+    """Vertical axis x = 2, m = (2,1) holds a robot, k = 3 (a state of R7's configuration):
+        ..o..
+        .o.o.       paper: (2,0), interior and on l, steps off l (to (1,0) or (3,0)), and the
+        .o.o.       asymmetric rule brings it back (a fair cycle, finding F3's mechanism);
+        ..O..       repaired: it moves along l onto m and creates the multiplicity.
+        o.o.o
+    """
+    R = C("0,0 2,0 2,1 1,2 3,2 1,3 3,3 2,4 4,0")
+    six, seven = (GatheringRepairedModel({"repairs": k}).plan(R) for k in (6, 7))
+    assert six.rule == "I1-sym-robot-on-line" and six.movers == {(2, 0): [[(1, 0), (3, 0)]]}
+    assert seven.rule == "I1-sym-HV" and seven.movers == {(2, 0): [[(2, 1)]]}
+
+
+def test_r8_a_robot_next_to_the_multiplicity_steps_onto_it_first():
+    """Multiplicity on (1,1); (1,0) is next to it but on the boundary of IR (asymmetric, I2):
+        .o...
+        .o...       paper: the interior robot (2,0) moves, to (2,1) since (1,0) is occupied;
+        o....       repaired: (1,0) steps onto (1,1) first.
+        .2.oo
+        .oo..
+    """
+    R = Configuration({(1, 1): 2, (1, 0): 1, (0, 2): 1, (1, 3): 1, (1, 4): 1, (2, 0): 1, (3, 1): 1, (4, 1): 1})
+    seven, eight = (GatheringRepairedModel({"repairs": k}).plan(R) for k in (7, 8))
+    assert seven.rule == eight.rule == "final-I2" and seven.target == eight.target == (1, 1)
+    assert seven.movers == {(2, 0): [[(2, 1)], [(1, 0)]]} and eight.movers == {(1, 0): [[(1, 1)]]}
+
+
+def test_r9_a_blocked_robot_does_not_lead_the_creating_cases():
+    """I2, V_M = {(1,3), (2,2), (3,1), (4,0)}, target (3,1); interior robots (1,0) and (4,3):
+        ....o
+        ...oo       paper: (1,0), the closer (distance 3), moves, but both its steps (2,0),
+        ..o..       (1,1) hold robots: a multiplicity off the target (then a robot travels
+        .o.o.       more than k = 4); repaired: (4,3), whose step (4,2) is free, goes first.
+        ooo..
+    """
+    R = C("0,0 1,0 1,1 2,0 2,2 3,1 3,3 4,3 4,4")
+    eight, nine = (GatheringRepairedModel({"repairs": k}).plan(R) for k in (8, 9))
+    assert eight.target == nine.target == (3, 1)
+    assert eight.movers == {(1, 0): [[(2, 0)], [(1, 1)]]} and nine.movers == {(4, 3): [[(4, 2)], [(3, 3)]]}
+    # Case 2: with (4,3) gone, the unique interior robot (1,0) does not approach
+    after = C("0,0 1,0 1,1 2,0 2,2 3,1 3,3 4,2 4,4")
+    p8, p9 = (GatheringRepairedModel({"repairs": k}).plan(after) for k in (8, 9))
+    assert p8.rule.endswith("case2") and set(p8.movers) == {(1, 0)}
+    assert (1, 0) not in p9.movers
+
+
+def test_r10_an_uncontested_step_first():
+    """Multiplicity on m = (2,2), five robots at distance 3; (1,0) may hold a pending move to
+    (2,0) from an earlier look:
+        ...o.
+        o...o       (3,0) moves (minimum view).  paper: to (2,0) (minimum view), on the
+        ..2..       shortest path of (1,0) to m; repaired: to (3,1), on no other robot's
+        .....       shortest path.
+        .o.o.
+    """
+    R = Configuration({(0, 3): 1, (1, 0): 1, (3, 0): 1, (3, 4): 1, (4, 3): 1, (2, 2): 2})
+    nine, ten = (GatheringRepairedModel({"repairs": k}).plan(R) for k in (9, 10))
+    assert nine.movers == {(3, 0): [[(2, 0)], [(3, 1)]]} and ten.movers == {(3, 0): [[(3, 1)], [(2, 0)]]}
+
+
+# The motivating configuration of each change from R7 on (specs/repairs.md; the seeded 5x5 sample)
+MOTIVATING = {
+    7: "0,0 1,0 1,2 1,3 2,0 2,4 3,2 3,3 4,0",
+    8: "0,1 0,2 1,0 1,1 1,3 1,4 2,0 3,1 4,1",
+    9: "0,0 1,0 1,1 2,0 2,2 3,1 3,3 4,3 4,4",
+    10: "0,1 0,3 1,0 1,3 2,0 3,0 3,2 3,4 4,3",
+}
+
+
+@pytest.mark.parametrize("k", sorted(MOTIVATING))
+def test_each_change_repairs_its_motivating_configuration(k):
+    R = C(MOTIVATING[k])
+    assert not admits_certificate(R)
+    assert verdict(GatheringRepairedModel({"repairs": k - 1}), R) == "violation"
+    assert verdict(GatheringRepairedModel({"repairs": k}), R) == "verified"
+
+
+def test_the_five_by_three_orbit_resists():
+    """The square mechanism with the orbit further out (specs/repairs.md): still a violation."""
+    R = C("0,0 0,1 0,2 1,0 1,2 2,0 3,2 4,0 4,2")
+    assert not admits_certificate(R)
+    assert verdict(GatheringRepairedModel(), R) == "violation"
+
+
 @pytest.mark.parametrize("name", sorted(PAPER_COUNTEREXAMPLES))
 def test_paper_counterexamples_verify_under_the_repaired_model(name):
     R = C(PAPER_COUNTEREXAMPLES[name])
