@@ -132,7 +132,10 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
                  "by any algorithm and are counted apart.")
     lines.append("")
     for r in REPAIRS:
-        how = (f"option `{r['option'][0]}={r['option'][1]}`" if "option" in r else "replaces " + ", ".join(f"`{h[0]}`" for h in [r["hook"], *r.get("also", [])]))
+        if "option" in r:
+            how = f"option `{r['option'][0]}={r['option'][1]}`"
+        else:
+            how = "replaces " + ", ".join(f"`{h[0]}`" for h in [r["hook"], *r.get("also", [])])
         lines.append(f"- **{r['id']}** ({r['paragraph']}): {r['change']} ({how}).")
     lines.append("")
     steps_path = checker / STEPS_FILE
