@@ -66,3 +66,21 @@ def test_lemma_takes_a_robot_range_and_max_states():
     d = json.loads(r.output)
     assert d["robots"] == [9, 10] and d["class"] == "I4" and d["max_states"] == 50
     assert d["configurations"] == 21 and d["matching"] == 21
+
+
+def test_report_states_the_sample_and_the_state_bound(tmp_path):
+    """The md of a sampled sweep with a state bound says how many configurations were drawn
+    from how many, with which seed, and how many reached the bound (those are 'unknown')."""
+    out, md = str(tmp_path / "s.jsonl"), tmp_path / "s.md"
+    r = invoke("algorithm", "--robots", "9-10", "--box", "4", "--class", "I4", "--sample", "5", "--seed", "2",
+               "--max-states", "1", "--out", out, "--report", str(md))
+    assert r.exit_code == 0, r.output
+    lines = read_done(out)
+    unknown = sum(1 for ln in lines.values() if ln["verdict"] == "unknown")
+    head = md.read_text().splitlines()[2]
+    assert len(lines) == 5
+    assert "Sample: 5 of the 21 configurations, drawn with seed 2." in head
+    assert f"State bound: 1 per configuration ({unknown} reached it without a violation: unknown)." in head
+    plain = tmp_path / "p.md"
+    r = invoke("algorithm", "--robots", "9", "--box", "3", "--out", str(tmp_path / "p.jsonl"), "--report", str(plain))
+    assert r.exit_code == 0 and "Sample" not in plain.read_text() and "State bound" not in plain.read_text()

@@ -267,6 +267,7 @@ def sweep(robots, box: int, scheduler: str = "async", model: str = "gathering", 
         configs = configs[::stride]
     if limit is not None:
         configs = configs[:limit]
+    population = len(configs)  # before a sample is drawn
     if sample is not None:
         configs = sample_configurations(configs, sample, seed)
     enum_seconds = time.perf_counter() - t0
@@ -326,7 +327,8 @@ def sweep(robots, box: int, scheduler: str = "async", model: str = "gathering", 
                    readings_max_states=(readings_max_states or max_states) if readings == "all" else None,
                    configurations=len(configs), enumeration_seconds=round(enum_seconds, 3),
                    wall_seconds=round(wall, 3), out=out, resumed=len(done), executor=ex.label, engine=engine,
-                   sample=sample, seed=seed if sample is not None else None)
+                   sample=sample, seed=seed if sample is not None else None,
+                   population=population if sample is not None else None, max_states=max_states)
     return summary
 
 
@@ -485,6 +487,10 @@ def render_report(summary: dict) -> str:
         f"Options: {summary['options'] or 'defaults'}.  {summary['configurations']} initial configurations "
         f"(up to symmetry); wall time "
         + (f"{summary['wall_seconds']} s." if summary.get("wall_seconds") is not None else "not measured (partial run).")
+        + (f"  Sample: {summary['configurations']} of the {summary['population']} configurations, drawn with seed "
+           f"{summary['seed']}." if summary.get("sample") is not None and summary.get("population") else "")
+        + (f"  State bound: {summary['max_states']} per configuration ({summary['table'][-1]['unknown']} reached it without "
+           f"a violation: unknown)." if summary.get("max_states") not in (None, 200_000) else "")
         + (f"  Readings: every violating configuration under every combination of the options its explorations "
            f"read, each exploration bounded at {summary['readings_max_states']} states (cut short with a violation "
            f"found: violation; without: unknown)." if summary.get("readings") == "all" else ""),
