@@ -483,6 +483,10 @@ def write_report(data: dict, path: Path, findings: dict[str, str] | None = None,
             lines.append(f"As in profile `{profiles[0]}` (same verdict and counterexample, explained there): "
                          f"{', '.join(collapsed)}.")
             lines.append("")
+    if any((path.parent / "checker").glob("algorithm-*.jsonl*")):
+        from .reach import reach_section  # issue 13: every committed sweep by (robots, box), the rule coverage
+
+        lines += reach_section(path.parent)
     if any((path.parent / "checker").glob("algorithm-gathering-repaired-*.jsonl*")):
         from .repaired import repaired_section  # issue 17: the committed sweeps of the repaired model
 
