@@ -113,3 +113,22 @@ def test_every_committed_witness_fires_its_rule(committed):
         R = parse_config(w["config"])
         res = Checker(model, "async", properties=[], max_states=max(1, w.get("states") or 1)).run(R)
         assert t["rule"] in res.rule_counts, (t["rule"], w)
+
+
+def test_default_sweeps_are_the_models_own(tmp_path, monkeypatch):
+    """Without --sweep, verify coverage reads results/checker/algorithm-MODEL-n*.jsonl*: the
+    sweeps of the repaired model (another model's rules) are not counted for gathering."""
+    ch = tmp_path / "results" / "checker"
+    ch.mkdir(parents=True)
+    cfg = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+    (ch / "algorithm-gathering-n9-b3-async.jsonl").write_text(
+        json.dumps({"config": cfg, "class": "I1", "states": 2, "rules": {"gathered": 1}}) + "\n")
+    (ch / "algorithm-gathering-repaired-n9-b3-async.jsonl").write_text(
+        json.dumps({"config": cfg, "class": "I1", "states": 2, "rules": {"U-stay": 1}}) + "\n")
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner().invoke(main, ["coverage", "--no-search", "--out", str(tmp_path / "c"), "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    assert d["sweeps"] == ["results/checker/algorithm-gathering-n9-b3-async.jsonl"]
+    status = {t["rule"]: t["status"] for t in d["rules"]}
+    assert status["gathered"] == "fired" and status["U-stay"] == "not-found"

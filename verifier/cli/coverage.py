@@ -12,7 +12,7 @@ import click
 from ..report.coverage import coverage, write_coverage
 from .params import SCRATCH_DIR, UserError, parse_robots
 
-DEFAULT_SWEEPS = "results/checker/algorithm-gathering-*.jsonl*"
+DEFAULT_SWEEPS = "results/checker/algorithm-{model}-n*.jsonl*"  # the model's own sweeps (not gathering-repaired's)
 
 
 @click.command("coverage")
@@ -36,9 +36,10 @@ def coverage_cmd(sweeps, model_name, no_search, robots, boxes, samples, exhausti
                  as_json):
     """Which rules of the model the sweeps fire, with the smallest initial configuration
     firing each, the lemmas about its paragraph, and a directed search for the others."""
-    files = list(sweeps) or sorted(glob.glob(DEFAULT_SWEEPS))
+    pattern = DEFAULT_SWEEPS.format(model=model_name)
+    files = list(sweeps) or sorted(glob.glob(pattern))
     if not files:
-        raise UserError(f"no sweep file: give --sweep FILE (none matches {DEFAULT_SWEEPS})")
+        raise UserError(f"no sweep file: give --sweep FILE (none matches {pattern})")
     for f in files:
         if not os.path.isfile(f):
             raise UserError(f"no such sweep file: {f}")
