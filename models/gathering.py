@@ -139,6 +139,16 @@ UNREACHABLE_RULES: dict[str, str] = {
         "I1-C2-sub3 both robots are interior. One robot within distance 1 of two opposite boundaries (say x + y = "
         "c + k and x + y = c - k) would need 2k <= 2, i.e. k <= 1, and a diamond of radius 1 holds at most 5 "
         "robots: with n >= 6 robots the two are distinct, so Subcase 1 (at least two interior robots) holds."),
+    "I1-none": (
+        "I1 has a unique min-max node m; its MED M (radius k) is, in the coordinates u = x + y, w = x - y, the "
+        "square |u - u_m| <= k, |w - w_m| <= k, and a grid step moves a centre by 1 in u and by 1 in w. If some "
+        "boundary of M is empty and so is one of the other coordinate (two adjacent empty boundaries), every robot "
+        "has 1 to spare towards both, and the neighbour of m away from their corner is at distance <= k from every "
+        "robot: a second min-max node. If an empty boundary, say u = u_m + k, has no robot within distance 1, every "
+        "robot has u <= u_m + k - 2 (a node with u = u_m + k - 1 in M is within 1 of it), and the node with u - 2, "
+        "w unchanged (m - (1, 1)) is at distance <= k from every robot: again a second min-max node. So the "
+        "empty boundaries of M are at most the two of one coordinate, each with a robot within distance 1: four "
+        "occupied is C1, three C2, two (then opposite) C3. One of C1-C3 holds for every I1 configuration."),
     "I2-no-target": (
         "I2 is asymmetric with |V_M| >= 2: by Theorem 1 G_M is a step-graph, a disconnected step-graph or a "
         "four-cycle (the configuration claim 'theorem 1', checked by z3 up to box 17), so the shape has a rule; "

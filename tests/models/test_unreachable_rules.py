@@ -106,3 +106,58 @@ def test_i4_closest_finalisation_only_under_its_option():
     assert algorithm_class(R) == "I4"
     assert GatheringModel().plan(R).rule == "final-I4"
     assert GatheringModel({"i4_final": "closest"}).plan(R).rule == "final-I4-closest"
+
+
+_AWAY = {"UR": (-1, -1), "UL": (1, -1), "DL": (1, 1), "DR": (-1, 1)}  # from a boundary's quadrant, inwards
+
+
+def test_i1_none_steps_a_second_minmax_node():
+    """The two steps of I1-none on every configuration of 5-10 robots in the 4x4 box and every
+    MED M (centre m): an empty boundary with no robot within distance 1 makes m moved two
+    steps away from it (one diagonal step) a min-max node; two adjacent empty boundaries make
+    the neighbour of m away from their corner one."""
+    from verifier.paper.definitions import ADJACENT_PAIRS, within_distance_one_of
+
+    loose = adjacent = 0
+    for _, _, R in configurations(4, 5, 10):
+        vm = set(minmax_nodes(R))
+        k = radius(R)
+        for m in vm:
+            M = Diamond(m, k)
+            occ = {b for b in BOUNDARY_NAMES if any(v in boundary(M, b) for v in R.nodes)}
+            for b in set(BOUNDARY_NAMES) - occ:
+                if not within_distance_one_of(R, M, b):
+                    loose += 1
+                    assert (m[0] + _AWAY[b][0], m[1] + _AWAY[b][1]) in vm, (R, m, b)
+            for a, b in ADJACENT_PAIRS:
+                if a not in occ and b not in occ:
+                    adjacent += 1
+                    step = ((_AWAY[a][0] + _AWAY[b][0]) // 2, (_AWAY[a][1] + _AWAY[b][1]) // 2)
+                    assert (m[0] + step[0], m[1] + step[1]) in vm, (R, m, a, b)
+    assert loose > 100 and adjacent > 100
+
+
+def test_i1_none_never_planned():
+    """I1-none: every configuration with a unique min-max node meets C1, C2 or C3 on its MED,
+    and the model never plans I1-none: all configurations of 5-10 robots in the 4x4 box, and
+    2000 seeded diamond-shaped ones of 9-12 robots in boxes 6-8 (robots on the boundaries of a
+    diamond, at most two inside: the shapes closest to failing the conditions)."""
+    import random
+
+    from verifier.paper.definitions import condition_c1
+    from verifier.report.coverage import diamond_sample
+
+    model = GatheringModel()
+    rng = random.Random(5)
+    samples = [diamond_sample(9 + i % 4, 6 + i % 3, rng) for i in range(2000)]
+    unique = 0
+    for R in [R for _, _, R in configurations(4, 5, 10)] + [R for R in samples if R is not None]:
+        vm = minmax_nodes(R)
+        if len(vm) != 1:
+            continue
+        unique += 1
+        M = Diamond(vm[0], radius(R))
+        assert condition_c1(R, M) or condition_c2(R, M) or condition_c3(R, M), R
+        if configuration_class(R) == "I1":
+            assert model.plan(R).rule != "I1-none", R
+    assert unique > 1000

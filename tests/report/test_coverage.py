@@ -132,3 +132,25 @@ def test_default_sweeps_are_the_models_own(tmp_path, monkeypatch):
     assert d["sweeps"] == ["results/checker/algorithm-gathering-n9-b3-async.jsonl"]
     status = {t["rule"]: t["status"] for t in d["rules"]}
     assert status["gathered"] == "fired" and status["U-stay"] == "not-found"
+
+
+def test_diamond_samples_are_in_the_box_and_seeded():
+    a = [cv.diamond_sample(n, b, random.Random(4)) for n in (9, 12) for b in (5, 6, 8)]
+    assert a == [cv.diamond_sample(n, b, random.Random(4)) for n in (9, 12) for b in (5, 6, 8)]
+    for R, (n, b) in zip(a, [(n, b) for n in (9, 12) for b in (5, 6, 8)]):
+        if R is not None:
+            assert R.n == n and all(0 <= x < b and 0 <= y < b for x, y in R.nodes)
+
+
+def test_directed_search_finds_i1_c2_sub2_by_diamond_samples():
+    """C2 with a single interior robot: nine robots on three boundaries of a diamond of
+    radius 3 and one next to the fourth (box 6); the diamond samples reach it, and the
+    checker fires it from that configuration's initial state."""
+    model = GatheringModel()
+    hand = parse_config("0,3 1,2 2,1 -1,2 -2,1 -3,0 -2,-1 -1,-2 2,0")
+    assert configuration_class(hand) == "I1" and model.plan(hand).rule == "I1-C2-sub2"
+    hits, stages, why = cv.directed_search(["I1-C2-sub2"], model, robots=(9, 9), boxes=(6, 6), samples=400, seed=1)
+    assert why == "every rule found", stages
+    assert stages[-1].method == "diamond-sample"
+    R = parse_config(hits["I1-C2-sub2"]["config"])
+    assert cv.rule_fires(model, R, "I1-C2-sub2", max_states=1)

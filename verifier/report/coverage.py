@@ -206,6 +206,51 @@ def boundary_sample(n: int, box: int, rng: random.Random, cls: str | None = None
     return Configuration(pick)
 
 
+def diamond_sample(n: int, box: int, rng: random.Random) -> Configuration | None:
+    """A random configuration of n robots in the box on a diamond M (a random centre and
+    radius k, a corner of M at most one step outside the box): the robots on three or four of
+    its boundaries (a corner counts for both of its boundaries; only the nodes inside the box)
+    and 0, 1 or 2 on its co-boundary (distance k - 1 from the centre), next to the empty
+    boundary when there is one.  These are the
+    shapes of the I1 Subcases 2-3 of Cases 1-2 (one or no interior robot), which
+    :func:`boundary_sample` (a random rotated rectangle, seldom a diamond) rarely draws."""
+    from ..paper.definitions import BOUNDARY_NAMES, Diamond, boundary, co_boundary_side
+
+    def inside(cells):
+        return sorted(c for c in cells if 0 <= c[0] < box and 0 <= c[1] < box)
+
+    for _ in range(20):
+        k = rng.randint(2, max(2, box - 2))
+        if box - k < k - 1:
+            continue
+        cx, cy = rng.randint(k - 1, box - k), rng.randint(k - 1, box - k)  # a corner may stick out by one
+        M = Diamond((cx, cy), k)
+        empty = rng.choice((None,) + tuple(BOUNDARY_NAMES))
+        sides = [s for s in BOUNDARY_NAMES if s != empty]
+        edge = inside(set().union(*(boundary(M, s) for s in sides)) - (boundary(M, empty) if empty else set()))
+        ring = inside(co_boundary_side(M, empty) if empty else
+                      {v for v in ((cx + a, cy + b) for a in range(-k, k + 1) for b in range(-k, k + 1))
+                       if abs(v[0] - cx) + abs(v[1] - cy) == k - 1})
+        if any(not (boundary(M, s) & set(edge)) for s in sides):
+            continue
+        j = rng.choice((0, 1, 1, 2)) if empty is None else rng.choice((1, 1, 2))
+        j = min(j, len(ring))
+        if len(edge) + j < n or n - j < len(sides):
+            continue
+        pick = rng.sample(ring, j)
+        # one robot on each remaining boundary first, so that exactly those boundaries are occupied
+        for s in sides:
+            own = sorted(boundary(M, s) & set(edge))
+            if not (set(pick) & set(own)):
+                pick.append(rng.choice(own))
+        rest = [c for c in edge if c not in pick]
+        if len(pick) > n or len(rest) < n - len(pick):
+            continue
+        pick += rng.sample(rest, n - len(pick))
+        return Configuration(pick)
+    return None
+
+
 CLASS_ORDER = ("I1", "I2", "I3", "I4", "U")
 
 
@@ -226,7 +271,8 @@ def directed_search(missing: Iterable[str], model, robots=(9, 12), boxes=(4, 8),
     rule (see the module docstring), in the order: robots, then box, then class (the class
     of the rule's prefix): the configurations of the class exhaustively when there are at
     most ``exhaustive_limit`` of them (built from orbits for I3, I4), then ``samples``
-    boundary-crowding samples (:func:`boundary_sample`, seeded) and ``samples`` uniform ones.
+    boundary-crowding samples (:func:`boundary_sample`, seeded), for I1 ``samples`` diamond
+    samples (:func:`diamond_sample`), and ``samples`` uniform ones.
     Returns (hits: rule -> witness, the stages looked at, why the search stopped)."""
     todo = {r for r in missing if rule_class(r) in CLASS_ORDER}
     hits: dict[str, dict] = {}
@@ -272,13 +318,15 @@ def directed_search(missing: Iterable[str], model, robots=(9, 12), boxes=(4, 8),
                     stages.append(st)
                 if complete or not any(rule_class(r) == cls for r in todo):
                     continue
-                for method in ("boundary-sample", "uniform-sample"):
+                methods = ("boundary-sample",) + (("diamond-sample",) if cls == "I1" else ()) + ("uniform-sample",)
+                for method in methods:
                     t0 = time.time()
                     st = Stage(n, box, cls, method)
                     cells = [(x, y) for x in range(box) for y in range(box)]
                     for _ in range(samples):
-                        if method == "boundary-sample":
-                            R = boundary_sample(n, box, rng, cls)
+                        if method in ("boundary-sample", "diamond-sample"):
+                            R = (boundary_sample(n, box, rng, cls) if method == "boundary-sample"
+                                 else diamond_sample(n, box, rng))
                             if R is None:
                                 continue
                         else:
