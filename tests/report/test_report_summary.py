@@ -94,6 +94,23 @@ def test_the_committed_box5_run_of_lemma_40_is_reread_and_replayed():
     assert x["replay"].startswith("lemma 40 violation confirmed")
 
 
+def test_the_committed_box5_run_of_lemma_28_is_reread_and_replayed():
+    """Lemma 28 at box 5: the trace's C(0) is I2 with a disconnected step-graph of 3 min-max
+    nodes (odd), and after the first move V_M has 4 nodes and another target is computed."""
+    from verifier.paper.configuration import Configuration
+    from verifier.paper.definitions import gm_class, minmax_nodes
+
+    (run,) = [r for r in load_extra_runs() if r["claim"] == "lemma 28"]
+    x = reread_extra_run(run)
+    assert (x["verdict"], x["box"], x["robots"]) == ("counterexample", 5, [9, 9])
+    assert x["replay"].startswith("lemma 28 violation confirmed")
+    R = Configuration([tuple(p) for p in x["counterexample_robots"]])
+    assert gm_class(R) == "disconnected-step" and len(minmax_nodes(R)) == 3
+    trace = json.loads((ROOT / run["file"]).read_text())
+    after = Configuration([tuple(p) for p in trace["events"][-1]["configuration"]])
+    assert len(minmax_nodes(after)) == 4
+
+
 def test_a_committed_run_that_does_not_check_out_is_unknown(tmp_path):
     trace = json.loads((ROOT / LEMMA40).read_text())
     base = {"claim": "lemma 40", "robots": 9, "box": 5, "scheduler": "async", "model": "gathering",
