@@ -104,14 +104,18 @@ def test_the_committed_table_lists_every_rule(committed):
 def test_every_committed_witness_fires_its_rule(committed):
     """Each fired or found rule: the checker run from its witness (what verify run does) has
     the rule in its rule coverage.  A rule found by the search fires in C(0) itself, so its
-    initial state suffices; a sweep's witness is explored in full (its recorded states)."""
+    initial state suffices; a sweep's witness is explored in full (its recorded states) by the
+    fast engine, the default of verify run (a sweep by the reference engine records at least as
+    many states: its travel counters only add states)."""
+    from verifier.modelcheck.select import make_checker
+
     model = GatheringModel()
     for t in committed["rules"]:
         if t["status"] not in ("fired", "found"):
             continue
         w = t["witness"]
         R = parse_config(w["config"])
-        res = Checker(model, "async", properties=[], max_states=max(1, w.get("states") or 1)).run(R)
+        res = make_checker("fast", model, "async", properties=[], max_states=max(1, w.get("states") or 1)).run(R)
         assert t["rule"] in res.rule_counts, (t["rule"], w)
 
 
