@@ -13,8 +13,9 @@ from verifier.report.reach import describe_file, extent, reach_section, sweep_fi
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def line(config, verdict):
-    return {"config": config, "class": "I1", "verdict": verdict, "violations": {}, "states": 3}
+def line(config, verdict, rules=None, violations=None):
+    return {"config": config, "class": "I1", "verdict": verdict, "violations": violations or {}, "states": 3,
+            "rules": rules or {}}
 
 
 A9 = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
@@ -36,14 +37,15 @@ def fixture(tmp_path: Path) -> Path:
     ch.mkdir()
     # exhaustive, with its md (robots, box, class from the md's first line)
     write(ch / "algorithm-gathering-n9-10-b4-async-I1.jsonl",
-          [line(A9, "verified"), line(B9, "violation"), line(C10, "unknown")], torn=True)
+          [line(A9, "verified", {"gathered": 1}), line(B9, "violation", {"I1-C1-sub1": 2}, {"gathering": ["dead-end"]}),
+           line(C10, "unknown")], torn=True)
     (ch / "algorithm-gathering-n9-10-b4-async-I1.md").write_text(
         "# verify algorithm --robots 9-10 --box 4 --class I1 --scheduler async --model gathering\n\n"
         "Options: defaults.  3 initial configurations (up to symmetry); wall time 1.0 s.  State bound: 50 per "
         "configuration (1 reached it without a violation: unknown).\n")
     # a sample named by its file only (no md), gzipped
-    write(ch / "algorithm-gathering-n9-b5-sample2-seed7-async.jsonl.gz", [line(A9, "verified"), line(B9, "verified")],
-          gz=True)
+    write(ch / "algorithm-gathering-n9-b5-sample2-seed7-async.jsonl.gz",
+          [line(A9, "verified", {"gathered": 1, "I4-create": 3}), line(B9, "verified", {"I1-C1-sub1": 1})], gz=True)
     # a sample whose md gives the population
     write(ch / "algorithm-gathering-repaired-n9-b5-async-sample3-seed1.jsonl", [line(A9, "verified")])
     (ch / "algorithm-gathering-repaired-n9-b5-async-sample3-seed1.md").write_text(
@@ -51,7 +53,8 @@ def fixture(tmp_path: Path) -> Path:
         "Options: defaults.  3 initial configurations (up to symmetry); wall time 1.0 s.  Sample: 3 of the 900 "
         "configurations, drawn with seed 1.\n")
     # a partial run
-    write(ch / "algorithm-gathering-n9-b5-ssync.jsonl", [line(B9, "violation")])
+    write(ch / "algorithm-gathering-n9-b5-ssync.jsonl",
+          [line(B9, "violation", {"gathered": 1}, {"gathering": ["dead-end"], "optimality": ["state"]})])
     (ch / "algorithm-gathering-n9-b5-ssync.md").write_text(
         "# verify algorithm --robots 9 --box 5 --scheduler ssync --model gathering\n\n"
         "Options: defaults.  40 initial configurations (up to symmetry); wall time not measured (partial run).\n\n"
@@ -96,10 +99,11 @@ def test_section_text_from_made_up_files(tmp_path):
     d = fixture(tmp_path)
     text = "\n".join(reach_section(d))
     assert text.startswith("## Section 4 by (robots, box)")
-    assert ("| gathering | 9-10 | 4 | I1 | async | 3 | 1 | 1 | 1 | 50 | exhaustive | fails | "
+    assert ("| gathering | 9-10 | 4 | I1 | async | 3 | 1 | 1 | 1 | 50 | exhaustive | fails | gathering 1 | - | "
             "`checker/algorithm-gathering-n9-10-b4-async-I1.jsonl` |") in text
-    assert "| gathering | 9 | 5 | all | async | 2 | 2 | 0 | 0 | 200000 | sample of 2, seed 7 | no violation in the sample |" in text
-    assert "| PARTIAL: 1 of 40 | fails |" in text
+    assert ("| gathering | 9 | 5 | all | async | 2 | 2 | 0 | 0 | 200000 | sample of 2, seed 7 | "
+            "no violation in the sample | - | `I4-create` |") in text
+    assert "| PARTIAL: 1 of 40 | fails | gathering 1, optimality 1 | none |" in text
     assert "## Rule coverage of Section 4" in text
     assert "4 rules: 1 fired in the sweeps, 1 found by the directed search" in text
     assert f"| `I1-C2-sub2` | found by the directed search | `{B9}` (9, 4) | - |" in text

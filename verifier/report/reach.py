@@ -86,15 +86,34 @@ def describe_file(path: Path) -> dict:
         if t := TOTAL_RE.search(text):
             row["total"] = int(t[1])
     counts = {"configurations": 0, "verified": 0, "violation": 0, "incomplete": 0}
-    ns = set()
+    ns, rules, props = set(), set(), {}
     for ln in _lines(path):
         counts["configurations"] += 1
         v = ln.get("verdict")
         counts["violation" if v == "violation" else "verified" if v == "verified" else "incomplete"] += 1
         ns.add(len(str(ln.get("config", "")).split()))
+        rules.update(ln.get("rules") or {})
+        for p in ln.get("violations") or {}:
+            props[p] = props.get(p, 0) + 1
     row.update(counts)
     row["robots_seen"] = sorted(ns)
+    row["rules"] = sorted(rules)
+    row["properties"] = dict(sorted(props.items()))
     return row
+
+
+def new_rules(rows: list[dict]) -> dict[str, list[str] | None]:
+    """For each row (by file): the rules that fire in it and in no file of the same model at a
+    smaller box (None for the model's smallest box: nothing to compare with)."""
+    out: dict[str, list[str] | None] = {}
+    for r in rows:
+        smaller = [x for x in rows if x["model"] == r["model"] and x["box"] < r["box"]]
+        if not smaller:
+            out[r["file"]] = None
+            continue
+        seen = set().union(*(set(x["rules"]) for x in smaller))
+        out[r["file"]] = [x for x in r["rules"] if x not in seen]
+    return out
 
 
 def extent(row: dict) -> str:
@@ -143,13 +162,20 @@ def reach_section(results_dir: Path | str = "results") -> list[str]:
             "some execution breaks a property (gathering, optimality, never-U, multiplicity); *incomplete* when "
             "its exploration reached the state bound without a violation. *fails*: some configuration is "
             "violated; *holds*: every configuration of the box (and class) verified.", "",
+            "*violated properties*: configurations violating each property; *new rules*: the rules of the model "
+            "that fire in the file and in no file of the same model at a smaller box ('-' at the smallest box).", "",
             "| model | robots | box | class | scheduler | configurations | verified | violated | incomplete | "
-            "state bound | extent | verdict | file |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            "state bound | extent | verdict | violated properties | new rules | file |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    fresh = new_rules(rows)
     for r in rows:
+        props = ", ".join(f"{p} {n}" for p, n in r["properties"].items()) or "-"
+        new = fresh[r["file"]]
+        new_text = "-" if new is None else (", ".join(f"`{x}`" for x in new) or "none")
         out.append(f"| {r['model']} | {r['robots']} | {r['box']} | {r['cls'] or 'all'} | {r['scheduler']} | "
                    f"{r['configurations']} | {r['verified']} | {r['violation']} | {r['incomplete']} | "
-                   f"{r['max_states'] or 200000} | {extent(r)} | {_verdict(r)} | `checker/{r['file']}` |")
+                   f"{r['max_states'] or 200000} | {extent(r)} | {_verdict(r)} | {props} | {new_text} | "
+                   f"`checker/{r['file']}` |")
     out.append("")
     return out + coverage_lines(checker)
 
