@@ -104,12 +104,57 @@ def test_the_committed_table_lists_every_rule(committed):
 def test_every_committed_witness_fires_its_rule(committed):
     """Each fired or found rule: the checker run from its witness (what verify run does) has
     the rule in its rule coverage.  A rule found by the search fires in C(0) itself, so its
-    initial state suffices; a sweep's witness is explored in full (its recorded states)."""
+    initial state suffices; a sweep's witness is explored in full (its recorded states) by the
+    fast engine, the default of verify run (a sweep by the reference engine records at least as
+    many states: its travel counters only add states)."""
+    from verifier.modelcheck.select import make_checker
+
     model = GatheringModel()
     for t in committed["rules"]:
         if t["status"] not in ("fired", "found"):
             continue
         w = t["witness"]
         R = parse_config(w["config"])
-        res = Checker(model, "async", properties=[], max_states=max(1, w.get("states") or 1)).run(R)
+        res = make_checker("fast", model, "async", properties=[], max_states=max(1, w.get("states") or 1)).run(R)
         assert t["rule"] in res.rule_counts, (t["rule"], w)
+
+
+def test_default_sweeps_are_the_models_own(tmp_path, monkeypatch):
+    """Without --sweep, verify coverage reads results/checker/algorithm-MODEL-n*.jsonl*: the
+    sweeps of the repaired model (another model's rules) are not counted for gathering."""
+    ch = tmp_path / "results" / "checker"
+    ch.mkdir(parents=True)
+    cfg = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+    (ch / "algorithm-gathering-n9-b3-async.jsonl").write_text(
+        json.dumps({"config": cfg, "class": "I1", "states": 2, "rules": {"gathered": 1}}) + "\n")
+    (ch / "algorithm-gathering-repaired-n9-b3-async.jsonl").write_text(
+        json.dumps({"config": cfg, "class": "I1", "states": 2, "rules": {"U-stay": 1}}) + "\n")
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner().invoke(main, ["coverage", "--no-search", "--out", str(tmp_path / "c"), "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    assert d["sweeps"] == ["results/checker/algorithm-gathering-n9-b3-async.jsonl"]
+    status = {t["rule"]: t["status"] for t in d["rules"]}
+    assert status["gathered"] == "fired" and status["U-stay"] == "not-found"
+
+
+def test_diamond_samples_are_in_the_box_and_seeded():
+    a = [cv.diamond_sample(n, b, random.Random(4)) for n in (9, 12) for b in (5, 6, 8)]
+    assert a == [cv.diamond_sample(n, b, random.Random(4)) for n in (9, 12) for b in (5, 6, 8)]
+    for R, (n, b) in zip(a, [(n, b) for n in (9, 12) for b in (5, 6, 8)]):
+        if R is not None:
+            assert R.n == n and all(0 <= x < b and 0 <= y < b for x, y in R.nodes)
+
+
+def test_directed_search_finds_i1_c2_sub2_by_diamond_samples():
+    """C2 with a single interior robot: nine robots on three boundaries of a diamond of
+    radius 3 and one next to the fourth (box 6); the diamond samples reach it, and the
+    checker fires it from that configuration's initial state."""
+    model = GatheringModel()
+    hand = parse_config("0,3 1,2 2,1 -1,2 -2,1 -3,0 -2,-1 -1,-2 2,0")
+    assert configuration_class(hand) == "I1" and model.plan(hand).rule == "I1-C2-sub2"
+    hits, stages, why = cv.directed_search(["I1-C2-sub2"], model, robots=(9, 9), boxes=(6, 6), samples=400, seed=1)
+    assert why == "every rule found", stages
+    assert stages[-1].method == "diamond-sample"
+    R = parse_config(hits["I1-C2-sub2"]["config"])
+    assert cv.rule_fires(model, R, "I1-C2-sub2", max_states=1)
