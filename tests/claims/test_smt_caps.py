@@ -200,9 +200,25 @@ def _start(args, cwd):
                             env=env)
 
 
+_IMPORT_SECONDS: list = []
+
+
+def _startup_seconds() -> float:
+    """How long the command takes to import here and now (the machine may be loaded): a
+    signal sent before the imports end interrupts them, before the command's own handler is
+    installed, which is not what these tests are about."""
+    if not _IMPORT_SECONDS:
+        t = time.monotonic()
+        subprocess.run([sys.executable, "-c", "import verifier.cli"], cwd=ROOT, check=True,
+                       env=dict(os.environ, PYTHONPATH=str(ROOT)))
+        _IMPORT_SECONDS.append(time.monotonic() - t)
+    return _IMPORT_SECONDS[0]
+
+
 def _interrupt(proc, after_line: str | None = None, after: float = 3.0, limit: float = 240.0) -> tuple[int, str, str, float]:
-    """Wait for a stdout line containing ``after_line`` (or ``after`` seconds), send SIGINT,
-    and return (exit status, stdout, stderr, seconds from the signal to the exit)."""
+    """Wait for a stdout line containing ``after_line`` (or ``after`` seconds, and at least
+    twice the command's start-up time plus one second), send SIGINT, and return (exit status,
+    stdout, stderr, seconds from the signal to the exit)."""
     out = []
     if after_line is not None:
         t0 = time.monotonic()
@@ -214,7 +230,7 @@ def _interrupt(proc, after_line: str | None = None, after: float = 3.0, limit: f
             if after_line in line:
                 break
     else:
-        time.sleep(after)
+        time.sleep(max(after, 2 * _startup_seconds() + 1.0))
     proc.send_signal(signal.SIGINT)
     t = time.monotonic()
     rest, err = proc.communicate(timeout=60)
