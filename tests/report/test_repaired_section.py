@@ -98,3 +98,33 @@ def test_write_report_appends_the_section_when_a_repaired_sweep_is_committed(tmp
     write_report({"records": []}, tmp_path / "REPORT.md")
     text = (tmp_path / "REPORT.md").read_text(encoding="utf-8")
     assert "\n## A repaired algorithm\n" in text and "| I2 | 1 | not run | 1 | 0 | 0 |" in text
+
+
+def test_partial_repaired_sweep_is_said_and_compared_on_its_own_configurations(tmp_path):
+    """A full-box sweep of the repaired model that did not finish: the section says PARTIAL with
+    the box's count, and the paper's column counts only the configurations the repaired file has."""
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    other = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3"
+    write(checker / "algorithm-gathering-n9-b4-async.jsonl",
+          [line(FREE_I1, "I1", "violation", {"gathering": ["dead-end"]}),
+           line(other, "I1", "violation", {"multiplicity": ["state"]})])
+    (checker / "algorithm-gathering-repaired-n9-b4-async.md").write_text("Options: defaults.  2 initial configurations",
+                                                                       encoding="utf-8")
+    write(checker / "algorithm-gathering-repaired-n9-b4-async.jsonl",
+          [line(FREE_I1, "I1", "violation", {"gathering": ["dead-end"]})])
+    text = "\n".join(repaired_section(tmp_path))
+    assert "PARTIAL: 1 of 2 configurations" in text
+    assert "| all | 1 | 1 | 0 | 1 | 0 |" in text  # the paper's violation on `other` is not counted
+
+
+def test_the_list_of_resisting_configurations_is_capped(tmp_path):
+    from verifier.report import repaired
+
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    many = [line(f"0,0 0,1 {x},5", "I1", "violation", {"gathering": ["dead-end"]}) for x in range(repaired.MAX_LISTED + 3)]
+    write(checker / "algorithm-gathering-repaired-n3-b6-async.jsonl", many)
+    text = "\n".join(repaired_section(tmp_path))
+    assert text.count("(I1, violation: gathering (dead-end))") == repaired.MAX_LISTED
+    assert "- and 3 more (every one in the sweep file)" in text

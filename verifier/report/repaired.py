@@ -110,9 +110,24 @@ def sweep_table(paper: list[dict] | None, repaired: list[dict]) -> list[str]:
     return rows
 
 
+MAX_LISTED = 30
+"""At most this many still-violating configurations are listed per sweep (the smallest first)."""
+
+
+def _box_total(checker: Path, sweep: Path) -> int | None:
+    """The number of initial configurations of the sweep's box, from the first line of its table
+    (``N initial configurations``), or None."""
+    md = sweep.with_name(sweep.name.split(".jsonl")[0] + ".md")
+    if not md.exists() or "-sample" in sweep.name:
+        return None
+    m = re.search(r"(\d+) initial configurations", md.read_text(encoding="utf-8"))
+    return int(m.group(1)) if m else None
+
+
 def _violations(lines: list[dict]) -> list[str]:
+    """The configurations that do not verify, the fewest states first (then by key)."""
     out = []
-    for line in lines:
+    for line in sorted(lines, key=lambda ln: (ln.get("states", 0), ln["config"])):
         if line["verdict"] != "verified":
             props = ", ".join(f"{p} ({'/'.join(k)})" for p, k in sorted(line.get("violations", {}).items()))
             out.append(f"`{line['config']}` ({line['class']}, {line['verdict']}: {props or 'no property'})")
@@ -170,13 +185,19 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         rep_all = read_lines(sweeps[key])
         rep, rep_cert = split_by_certificate(rep_all)
         paper_path = sweeps.get(("gathering", n, box, sample))
-        paper = split_by_certificate(read_lines(paper_path))[0] if paper_path else None
+        paper = None
+        if paper_path:  # the paper's model on the same configurations (all of them when both are complete)
+            done = {ln["config"] for ln in rep}
+            paper = [ln for ln in read_lines(paper_path) if ln["config"] in done]
         m = re.match(r"-sample(\d+)-seed(\d+)", sample)
         what = f"{n} robots, {box}x{box} box" + (f", a seeded sample of {m.group(1)} (seed {m.group(2)})" if m else "")
         lines.append(f"### {what} (ASYNC)")
         lines.append("")
+        total = _box_total(checker, sweeps[key])
+        partial = (f" PARTIAL: {len(rep_all)} of {total} configurations (the sweep is resumable with `--resume`); "
+                   "the paper's column counts the same configurations." if total and len(rep_all) < total else "")
         lines.append(f"`checker/{sweeps[key].name}`: {len(rep_all)} initial configurations, {len(rep_cert)} with a "
-                     f"certificate (excluded), {len(rep)} in the domain."
+                     f"certificate (excluded), {len(rep)} in the domain." + partial
                      + ("" if paper_path else " The paper's model was not swept here."))
         lines.append("")
         lines += sweep_table(paper, rep)
@@ -186,7 +207,9 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
             lines.append("Configurations of the domain on which the repaired model still violates a property "
                          "(why they resist: `specs/repairs.md`, \"What resists\"):")
             lines.append("")
-            lines += [f"- {b}" for b in bad]
+            lines += [f"- {b}" for b in bad[:MAX_LISTED]]
+            if len(bad) > MAX_LISTED:
+                lines.append(f"- and {len(bad) - MAX_LISTED} more (every one in the sweep file)")
         else:
             lines.append("No configuration of the domain violates a property under the repaired model.")
         lines.append("")
