@@ -60,7 +60,9 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, 
 
         def on_record(rec):
             progress.advance(task)
-            more = "".join(f"; box {x['box']} (committed run): {x['verdict']}" for x in rec.get("extra_runs") or [])
+            more = "".join(f"; box {x['box']} ({'re-run' if x.get('source') == 're-run' else 'committed run'}"
+                           f"{', ' + x['method'] if '(async' not in (x.get('method') or '(async') else ''}): {x['verdict']}"
+                           for x in rec.get("extra_runs") or [])
             if rec.get("beside"):
                 more += f"; liveness ({rec['beside']['property']}): {rec['beside']['verdict']}"
             progress.line(f"{rec['id']:<30} {rec['verdict']:<15} {rec['seconds']:>8.2f}s  {rec['method']}{more}")
