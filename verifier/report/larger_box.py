@@ -17,9 +17,9 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from ..claims.dispatch import mer_side as dispatch_mer_side
 from ..modelcheck.sweep import PROPS, read_done
 from ..paper.configuration import parse_config
-from ..paper.grid import bounding_box
 
 SWEEP_FILE = "algorithm-gathering-n9-b{box}-async.jsonl"
 
@@ -33,9 +33,8 @@ def sweep_file(checker_dir: Path, box: int) -> Path | None:
 
 
 def mer_side(config: str) -> int:
-    """The side of the smallest square box holding the configuration."""
-    x0, y0, x1, y1 = bounding_box(parse_config(config).nodes)
-    return max(x1 - x0, y1 - y0) + 1
+    """The side of the smallest square box holding the configuration (given by its key)."""
+    return dispatch_mer_side(parse_config(config))
 
 
 def _violated(line: dict) -> set[str]:
