@@ -407,6 +407,22 @@ def coverage(sweeps: list[str], model_name: str = "gathering", options: dict | N
             "counts": counts, "every_paragraph": list(EVERY_PARAGRAPH), "search": search_info}
 
 
+def never_fired_notes(cov: dict, heading: str) -> list[str]:
+    """Markdown lines: under ``heading``, each rule of the coverage document ``cov`` that never
+    fired, with its argument (unreachable) or the bound searched and why the search stopped."""
+    notes = [t for t in cov["rules"] if t["status"] in ("unreachable", "not-found")]
+    if not notes:
+        return []
+    out = ["", heading, ""]
+    for t in notes:
+        if t["status"] == "unreachable":
+            out.append(f"- `{t['rule']}`, unreachable: {t['argument']}")
+        else:
+            s = t.get("searched") or {}
+            out.append(f"- `{t['rule']}`, not found: searched {s.get('bound', '?')}; stopped: {s.get('stopped', '?')}.")
+    return out
+
+
 STATUS_WORDS = {
     "fired": "fired in a sweep",
     "found": "found by the directed search (fires in C(0))",
@@ -437,15 +453,7 @@ def render_coverage(cov: dict, command: str = "") -> str:
         wit = f"`{w['config']}` ({w['robots']}, {w['box']})" if w else "-"
         out.append(f"| `{t['rule']}` | {STATUS_WORDS[t['status']]} | {t['configurations']} | {t['states']} | {wit} | "
                    f"{t['paragraph']} | {', '.join(t['lemmas']) or '-'} |")
-    notes = [t for t in cov["rules"] if t["status"] in ("unreachable", "not-found")]
-    if notes:
-        out += ["", "## Rules that never fired", ""]
-        for t in notes:
-            if t["status"] == "unreachable":
-                out.append(f"- `{t['rule']}`, unreachable: {t['argument']}")
-            else:
-                s = t["searched"]
-                out.append(f"- `{t['rule']}`, not found: searched {s['bound']}; stopped: {s['stopped']}.")
+    out += never_fired_notes(cov, "## Rules that never fired")
     s = cov.get("search")
     if s:
         out += ["", "## Directed search", "",

@@ -19,7 +19,6 @@ Both say so, instead of failing, when the files are missing.
 
 from __future__ import annotations
 
-import gzip
 import json
 import re
 from pathlib import Path
@@ -43,15 +42,9 @@ def sweep_files(checker_dir: Path) -> list[Path]:
 
 
 def _lines(path: Path):
-    opener = gzip.open if path.name.endswith(".gz") else open
-    with opener(path, "rt", encoding="utf-8") as fh:
-        for raw in fh:
-            raw = raw.strip()
-            if raw:
-                try:
-                    yield json.loads(raw)
-                except json.JSONDecodeError:  # a line torn by an interruption
-                    continue
+    from .coverage import read_lines  # a torn last line (an interrupted sweep) is skipped
+
+    return read_lines(str(path))
 
 
 def _md_of(path: Path) -> Path:
@@ -203,14 +196,8 @@ def coverage_lines(checker_dir: Path) -> list[str]:
         wit = f"`{w['config']}` ({w['robots']}, {w['box']})" if w else "-"
         out.append(f"| `{t['rule']}` | {STATUS.get(t['status'], t['status'])} | {wit} | "
                    f"{', '.join(t.get('lemmas') or []) or '-'} |")
-    notes = [t for t in cov["rules"] if t["status"] in ("unreachable", "not-found")]
-    if notes:
-        out += ["", "Rules that never fired:", ""]
-        for t in notes:
-            if t["status"] == "unreachable":
-                out.append(f"- `{t['rule']}`, unreachable: {t['argument']}")
-            else:
-                s = t.get("searched") or {}
-                out.append(f"- `{t['rule']}`, not found: searched {s.get('bound', '?')}; stopped: {s.get('stopped', '?')}.")
+    from .coverage import never_fired_notes
+
+    out += never_fired_notes(cov, "Rules that never fired:")
     out.append("")
     return out
