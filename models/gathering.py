@@ -855,7 +855,6 @@ class GatheringModel:
         self.options = resolve_options(options, self.OPTIONS, self.name)
         self._plans: dict[tuple, Plan] = {}
         self._decisions: dict = {}
-        self._canon: dict = {}
         self._canon_all: dict = {}
         self._cleared = False
 
@@ -910,21 +909,27 @@ class GatheringModel:
             self._decisions[snapshot.cells] = dec
         return dec
 
-    def _canonical_cells(self, cells) -> tuple:
-        """:func:`canonical_cells`, memoised up to translation: the snapshots that the robots of
-        one configuration take in one frame are translates of each other, with the same g and
-        key; only t moves with the translation (cells = shifted + m, so t = t0 - g(m))."""
+    def _canonical_all(self, cells) -> tuple:
+        """``(m, minimisers, key)``: :func:`canonical_cells_all` of the cells shifted by
+        ``-m`` (m: their least x and least y), memoised up to translation.  The snapshots that
+        the robots of one configuration take in one frame are translates of each other, with
+        the same symmetries and key; only the translations move: cells = shifted + m, so for
+        each (g, t0) of the shifted cells, t = t0 - g(m)."""
         mx = min(c[0] for c in cells)
         my = min(c[1] for c in cells)
-        shifted = frozenset((x - mx, y - my, lam) for x, y, lam in cells)
-        hit = self._canon.get(shifted)
+        shifted = tuple(sorted((x - mx, y - my, lam) for x, y, lam in cells))
+        hit = self._canon_all.get(shifted)
         if hit is None:
-            if len(self._canon) > 400_000:
-                self._canon.clear()
-            hit = canonical_cells(shifted)
-            self._canon[shifted] = hit
-        g, t0, key = hit
-        gx, gy = g((mx, my))
+            if len(self._canon_all) > 400_000:
+                self._canon_all.clear()
+            hit = self._canon_all[shifted] = canonical_cells_all(shifted)
+        return (mx, my), hit[0], hit[1]
+
+    def _canonical_cells(self, cells) -> tuple:
+        """:func:`canonical_cells` (g, t, key), memoised up to translation (:meth:`_canonical_all`)."""
+        m, minimisers, key = self._canonical_all(cells)
+        g, t0 = minimisers[0]
+        gx, gy = g(m)
         return g, (t0[0] - gx, t0[1] - gy), key
 
     def _compute(self, snapshot: Snapshot) -> Decision:
@@ -943,17 +948,7 @@ class GatheringModel:
         the canonical key; the symmetries h with h(rel) least give, for F(rel), exactly the
         g = h F^-1 with g(F(rel)) least, with the same translation.  :func:`canonical_cells`
         takes the first such g in SYMMETRIES order; so does this."""
-        # memoised up to translation, as in _canonical_cells: the robots of one configuration
-        # see translates of one view, with the same minimisers h and key; t moves with it
-        mx = min(c[0] for c in rel)
-        my = min(c[1] for c in rel)
-        shifted = tuple((x - mx, y - my, lam) for x, y, lam in rel)
-        hit = self._canon_all.get(shifted)
-        if hit is None:
-            if len(self._canon_all) > 400_000:
-                self._canon_all.clear()
-            hit = self._canon_all[shifted] = canonical_cells_all(shifted)
-        minimisers, key = hit
+        m, minimisers, key = self._canonical_all(rel)
         plan = self._canonical_plan(key)
         out = []
         for a, b, c, d in frames:
@@ -964,7 +959,7 @@ class GatheringModel:
                 if best is None or g[0] < best[0][0]:
                     best = (g, h, t0)
             (_, g), h, t0 = best
-            hx, hy = h((mx, my))
+            hx, hy = h(m)
             out.append(self._decision(plan, g, (t0[0] - hx, t0[1] - hy)))
         return out
 
