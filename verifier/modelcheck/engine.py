@@ -708,36 +708,13 @@ class Checker:
         violations = [found[p.name] for p in state_props if p.name in found]
         notes = []
         if "gathering" in self.props:
-            if stuck:
-                s = stuck[0]
-                violations.insert(
-                    0,
-                    Violation(
-                        "gathering",
-                        "dead-end",
-                        "a reachable configuration that is not final and from which no robot ever moves",
-                        self._path(s, keys, parent),
-                        final_key=keys[s],
-                    ),
-                )
-            if complete:
-                lasso = fair_cycle_search(keys, succ_lists, set(final) | set(stuck), depth, parent, tr, self.max_states,
-                                          idle_loop)
-                if lasso == "unknown":
-                    complete = False
-                    notes.append("fair-cycle search exceeded the state bound")
-                elif lasso is not None:
-                    violations.insert(1 if stuck else 0, lasso)
-            if not complete:
-                notes.append(f"state bound {self.max_states} reached: liveness not decided")
+            dead = dead_end(self._path(stuck[0], keys, parent), keys[stuck[0]]) if stuck else None
+            complete = add_liveness(violations, notes, dead, complete, self.max_states,
+                                    lambda: fair_cycle_search(keys, succ_lists, set(final) | set(stuck), depth, parent,
+                                                              tr, self.max_states, idle_loop))
         rules_all = list(getattr(self.model, "rules", []) or [])
         never = [r for r in rules_all if r not in rule_counts]
-        if violations:
-            verdict = "violation"
-        elif not complete:
-            verdict = "unknown"
-        else:
-            verdict = "verified"
+        verdict = verdict_of(violations, complete)
         return Result(
             verdict,
             self.scheduler,
@@ -869,6 +846,39 @@ def fair_cycle_search(keys, succ_lists, absorbing: set, depth, parent, tr: Trans
         if res is not None:
             return res
     return None
+
+
+def dead_end(path: list, final_key, counters: bool = True) -> Violation:
+    """The gathering violation of a dead end: a reachable non-final state without successors."""
+    return Violation("gathering", "dead-end",
+                     "a reachable configuration that is not final and from which no robot ever moves",
+                     path, final_key=final_key, counters=counters)
+
+
+def add_liveness(violations: list, notes: list, dead: Violation | None, complete: bool, max_states: int,
+                 lasso_of) -> bool:
+    """The gathering property's liveness part, shared by both engines: the dead end first (if
+    any), then, when the exploration is complete, the fair cycle ``lasso_of()`` finds (a
+    Violation, None, or ``"unknown"`` past the state bound).  Returns whether liveness was
+    decided; says in ``notes`` why not."""
+    if dead is not None:
+        violations.insert(0, dead)
+    if complete:
+        lasso = lasso_of()
+        if lasso == "unknown":
+            complete = False
+            notes.append("fair-cycle search exceeded the state bound")
+        elif lasso is not None:
+            violations.insert(1 if dead is not None else 0, lasso)
+    if not complete:
+        notes.append(f"state bound {max_states} reached: liveness not decided")
+    return complete
+
+
+def verdict_of(violations: list, complete: bool) -> str:
+    """``violation`` if some property is violated, else ``unknown`` if the state bound cut the
+    exploration short, else ``verified``."""
+    return "violation" if violations else ("unknown" if not complete else "verified")
 
 
 def _project(key: Key) -> Key:

@@ -75,6 +75,9 @@ from ..engine import (
     Transitions,
     Violation,
     _product_lasso,
+    add_liveness,
+    dead_end,
+    verdict_of,
     explore_product,
     lasso_in_product,
     builtin_properties,
@@ -516,24 +519,12 @@ class FastChecker(Checker):
                 v.counters = False
         violations = [found[p.name] for p in state_props if p.name in found]
         if "gathering" in self.props:
-            if stuck:
-                s = stuck[0]
-                violations.insert(0, Violation(
-                    "gathering", "dead-end",
-                    "a reachable configuration that is not final and from which no robot ever moves",
-                    self._path(s, rkeys, parent), final_key=rkeys[s], counters=False))
-            if complete:
-                lasso = self._fair_cycle(keys, succ_lists, comp, depth, parent, idle_loop, ctx)
-                if lasso == "unknown":
-                    complete = False
-                    notes.append("fair-cycle search exceeded the state bound")
-                elif lasso is not None:
-                    violations.insert(1 if stuck else 0, lasso)
-            if not complete:
-                notes.append(f"state bound {self.max_states} reached: liveness not decided")
+            dead = dead_end(self._path(stuck[0], rkeys, parent), rkeys[stuck[0]], counters=False) if stuck else None
+            complete = add_liveness(violations, notes, dead, complete, self.max_states,
+                                    lambda: self._fair_cycle(keys, succ_lists, comp, depth, parent, idle_loop, ctx))
         rules_all = list(getattr(self.model, "rules", []) or [])
         never = [r for r in rules_all if r not in rule_counts]
-        verdict = "violation" if violations else ("unknown" if not complete else "verified")
+        verdict = verdict_of(violations, complete)
         return Result(verdict, self.scheduler, len(keys), transitions, time.perf_counter() - t0, complete,
                       violations, dict(rule_counts), never, len(final), len(stuck), self.oracle.calls - calls0,
                       notes, anchors)
