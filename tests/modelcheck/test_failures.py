@@ -1,0 +1,133 @@
+"""verifier.modelcheck.failures: a violating configuration's traces reduced to a mechanism."""
+
+import json
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from verifier.modelcheck import failures
+from verifier.modelcheck.failures import (classify, dead_state_kind, final_configuration, label,
+                                          one_orbit_off, orbit_entry, shape, summarise_mechanisms)
+from verifier.paper.configuration import Configuration
+from verifier.paper.grid import SYMMETRIES
+
+SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+# The square's end state of specs/repairs.md: the centre a multiplicity, the four corners single.
+SQUARE_END = Configuration({(1, 1): 5, (0, 0): 1, (0, 2): 1, (2, 0): 1, (2, 2): 1})
+
+
+def test_final_configuration_is_the_last_events_configuration_or_the_initial_one():
+    trace = {"initial": [[0, 0], [2, 0]], "events": []}
+    assert final_configuration(trace) == Configuration([(0, 0), (2, 0)])
+    trace["events"] = [{"configuration": [[1, 0], [2, 0]]}, {"configuration": [[1, 0], [1, 0]]}]
+    assert final_configuration(trace) == Configuration({(1, 0): 2})
+
+
+nodes = st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=1, max_size=7)
+
+
+@settings(max_examples=60, deadline=None)
+@given(nodes, st.integers(-3, 3), st.integers(-3, 3))
+def test_shape_is_invariant_under_the_grid_symmetries_and_translations(pts, dx, dy):
+    R = Configuration(pts)
+    s = shape(R)
+    for g in SYMMETRIES:
+        assert shape(R.map(g, (dx, dy))) == s
+
+
+def test_shape_marks_multiplicities_and_forgets_their_numbers():
+    assert shape(Configuration({(0, 0): 3, (1, 0): 1})) == shape(Configuration({(5, 5): 2, (5, 6): 1}))
+    assert "*" in shape(Configuration({(0, 0): 3, (1, 0): 1}))
+    assert "*" not in shape(Configuration([(0, 0), (1, 0)]))
+
+
+def test_two_neighbouring_multiplicities_are_partitive_whatever_their_numbers():
+    # the half-turn about the edge's midpoint swaps them and fixes no node (Definition 14)
+    assert dead_state_kind(Configuration({(0, 0): 7, (1, 0): 2})) == "partitive"
+    # three robots on a line: the reflections fix the middle node
+    assert dead_state_kind(Configuration([(0, 0), (1, 0), (2, 0)])) == "no certificate"
+    # a multiplicity next to a single robot: no automorphism of lambda swaps them
+    assert dead_state_kind(Configuration({(0, 0): 2, (1, 0): 1})) == "no certificate"
+
+
+def test_one_orbit_off_the_centre():
+    assert one_orbit_off(SQUARE_END, (1, 1))
+    moved = SQUARE_END.move((0, 0), (1, 0))
+    assert not one_orbit_off(moved, (1, 1))
+    # a single robot off the centre is no orbit of two or more
+    assert not one_orbit_off(Configuration({(1, 1): 8, (0, 0): 1}), (1, 1))
+
+
+def test_orbit_entry_skips_states_with_a_pending_move():
+    quiet = [[x, y] for x, y in SQUARE_END.robots()]
+    trace = {"initial": [[0, 0], [0, 1]],
+             "events": [{"configuration": quiet, "pending": [{"robot": 0}]},
+                        {"configuration": quiet, "pending": []},
+                        {"configuration": [[1, 1]] * 9, "pending": []}]}
+    assert orbit_entry(trace) == SQUARE_END
+    trace["events"][1]["pending"] = [{"robot": 1}]
+    assert orbit_entry(trace) is None
+
+
+def _line(config, verdict="violation", violations=None):
+    return {"config": config, "class": "I1", "verdict": verdict, "violations": violations or {}}
+
+
+def test_the_square_under_the_repaired_model_passes_through_its_end_state():
+    """specs/repairs.md, 'What resists: the 3x3 square': every trace ends after the four
+    corners are left around the multiplicity on the centre."""
+    with failures.checker_worker("gathering-repaired"):
+        rec = failures.recheck(_line(SQUARE, violations={"gathering": ["dead-end"]}))
+    assert "mismatch" not in rec
+    assert rec["dead_end"]["orbit_entry"]["shape"] == shape(SQUARE_END)
+    assert rec["label"].startswith("dead end") and rec["label"].endswith("after a one-orbit state")
+
+
+def test_label_of_a_dead_end_at_the_start_and_of_state_properties():
+    assert label({"dead_end": {"events": 0, "kind": "no certificate"}, "failures": {}}) == "dead end at C(0)"
+    assert label({"failures": {"gathering": ["fair-cycle"]}}) == "fair cycle"
+    assert label({"failures": {"multiplicity": ["state"], "optimality": ["state"]}}) == \
+        "state property only: multiplicity, optimality"
+
+
+def test_classify_rechecks_resumes_and_flags_a_line_that_does_not_come_back(tmp_path):
+    """A C(0) dead end of the paper's model (specs/algorithm.md's I3 case without target), and a
+    line that wrongly claims a violation for a configuration that gathers."""
+    sweep = tmp_path / "s.jsonl"
+    dead = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3"
+    gathers = "0,0 0,1 0,2 1,0 1,1 2,0 2,1 3,0 3,1"
+    sweep.write_text("\n".join(json.dumps(x) for x in [
+        _line(dead, violations={"gathering": ["dead-end"]}), _line(gathers, violations={"gathering": ["dead-end"]}),
+        _line("0,0 1,0", verdict="verified")]) + "\n")
+    out = tmp_path / "m.jsonl"
+    recs = classify(str(sweep), "gathering", out=str(out))
+    assert [r["config"] for r in recs] == [dead, gathers]
+    assert recs[0]["label"] == "dead end at C(0)" and "mismatch" not in recs[0]
+    assert recs[1]["mismatch"]["verdict"] == "verified"
+    # resume: the lines already written are read back, not re-checked
+    calls = []
+    import verifier.modelcheck.sweep as sw
+    real = sw.check_configuration
+    sw.check_configuration = lambda R: calls.append(R) or real(R)
+    try:
+        again = classify(str(sweep), "gathering", out=str(out))
+    finally:
+        sw.check_configuration = real
+    assert calls == [] and again == recs
+    summary = summarise_mechanisms(recs)
+    assert summary["labels"]["dead end at C(0)"] == 1
+
+
+def test_the_command_names_the_failures_and_rejects_a_missing_file(tmp_path):
+    from click.testing import CliRunner
+
+    from verifier.cli import main
+
+    sweep = tmp_path / "s.jsonl"
+    sweep.write_text(json.dumps(_line("0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3", violations={"gathering": ["dead-end"]})) + "\n")
+    r = CliRunner().invoke(main, ["failures", str(sweep), "--out", str(tmp_path / "o.jsonl"),
+                                  "--report", str(tmp_path / "o.md")])
+    assert r.exit_code == 0, r.output
+    assert "| dead end at C(0) | 1 |" in (tmp_path / "o.md").read_text()
+    r = CliRunner().invoke(main, ["failures", str(tmp_path / "none.jsonl"), "--out", str(tmp_path / "x")])
+    assert r.exit_code == 2 and "no such sweep file" in r.output
