@@ -80,7 +80,22 @@ def test_the_square_under_the_repaired_model_passes_through_its_end_state():
         rec = failures.recheck(_line(SQUARE, violations={"gathering": ["dead-end"]}))
     assert "mismatch" not in rec
     assert rec["dead_end"]["orbit_entry"]["shape"] == shape(SQUARE_END)
-    assert rec["label"].startswith("dead end") and rec["label"].endswith("after a one-orbit state")
+    # the adversary can go on from the end state to two neighbouring multiplicities, nothing else
+    u = rec["ungatherable"]
+    assert u["confirmed"] and u["shape"] == shape(Configuration({(0, 0): 2, (1, 0): 2}))
+    assert u["orbit_entry"]["shape"] == shape(SQUARE_END)
+    assert rec["label"] == "reaches an ungatherable (partitive) state through a one-orbit state"
+
+
+def test_a_configuration_that_gathers_reaches_no_ungatherable_state():
+    from verifier.paper.configuration import parse_config
+
+    with failures.checker_worker("gathering"):
+        assert failures.reach_ungatherable(parse_config("0,0 0,1 0,2 1,0 1,1 2,0 2,1 3,0 3,1")) is None
+    # a partitive C(0) is reached by the empty execution
+    with failures.checker_worker("stay"):
+        u = failures.reach_ungatherable(parse_config("0,0 1,0"))
+    assert u["events"] == 0 and u["confirmed"]
 
 
 def test_label_of_a_dead_end_at_the_start_and_of_state_properties():

@@ -15,6 +15,10 @@ reduces it to a *mechanism*, so that thousands of failures can be named in a few
   in which every robot off the most crowded node lies in one orbit of the automorphism group of
   the weak configuration.  That is the state from which snapshot rules can no longer tell those
   robots apart (the "square mechanism" of ``specs/repairs.md``);
+* :data:`UNGATHERABLE_STATE` / :func:`reach_ungatherable`: the shortest execution into a
+  configuration with no pending move whose weak configuration is partitive.  Once there, every
+  continuation fails, whatever the algorithm does next; so such a configuration fails because of
+  the moves that led there, and a change of the rules after that point cannot repair it;
 * :func:`mechanism`: the record of one configuration: its failing properties, the shape of its
   dead state up to the grid's symmetries and translations, and its orbit entry;
 * :func:`classify` / :func:`summarise_mechanisms`: a whole sweep file, and the table by shape.
@@ -34,6 +38,7 @@ from typing import Iterable
 from ..paper.configuration import Configuration, parse_config
 from ..paper.impossibility import partitive_certificates
 from ..paper.symmetry import automorphisms, canonical_form
+from .engine import StateProperty
 from .sweep import config_key, open_text
 
 
@@ -94,7 +99,56 @@ def _pending_after(event: dict) -> bool:
     return bool(event.get("pending"))
 
 
-def mechanism(line: dict, traces: list[dict]) -> dict:
+def ungatherable_state_check(view, _anchor) -> str | None:
+    """A state with no pending move whose weak configuration has a partitive automorphism.
+
+    Theorem 2 applied to what the robots perceive: if phi is partitive for lambda, the adversary
+    activates every robot in every round (an SSYNC, hence ASYNC, fair schedule) with frames
+    related by phi, so the robots on v and on phi(v) move symmetrically; a single robot stays
+    single and a multiplicity stays one, so lambda stays phi-invariant and the robots never
+    gather on one node, which phi would have to fix."""
+    if view.has_pending() or len(view.counts) < 2:
+        return None
+    W = view.config().weak()
+    certs = partitive_certificates(W)
+    if certs:
+        return f"the weak configuration has a partitive automorphism ({certs[0]['kind']}): no algorithm gathers from it"
+    return None
+
+
+UNGATHERABLE_STATE = StateProperty("ungatherable-state", ungatherable_state_check,
+                                   description="no quiet reachable state is partitive for lambda (Theorem 2)")
+
+
+def reach_ungatherable(R: Configuration) -> dict | None:
+    """Inside :func:`checker_worker`: the shortest execution of the worker's model from R into an
+    :data:`UNGATHERABLE_STATE`, replayed by :func:`verifier.modelcheck.trace.replay` (which re-checks
+    the last state with the plain definitions); None if every reachable quiet state is
+    non-partitive, ``{"unknown": ...}`` if the state bound stopped the search first."""
+    from . import sweep
+    from .select import make_checker
+    from .trace import build_trace, replay
+
+    w = sweep._WORKER
+    name = UNGATHERABLE_STATE.name
+    ch = make_checker(w.get("engine", sweep.DEFAULT_ENGINE), w["model"], w["scheduler"], properties=[],
+                      claims=[UNGATHERABLE_STATE], max_states=w["max_states"], options=w["options"], oracle=w["oracle"])
+    res = ch.run(R)
+    v = next((v for v in res.violations if v.property == name), None)
+    if v is None:
+        return None if res.complete else {"unknown": f"state bound {w['max_states']} reached"}
+    tr = build_trace(v, R, w["model"], w["scheduler"], w["options"], w["name"], anchors=res.anchors, claim=name,
+                     oracle=w["oracle"], claim_properties={name: UNGATHERABLE_STATE})
+    rep = replay(tr, w["model"], claim_properties={name: UNGATHERABLE_STATE})
+    S = final_configuration(tr)
+    out = {"events": len(tr["events"]), "state": config_key(S), "shape": shape(S), "confirmed": rep.confirmed}
+    entry = orbit_entry(tr)
+    if entry is not None:
+        out["orbit_entry"] = {"state": config_key(entry), "shape": shape(entry)}
+    return out
+
+
+def mechanism(line: dict, traces: list[dict], ungatherable: dict | None = None) -> dict:
     """The mechanism record of one violating configuration from its shortest traces."""
     out = {"config": line["config"], "class": line["class"],
            "failures": {p: sorted(set(k)) for p, k in sorted((line.get("violations") or {}).items())}}
@@ -106,12 +160,18 @@ def mechanism(line: dict, traces: list[dict]) -> dict:
         entry = orbit_entry(dead)
         if entry is not None:
             out["dead_end"]["orbit_entry"] = {"state": config_key(entry), "shape": shape(entry)}
+    if ungatherable is not None:
+        out["ungatherable"] = ungatherable
     out["label"] = label(out)
     return out
 
 
 def label(rec: dict) -> str:
     """A one-line name of the mechanism (the table's row)."""
+    u = rec.get("ungatherable")
+    if u is not None and u.get("confirmed"):
+        via = " through a one-orbit state" if "orbit_entry" in u else ""
+        return f"reaches an ungatherable (partitive) state{via}"
     d = rec.get("dead_end")
     if d is not None:
         if d["events"] == 0:
@@ -150,8 +210,9 @@ def recheck(line: dict) -> dict:
     violations must come back; if they do not, the record says so under ``"mismatch"``)."""
     from . import sweep
 
-    again = sweep.check_configuration(parse_config(line["config"]))
-    rec = mechanism(line, again.get("traces") or [])
+    R = parse_config(line["config"])
+    again = sweep.check_configuration(R)
+    rec = mechanism(line, again.get("traces") or [], reach_ungatherable(R))
     if again["verdict"] != line["verdict"] or again.get("violations") != line.get("violations"):
         rec["mismatch"] = {"verdict": again["verdict"], "violations": again.get("violations")}
     return rec
@@ -186,44 +247,71 @@ def classify(path: str, model: str, options: dict | None = None, scheduler: str 
     return records
 
 
+def _entry(rec: dict) -> dict | None:
+    """The one-orbit state of a record: on its trace into an ungatherable state if it has one,
+    else on its dead end's."""
+    for part in ("ungatherable", "dead_end"):
+        e = (rec.get(part) or {}).get("orbit_entry")
+        if e:
+            return e
+    return None
+
+
+def _tally(rows: dict, key: str, rec: dict) -> None:
+    row = rows.setdefault(key, {"count": 0, "first": None, "classes": Counter()})
+    row["count"] += 1
+    row["classes"][rec["class"]] += 1
+    row["first"] = row["first"] or rec["config"]
+
+
+def _rows(rows: dict, name: str) -> list[dict]:
+    return sorted(({name: k, "count": v["count"], "first": v["first"], "classes": dict(sorted(v["classes"].items()))}
+                   for k, v in rows.items()), key=lambda r: (-r["count"], r[name]))
+
+
 def summarise_mechanisms(records: Iterable[dict]) -> dict:
-    """Counts by label, by (label, dead-state shape) and by orbit-entry shape, each with its
-    first configuration in the order given."""
-    by_label: Counter = Counter()
-    by_shape: dict = defaultdict(lambda: {"count": 0, "first": None, "classes": Counter()})
-    by_entry: dict = defaultdict(lambda: {"count": 0, "first": None})
+    """Counts by label; by the shape of the ungatherable state reached, of the dead state and of
+    the one-orbit state passed last (:func:`_entry`); each row with its first configuration in
+    the order given and its count per class."""
+    labels: Counter = Counter()
+    ungatherable: dict = {}
+    dead: dict = {}
+    entries: dict = {}
     for r in records:
-        by_label[r["label"]] += 1
-        d = r.get("dead_end")
-        if d:
-            s = by_shape[(r["label"], d["shape"])]
-            s["count"] += 1
-            s["classes"][r["class"]] += 1
-            s["first"] = s["first"] or r["config"]
-            if "orbit_entry" in d:
-                e = by_entry[d["orbit_entry"]["shape"]]
-                e["count"] += 1
-                e["first"] = e["first"] or r["config"]
-    return {"labels": dict(by_label.most_common()),
-            "shapes": sorted(({"label": k[0], "shape": k[1], "count": v["count"], "first": v["first"],
-                               "classes": dict(sorted(v["classes"].items()))} for k, v in by_shape.items()),
-                             key=lambda s: (-s["count"], s["shape"])),
-            "entries": sorted(({"shape": k, **v} for k, v in by_entry.items()), key=lambda s: (-s["count"], s["shape"]))}
+        labels[r["label"]] += 1
+        u = r.get("ungatherable")
+        if u and u.get("confirmed"):
+            _tally(ungatherable, u["shape"], r)
+        if r.get("dead_end"):
+            _tally(dead, r["dead_end"]["shape"], r)
+        e = _entry(r)
+        if e:
+            _tally(entries, e["shape"], r)
+    return {"labels": dict(labels.most_common()), "ungatherable": _rows(ungatherable, "shape"),
+            "dead": _rows(dead, "shape"), "entries": _rows(entries, "shape")}
+
+
+def _table(rows: list[dict], head: str, limit: int) -> list[str]:
+    out = [f"| {head} | configurations | by class | first configuration |", "|---|---|---|---|"]
+    for r in rows[:limit]:
+        cls = ", ".join(f"{c} {n}" for c, n in r["classes"].items())
+        out.append(f"| `{r['shape']}` | {r['count']} | {cls} | `{r['first']}` |")
+    if len(rows) > limit:
+        out.append(f"| ({len(rows) - limit} more) | {sum(r['count'] for r in rows[limit:])} | | |")
+    return out
 
 
 def render_mechanisms(summary: dict, title: str, limit: int = 15) -> str:
-    """The Markdown tables of :func:`summarise_mechanisms`."""
+    """The Markdown tables of :func:`summarise_mechanisms` (shapes: up to the grid's symmetries
+    and translations, ``*`` a multiplicity)."""
     total = sum(summary["labels"].values())
-    out = [f"# {title}", "", f"{total} violating configurations, each re-checked and reduced to its shortest traces.", "",
+    out = [f"# {title}", "", f"{total} violating configurations, each re-checked; their shortest traces read back "
+           "(`verify failures`). Shapes are up to the grid's symmetries and translations; `*` marks a multiplicity.", "",
            "| mechanism | configurations |", "|---|---|"]
     out += [f"| {k} | {v} |" for k, v in summary["labels"].items()]
-    out += ["", f"Dead states up to the grid's symmetries (the {limit} most frequent; `*` a multiplicity):", "",
-            "| dead state | kind | configurations | by class | first configuration |", "|---|---|---|---|---|"]
-    for s in summary["shapes"][:limit]:
-        cls = ", ".join(f"{c} {n}" for c, n in s["classes"].items())
-        out.append(f"| `{s['shape']}` | {s['label']} | {s['count']} | {cls} | `{s['first']}` |")
-    if summary["entries"]:
-        out += ["", f"One-orbit states the dead ends pass through last (the {limit} most frequent):", "",
-                "| one-orbit state | configurations | first configuration |", "|---|---|---|"]
-        out += [f"| `{e['shape']}` | {e['count']} | `{e['first']}` |" for e in summary["entries"][:limit]]
+    for key, head, words in (("ungatherable", "ungatherable state", "Ungatherable (partitive) states reached first"),
+                             ("entries", "one-orbit state", "One-orbit states passed last before the end of the trace"),
+                             ("dead", "dead state", "Dead states of the shortest dead ends")):
+        if summary[key]:
+            out += ["", f"{words}:", ""] + _table(summary[key], head, limit)
     return "\n".join(out) + "\n"
