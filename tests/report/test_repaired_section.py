@@ -128,3 +128,27 @@ def test_the_list_of_resisting_configurations_is_capped(tmp_path):
     text = "\n".join(repaired_section(tmp_path))
     assert text.count("(I1, violation: gathering (dead-end))") == repaired.MAX_LISTED
     assert "- and 3 more (every one in the sweep file)" in text
+
+
+def test_the_mechanisms_of_the_violations_are_tabulated_from_their_file(tmp_path):
+    """A committed failures file beside a repaired sweep: its labels and shapes appear, and a file
+    that covers fewer configurations than the sweep's violations says so."""
+    from verifier.report.repaired import failures_file
+
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    other = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3"
+    sweep = checker / "algorithm-gathering-repaired-n9-b4-async.jsonl"
+    write(sweep, [line(FREE_I1, "I1", "violation", {"gathering": ["dead-end"]}),
+                  line(other, "I3", "violation", {"gathering": ["dead-end"]})])
+    assert failures_file(sweep).name == "failures-gathering-repaired-n9-b4-async.jsonl"
+    rec = {"config": FREE_I1, "class": "I1", "failures": {"gathering": ["dead-end"]},
+           "label": "reaches an ungatherable (partitive) state through a one-orbit state",
+           "ungatherable": {"confirmed": True, "shape": "0,0* 0,1*", "events": 20,
+                            "orbit_entry": {"shape": "0,0 0,2 1,1* 2,0 2,2"}}}
+    failures_file(sweep).write_text(json.dumps(rec) + "\n", encoding="utf-8")
+    text = "\n".join(repaired_section(tmp_path))
+    assert "| reaches an ungatherable (partitive) state through a one-orbit state | 1 |" in text
+    assert "| `0,0* 0,1*` | 1 | I1 1 | `" + FREE_I1 + "` |" in text
+    assert "| `0,0 0,2 1,1* 2,0 2,2` | 1 | I1 1 |" in text
+    assert "(The file covers 1 of the 2 violating configurations.)" in text

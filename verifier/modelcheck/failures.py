@@ -301,17 +301,22 @@ def _table(rows: list[dict], head: str, limit: int) -> list[str]:
     return out
 
 
-def render_mechanisms(summary: dict, title: str, limit: int = 15) -> str:
-    """The Markdown tables of :func:`summarise_mechanisms` (shapes: up to the grid's symmetries
-    and translations, ``*`` a multiplicity)."""
-    total = sum(summary["labels"].values())
-    out = [f"# {title}", "", f"{total} violating configurations, each re-checked; their shortest traces read back "
-           "(`verify failures`). Shapes are up to the grid's symmetries and translations; `*` marks a multiplicity.", "",
-           "| mechanism | configurations |", "|---|---|"]
+def mechanism_tables(summary: dict, limit: int = 15) -> list[str]:
+    """The Markdown tables of :func:`summarise_mechanisms`, as lines: the labels, then the shapes
+    (up to the grid's symmetries and translations, ``*`` a multiplicity), ``limit`` rows each."""
+    out = ["| mechanism | configurations |", "|---|---|"]
     out += [f"| {k} | {v} |" for k, v in summary["labels"].items()]
     for key, head, words in (("ungatherable", "ungatherable state", "Ungatherable (partitive) states reached first"),
                              ("entries", "one-orbit state", "One-orbit states passed last before the end of the trace"),
                              ("dead", "dead state", "Dead states of the shortest dead ends")):
         if summary[key]:
             out += ["", f"{words}:", ""] + _table(summary[key], head, limit)
-    return "\n".join(out) + "\n"
+    return out
+
+
+def render_mechanisms(summary: dict, title: str, limit: int = 15) -> str:
+    """The page ``verify failures --report`` writes."""
+    total = sum(summary["labels"].values())
+    head = [f"# {title}", "", f"{total} violating configurations, each re-checked; their shortest traces read back "
+            "(`verify failures`). Shapes are up to the grid's symmetries and translations; `*` marks a multiplicity.", ""]
+    return "\n".join(head + mechanism_tables(summary, limit)) + "\n"

@@ -134,6 +134,41 @@ def _violations(lines: list[dict]) -> list[str]:
     return out
 
 
+FAILURES_PREFIX = "failures-"
+"""``checker/failures-<sweep stem>.jsonl``: the mechanism of each violating configuration of that
+sweep (``verify failures``, :mod:`verifier.modelcheck.failures`)."""
+
+MECHANISM_ROWS = 5
+"""Rows per shape table of the mechanisms in REPORT.md (the .md beside the file has more)."""
+
+
+def failures_file(sweep: Path) -> Path:
+    """Where the mechanisms of ``sweep``'s violations are committed."""
+    return sweep.with_name(FAILURES_PREFIX + sweep.name.split(".jsonl")[0].removeprefix("algorithm-") + ".jsonl")
+
+
+def mechanism_lines(sweep: Path, domain: set[str]) -> list[str]:
+    """Why the configurations of ``domain`` that violate in ``sweep`` fail, from the committed
+    :func:`failures_file` (none if it is missing; a note if it covers fewer configurations than
+    the sweep's violations)."""
+    from ..modelcheck.failures import mechanism_tables, summarise_mechanisms
+
+    path = failures_file(sweep)
+    if not path.exists():
+        return []
+    with open(path, encoding="utf-8") as fh:
+        recs = [r for r in map(json.loads, filter(str.strip, fh)) if r["config"] in domain]
+    violating = {ln["config"] for ln in read_lines(sweep) if ln["verdict"] == "violation"} & domain
+    out = [f"Why they fail (`checker/{path.name}`, made by `verify failures checker/{sweep.name} --model "
+           f"gathering-repaired --out checker/{path.name}`; each configuration re-checked and its shortest traces "
+           "read back; shapes up to the grid's symmetries and translations, `*` a multiplicity):", "",
+           *mechanism_tables(summarise_mechanisms(recs), MECHANISM_ROWS), ""]
+    missing = len(violating - {r["config"] for r in recs})
+    if missing:
+        out.insert(1, f"(The file covers {len(recs)} of the {len(violating)} violating configurations.)")
+    return out
+
+
 def repaired_section(results_dir: Path | str = "results") -> list[str]:
     """The section "A repaired algorithm" of REPORT.md, as lines, from the committed files.
     Says so when a file it needs is missing instead of failing."""
@@ -203,6 +238,7 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         lines += sweep_table(paper, rep)
         lines.append("")
         bad = _violations(rep)
+        lines += mechanism_lines(sweeps[key], {ln["config"] for ln in rep})
         if bad:
             lines.append("Configurations of the domain on which the repaired model still violates a property "
                          "(why they resist: `specs/repairs.md`, \"What resists\"):")
