@@ -152,3 +152,18 @@ def test_the_mechanisms_of_the_violations_are_tabulated_from_their_file(tmp_path
     assert "| `0,0* 0,1*` | 1 | I1 1 | `" + FREE_I1 + "` |" in text
     assert "| `0,0 0,2 1,1* 2,0 2,2` | 1 | I1 1 |" in text
     assert "(The file covers 1 of the 2 violating configurations.)" in text
+
+
+def test_fixed_and_broken_are_counted_configuration_by_configuration(tmp_path):
+    """One configuration the repaired model fixes, one it breaks, one violating under both: the
+    violation counts are equal (2 and 2) while fixed and broken are 1 each."""
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    a, b, c = FREE_I1, "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3", "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"
+    write(checker / "algorithm-gathering-n9-b4-async.jsonl",
+          [line(a, "I1", "violation"), line(b, "I1", "verified"), line(c, "I1", "violation")])
+    write(checker / "algorithm-gathering-repaired-n9-b4-async.jsonl",
+          [line(a, "I1", "verified"), line(b, "I1", "violation"), line(c, "I1", "violation")])
+    text = "\n".join(repaired_section(tmp_path))
+    assert "| I1 | 3 | 2 | 1 | 2 | 0 | 1 | 1 |" in text
+    assert "| all | 3 | 2 | 1 | 2 | 0 | 1 | 1 |" in text

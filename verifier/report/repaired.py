@@ -97,16 +97,29 @@ def _classes(*counters: Counter) -> list[str]:
 
 def sweep_table(paper: list[dict] | None, repaired: list[dict]) -> list[str]:
     """Markdown rows: per class, configurations in the domain, violations of the paper's model
-    (if its sweep is given) and of the repaired one."""
+    (if its sweep is given) and of the repaired one, and, configuration by configuration, how many
+    the repaired model fixes (the paper's model violates, the repaired one verifies) and breaks (the
+    paper's model verifies, the repaired one does not)."""
     rc = _count(repaired)
     pc = _count(paper) if paper is not None else None
-    rows = ["| class | configurations | paper: violation | repaired: verified | repaired: violation | repaired: unknown |",
-            "|---|---|---|---|---|---|"]
+    change: Counter = Counter()
+    if paper is not None:
+        before = {ln["config"]: ln["verdict"] for ln in paper}
+        for ln in repaired:
+            was = before.get(ln["config"])
+            if was is None or (was == "verified") == (ln["verdict"] == "verified"):
+                continue
+            what = "fixed" if ln["verdict"] == "verified" else "broken"
+            change[(ln["class"], what)] += 1
+            change[("all", what)] += 1
+    rows = ["| class | configurations | paper: violation | repaired: verified | repaired: violation | repaired: unknown "
+            "| fixed | broken |", "|---|---|---|---|---|---|---|---|"]
     for cls in _classes(rc, *( [pc] if pc else [])):
         total = sum(v for (c, _), v in rc.items() if c == cls)
         p = str(pc[(cls, "violation")]) if pc is not None else "not run"
+        fixed, broken = (change[(cls, "fixed")], change[(cls, "broken")]) if pc is not None else ("", "")
         rows.append(f"| {cls} | {total} | {p} | {rc[(cls, 'verified')]} | {rc[(cls, 'violation')]} | "
-                    f"{rc[(cls, 'unknown')] + rc[(cls, 'error')]} |")
+                    f"{rc[(cls, 'unknown')] + rc[(cls, 'error')]} | {fixed} | {broken} |")
     return rows
 
 
@@ -237,6 +250,10 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         lines.append("")
         lines += sweep_table(paper, rep)
         lines.append("")
+        if paper is not None:
+            lines.append("Fixed: the paper's model violates a property and the repaired one verifies; broken: the "
+                         "paper's model verifies and the repaired one does not (configuration by configuration).")
+            lines.append("")
         bad = _violations(rep)
         lines += mechanism_lines(sweeps[key], {ln["config"] for ln in rep})
         if bad:
