@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections import Counter, defaultdict
+from collections import Counter
 from contextlib import contextmanager
 from typing import Iterable
 
