@@ -129,6 +129,15 @@ def test_classify_rechecks_resumes_and_flags_a_line_that_does_not_come_back(tmp_
     finally:
         sw.check_configuration = real
     assert calls == [] and again == recs
+    # a gzipped records file is written and resumed the same way
+    packed = tmp_path / "m.jsonl.gz"
+    assert classify(str(sweep), "gathering", out=str(packed)) == recs
+    sw.check_configuration = lambda R: calls.append(R) or real(R)
+    try:
+        assert classify(str(sweep), "gathering", out=str(packed)) == recs
+    finally:
+        sw.check_configuration = real
+    assert calls == []
     summary = summarise_mechanisms(recs)
     assert summary["labels"]["dead end at C(0)"] == 1
 

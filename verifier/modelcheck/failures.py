@@ -221,14 +221,14 @@ def recheck(line: dict) -> dict:
 def classify(path: str, model: str, options: dict | None = None, scheduler: str = "async", out: str | None = None,
              max_states: int = 200_000, progress=None) -> list[dict]:
     """The mechanism of every violating configuration of the sweep file ``path``
-    (:func:`recheck`).  With ``out``, records are appended as they are made and the ones already
+    (:func:`recheck`).  With ``out`` (gzipped if it ends in ``.gz``), records are appended as they are made and the ones already
     there are kept (resume)."""
     done = {}
     if out and os.path.exists(out):
-        with open(out, encoding="utf-8") as fh:
+        with open_text(out) as fh:
             done = {r["config"]: r for r in map(json.loads, filter(str.strip, fh))}
     records = []
-    fh = open(out, "a", encoding="utf-8") if out else None
+    fh = open_text(out, "a") if out else None
     try:
         with checker_worker(model, options, scheduler, max_states):
             for i, line in enumerate(violating_lines(path)):

@@ -156,8 +156,11 @@ MECHANISM_ROWS = 5
 
 
 def failures_file(sweep: Path) -> Path:
-    """Where the mechanisms of ``sweep``'s violations are committed."""
-    return sweep.with_name(FAILURES_PREFIX + sweep.name.split(".jsonl")[0].removeprefix("algorithm-") + ".jsonl")
+    """Where the mechanisms of ``sweep``'s violations are committed: ``.jsonl``, or ``.jsonl.gz``
+    when only that exists."""
+    plain = sweep.with_name(FAILURES_PREFIX + sweep.name.split(".jsonl")[0].removeprefix("algorithm-") + ".jsonl")
+    packed = plain.with_name(plain.name + ".gz")
+    return packed if packed.exists() and not plain.exists() else plain
 
 
 def mechanism_lines(sweep: Path, domain: set[str]) -> list[str]:
@@ -165,11 +168,12 @@ def mechanism_lines(sweep: Path, domain: set[str]) -> list[str]:
     :func:`failures_file` (none if it is missing; a note if it covers fewer configurations than
     the sweep's violations)."""
     from ..modelcheck.failures import mechanism_tables, summarise_mechanisms
+    from ..modelcheck.sweep import open_text
 
     path = failures_file(sweep)
     if not path.exists():
         return []
-    with open(path, encoding="utf-8") as fh:
+    with open_text(str(path)) as fh:
         recs = [r for r in map(json.loads, filter(str.strip, fh)) if r["config"] in domain]
     violating = {ln["config"] for ln in read_lines(sweep) if ln["verdict"] == "violation"} & domain
     out = [f"Why they fail (`checker/{path.name}`, made by `verify failures checker/{sweep.name} --model "
