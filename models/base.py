@@ -65,6 +65,46 @@ class Decision:
             raise ValueError(f"a robot may only stay or move to a neighbour, not to {self.move}")
 
 
+class LazyDecision(Decision):
+    """A :class:`Decision` whose ``extra`` dict is built on first access, by
+    ``build(*args)``: the checker reads only the move, class, phase, target and rule of most
+    decisions, so building every extra dict would be wasted work.  Compares and hashes as the
+    :class:`Decision` with the same fields (``extra`` never takes part in either)."""
+
+    @classmethod
+    def make(cls, move: Node, dcls, phase, target, rule: str, note: str, build, args: tuple) -> "LazyDecision":
+        if move not in MOVES:
+            raise ValueError(f"a robot may only stay or move to a neighbour, not to {move}")
+        obj = object.__new__(cls)
+        obj.__dict__.update(move=move, cls=dcls, phase=phase, target=target, rule=rule, note=note,
+                            _build=build, _args=args)
+        return obj
+
+    @property
+    def extra(self) -> dict:
+        d = self.__dict__
+        ex = d.get("_extra")
+        if ex is None:
+            ex = d["_extra"] = d["_build"](*d["_args"])
+        return ex
+
+    @extra.setter
+    def extra(self, value: dict) -> None:  # dataclasses.replace builds through __init__
+        self.__dict__["_extra"] = value
+        self.__dict__["_build"] = None
+
+    def _fields(self) -> tuple:
+        return (self.move, self.cls, self.phase, self.target, self.rule, self.note)
+
+    def __eq__(self, other):
+        if isinstance(other, Decision):
+            return self._fields() == (other.move, other.cls, other.phase, other.target, other.rule, other.note)
+        return NotImplemented
+
+    def __hash__(self):
+        return hash(self._fields())
+
+
 class Model(Protocol):
     """An algorithm under verification."""
 

@@ -26,7 +26,7 @@ its paragraph of Section 4.
 
 from __future__ import annotations
 
-from verifier.paper.classes import algorithm_class, in_U
+from verifier.paper.classes import algorithm_class, in_U, in_U_of_key
 from verifier.paper.configuration import Configuration
 from verifier.paper.definitions import (
     Diamond,
@@ -41,7 +41,7 @@ from verifier.paper.definitions import (
 )
 from verifier.paper.grid import SYMMETRIES, Node, manhattan, neighbours
 
-from .base import MOVES, STAY, Decision, Snapshot
+from .base import MOVES, STAY, Decision, LazyDecision, Snapshot
 from .gathering_core import (
     Ctx,
     Plan,
@@ -820,9 +820,11 @@ def finalisation(ctx: Ctx) -> Plan:
 # =============================================================================================
 # The whole Compute step
 # =============================================================================================
-def plan_configuration(R: Configuration, opts: dict, overrides: dict | None = None) -> Plan:
+def plan_configuration(R: Configuration, opts: dict, overrides: dict | None = None, key: tuple | None = None) -> Plan:
     """What every robot does in configuration R (lambda labels only).  ``overrides``: the
-    steps a model built on this one replaces (:func:`rule_of`); none for the paper's model."""
+    steps a model built on this one replaces (:func:`rule_of`); none for the paper's model.
+    ``key``: R's canonical weak form when R is built from it (the U test is then memoised per
+    key, :func:`verifier.paper.classes.in_U_of_key`, shared with the checker's never-U)."""
     if len(R) == 1:
         (v,) = R.nodes
         return Plan("gathered", "gathered", "gathered", v)
@@ -830,7 +832,8 @@ def plan_configuration(R: Configuration, opts: dict, overrides: dict | None = No
     ctx.overrides = dict(overrides or {})
     if R.has_multiplicity():
         return finalisation(ctx)
-    if in_U(R, opts["u_reading"]):
+    reading = opts["u_reading"]
+    if in_U_of_key(key, reading, R) if key is not None else in_U(R, reading):
         return Plan("U", "ungatherable", "U-stay", None)
     cls = algorithm_class(R)
     if cls == "I1":
@@ -896,7 +899,7 @@ class GatheringModel:
                 self._plans.clear()
                 self._cleared = True
             plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), self.options,
-                                      self.OVERRIDES)
+                                      self.OVERRIDES, key)
             self._plans[key] = plan
         return plan
 
@@ -965,32 +968,42 @@ class GatheringModel:
 
     def _decision(self, plan: Plan, g, t: Node) -> Decision:
         """The decision of the robot whose snapshot ``g`` maps, followed by the translation
-        ``t``, onto the canonical configuration of ``plan`` (so the robot is on ``t``)."""
+        ``t``, onto the canonical configuration of ``plan`` (so the robot is on ``t``).  The
+        extra fields (the plan's, with the selected robots and the robot's alternative steps
+        in its own frame) are built on first access (:func:`_decision_extra`)."""
         ginv = g.inverse()
-
-        def local(c: Node) -> Node:
-            return ginv((c[0] - t[0], c[1] - t[1]))
-
-        me = t  # the canonical image of the origin
+        a, b, c, d = ginv.a, ginv.b, ginv.c, ginv.d
+        tx, ty = t
         move = STAY
-        alternatives: list[Node] = []
-        if me in plan.movers:
-            groups = [[local(w) for w in grp] for grp in plan.movers[me]]
-            move = min(groups[0], key=MOVES.index)  # equivalent steps: the robot's own frame
-            alternatives = [w for grp in groups for w in grp]
-        extra = dict(plan.extra)
-        extra["selected"] = sorted(local(v) for v in plan.movers)
-        extra["alternatives"] = alternatives
-        extra["tied"] = len(plan.movers.get(me, [[None]])[0]) > 1
-        return Decision(
-            move=move,
-            cls=plan.cls,
-            phase=plan.phase,
-            target=local(plan.target) if plan.target is not None else None,
-            rule=plan.rule,
-            note=plan.note,
-            extra=extra,
-        )
+        groups = plan.movers.get(t)  # t: the canonical image of the origin (the robot itself)
+        if groups:
+            move = min([(a * (x - tx) + b * (y - ty), c * (x - tx) + d * (y - ty)) for x, y in groups[0]],
+                       key=MOVES.index)  # equivalent steps: the robot's own frame
+        target = None
+        if plan.target is not None:
+            x, y = plan.target
+            target = (a * (x - tx) + b * (y - ty), c * (x - tx) + d * (y - ty))
+        return LazyDecision.make(move, plan.cls, plan.phase, target, plan.rule, plan.note, _decision_extra,
+                                 (plan, ginv, t))
+
+
+def _decision_extra(plan: Plan, ginv, t: Node) -> dict:
+    """The extra fields of :meth:`GatheringModel._decision`: the plan's own, ``selected`` (the
+    robots that move, in the robot's frame), ``alternatives`` (every step of the robot's ranked
+    groups) and ``tied`` (its preferred group holds several steps)."""
+
+    def local(c: Node) -> Node:
+        return ginv((c[0] - t[0], c[1] - t[1]))
+
+    me = t
+    alternatives: list[Node] = []
+    if me in plan.movers:
+        alternatives = [local(w) for grp in plan.movers[me] for w in grp]
+    extra = dict(plan.extra)
+    extra["selected"] = sorted(local(v) for v in plan.movers)
+    extra["alternatives"] = alternatives
+    extra["tied"] = len(plan.movers.get(me, [[None]])[0]) > 1
+    return extra
 
 
 def _matmul(m: tuple, n: tuple) -> tuple:

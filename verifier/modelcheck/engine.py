@@ -340,22 +340,13 @@ def optimality_check(view: StateView, _anchor) -> str | None:
     return None
 
 
-_U_MEMO: dict = {}
-
-
 def in_U_cached(config: Configuration, counts: dict | None = None) -> bool:
     """:func:`verifier.paper.classes.in_U_literal` of the weak configuration, memoised per
-    canonical form (U is invariant under grid automorphisms)."""
-    from ..paper.classes import in_U_literal
+    canonical form (U is invariant under grid automorphisms); the memo is
+    :func:`verifier.paper.classes.in_U_of_key`'s, which the model's plans share."""
+    from ..paper.classes import in_U_of_key
 
-    key = weak_canonical(counts if counts is not None else dict(config.items()))
-    val = _U_MEMO.get(key)
-    if val is None:
-        if len(_U_MEMO) > 500_000:
-            _U_MEMO.clear()
-        val = in_U_literal(config.weak())
-        _U_MEMO[key] = val
-    return val
+    return in_U_of_key(weak_canonical(counts if counts is not None else dict(config.items())), "literal")
 
 
 def never_u_check(view: StateView, _anchor) -> str | None:

@@ -171,6 +171,34 @@ def in_U(R: Configuration, reading: str = "literal") -> bool:
     raise ValueError(f"unknown reading of U: {reading!r}")
 
 
+_U_BY_KEY: dict = {}
+_U_BY_KEY_MAX = 500_000
+
+
+def in_U_of_key(key: tuple, reading: str = "literal", R: Configuration | None = None) -> bool:
+    """:func:`in_U` of the weak configuration whose canonical form is ``key`` (the tuple of
+    :func:`verifier.paper.symmetry.canonical_form` with ``weak=True``: sorted ``(x, y, lambda)``
+    of the least image), memoised per key and reading; ``R`` (optional) is that configuration
+    if the caller has it built.
+
+    Membership in U depends only on the orbit of the weak configuration under the grid
+    automorphisms (Corollaries 2-4 speak of G_M, the radius, IR and the automorphisms, all
+    carried along by a grid automorphism), so one evaluation on the canonical representative
+    answers for every configuration of its orbit.  The model's plan and the checker's never-U
+    property share this memo, so each configuration is classified once (the memo is bounded)."""
+    memo = _U_BY_KEY.get(reading)
+    if memo is None:
+        memo = _U_BY_KEY[reading] = {}
+    val = memo.get(key)
+    if val is None:
+        if len(memo) > _U_BY_KEY_MAX:
+            memo.clear()
+        if R is None:
+            R = Configuration({(x, y): lam for x, y, lam in key})
+        val = memo[key] = in_U(R, reading)
+    return val
+
+
 def configuration_class(R: Configuration, u_reading: str = "literal") -> str:
     """"U" if R is in U (under ``u_reading``), otherwise its class I1-I4."""
     return "U" if in_U(R, u_reading) else algorithm_class(R)

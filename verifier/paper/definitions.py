@@ -299,6 +299,7 @@ def _rotated_ranges(R: Configuration) -> tuple[int, int, int, int]:
     return min(us), max(us), min(ws), max(ws)
 
 
+@lru_cache(maxsize=65536)
 def radius(R: Configuration) -> int:
     """k: the size parameter shared by all minimal enclosing diamonds (= min eccentricity).
 
@@ -312,8 +313,10 @@ def radius(R: Configuration) -> int:
     return k
 
 
+@lru_cache(maxsize=65536)
 def centers_box(R: Configuration) -> RotatedBox:
-    """The box of rotated coordinates whose grid nodes are exactly V_M(R) (fast method)."""
+    """The box of rotated coordinates whose grid nodes are exactly V_M(R) (fast method),
+    memoised per configuration (the rules ask it many times of one configuration)."""
     umin, umax, wmin, wmax = _rotated_ranges(R)
     k = radius(R)
     return RotatedBox(umax - k, umin + k, wmax - k, wmin + k)
@@ -466,7 +469,7 @@ GM_CLASSES = ("single", "step", "disconnected-step", "four-cycle", "other")
 
 
 GRAPH_LIMIT = 4096
-"""Above this many min-max nodes :func:`gm_class` reads the kind of G_M off the shape of the
+"""Above this many min-max nodes :func:`gm_class_graph` reads the kind of G_M off the shape of the
 box of :func:`centers_box` (:func:`box_graph_kind`) instead of building the graph."""
 
 
@@ -474,9 +477,22 @@ def gm_class(R: Configuration) -> str:
     """The kind of G_M(R): ``single`` (one node), ``step`` (a step-graph with >= 2 nodes),
     ``disconnected-step``, ``four-cycle`` or ``other`` (Theorem 1 says never ``other``).
 
-    The graph of Definition 11 is built when |V_M| <= :data:`GRAPH_LIMIT`; a larger V_M (two
-    robots far apart on a diagonal have millions) is classified by :func:`box_graph_kind`,
-    which the tests compare with the graph on every small box."""
+    Read off the shape of the box of :func:`centers_box` (:func:`box_graph_kind`), whose
+    grid nodes are exactly V_M: the tests compare it with the graph of Definition 11
+    (:func:`gm_class_graph`) on every small box and on every configuration of small boxes.
+    Memoised per configuration (the model and the U test ask it several times)."""
+    return _gm_class_cached(R)
+
+
+@lru_cache(maxsize=65536)
+def _gm_class_cached(R: Configuration) -> str:
+    return box_graph_kind(centers_box(R))
+
+
+def gm_class_graph(R: Configuration) -> str:
+    """:func:`gm_class` as Definitions 11-13 read: the graph G_M is built (when |V_M| <=
+    :data:`GRAPH_LIMIT`; a larger V_M is classified by :func:`box_graph_kind`) and tested for
+    each shape.  The reference that :func:`gm_class` is tested against."""
     box = centers_box(R)
     if box.count() > GRAPH_LIMIT:
         return box_graph_kind(box)

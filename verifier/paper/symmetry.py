@@ -173,6 +173,37 @@ def automorphisms(R: Configuration, include_identity: bool = False) -> list[Auto
 
 @lru_cache(maxsize=65536)
 def _automorphisms_cached(W: Configuration, include_identity: bool) -> tuple[Automorphism, ...]:
+    return automorphisms_fast(W, include_identity)
+
+
+def automorphisms_fast(W: Configuration, include_identity: bool = False) -> tuple[Automorphism, ...]:
+    """:func:`automorphisms_plain` of the weak configuration W on plain tuples (no
+    intermediate configurations): the same candidate translation for each g, the same test
+    (the translated image has the same sorted (node, lambda) items), the same order.  The
+    tests compare the two on every configuration of small boxes."""
+    items = W.items()
+    if not items:
+        return ()
+    xmin = min(v[0] for v, _ in items)
+    ymin = min(v[1] for v, _ in items)
+    out = []
+    for g in SYMMETRIES:
+        if g is IDENTITY and not include_identity:
+            continue
+        a, b, c, d = g.a, g.b, g.c, g.d
+        img = [(a * x + b * y, c * x + d * y, m) for (x, y), m in items]
+        tx = xmin - min(p[0] for p in img)
+        ty = ymin - min(p[1] for p in img)
+        if sorted([((X + tx, Y + ty), m) for X, Y, m in img]) == items:
+            out.append(Automorphism(g, (tx, ty)))
+    return tuple(out)
+
+
+def automorphisms_plain(W: Configuration, include_identity: bool = False) -> tuple[Automorphism, ...]:
+    """Aut(W) as the definition reads, on configurations (the reference that
+    :func:`automorphisms_fast` is tested against): for each point symmetry g, the only candidate translation maps the lower-left
+    corner of the MER of g(W) to that of W, and g + t is an automorphism iff it maps W onto
+    itself."""
     if len(W) == 0:
         return ()
     xmin, ymin, _, _ = bounding_box(W.nodes)
@@ -324,9 +355,39 @@ def key_frames(R: Configuration) -> list[Frame]:
 
 @lru_cache(maxsize=65536)
 def _key_frames_cached(W: Configuration) -> tuple[Frame, ...]:
-    fs = frame_strings(W)
+    return key_frames_fast(W)
+
+
+def key_frames_plain(R: Configuration) -> tuple[Frame, ...]:
+    """The key frames as Section 2 defines them (the reference that :func:`key_frames_fast`
+    is tested against): every frame of :func:`frame_strings`, keeping those of largest string."""
+    fs = frame_strings(R.weak())
     best = max(f.order_key() for f in fs)
     return tuple(f for f in fs if f.order_key() == best)
+
+
+def key_frames_fast(W: Configuration) -> tuple[Frame, ...]:
+    """:func:`key_frames_plain` of the weak configuration W on plain integers: the frames of
+    :func:`frame_strings` (same g, offset, cells and sides, in the same order) built without
+    intermediate configurations, each frame's order key computed once."""
+    items = W.items()
+    best = None
+    found: list = []
+    for g in SYMMETRIES:
+        a, b, c, d = g.a, g.b, g.c, g.d
+        xs = [a * x + b * y for (x, y), _ in items]
+        ys = [c * x + d * y for (x, y), _ in items]
+        xmin, ymin = min(xs), min(ys)
+        w, h = max(xs) - xmin, max(ys) - ymin
+        if h > w:
+            continue  # scanned lines must be parallel to the shorter side
+        cells = tuple(sorted([((X - xmin) * (h + 1) + (Y - ymin), lam) for X, Y, (_, lam) in zip(xs, ys, items)]))
+        okey = tuple([(-i, lam) for i, lam in cells])
+        if best is None or okey > best:
+            best, found = okey, [Frame(g, (-xmin, -ymin), cells, w, h)]
+        elif okey == best:
+            found.append(Frame(g, (-xmin, -ymin), cells, w, h))
+    return tuple(found)
 
 
 def key_corners(R: Configuration) -> list[Node]:

@@ -382,7 +382,7 @@ class FastChecker(Checker):
             if check_u and "never-U" not in found:
                 if not ((scope == "distinct" and len(ci.counts) < len(recs)) or (scope == "quiescent" and pending)):
                     if ci.in_u is None:
-                        ci.in_u = in_U_cached(Configuration(ci.counts), ci.counts)
+                        ci.in_u = in_U_cached(None, ci.counts)
                     if ci.in_u:
                         found["never-U"] = Violation("never-U", "state",
                                                      "the configuration is in U (Corollaries 2-4, literal reading)",
