@@ -951,19 +951,19 @@ class GatheringModel:
         the canonical key; the symmetries h with h(rel) least give, for F(rel), exactly the
         g = h F^-1 with g(F(rel)) least, with the same translation.  :func:`canonical_cells`
         takes the first such g in SYMMETRIES order; so does this."""
-        m, minimisers, key = self._canonical_all(rel)
+        (mx, my), minimisers, key = self._canonical_all(rel)
         plan = self._canonical_plan(key)
+        # each minimiser h with its translation for the unshifted cells: t0 - h(m)
+        hs = [(h.name, (t0[0] - (h.a * mx + h.b * my), t0[1] - (h.c * mx + h.d * my))) for h, t0 in minimisers]
         out = []
-        for a, b, c, d in frames:
-            inv = (a, c, b, d)  # frames are orthogonal: the inverse is the transpose
+        for fr in frames:
             best = None
-            for h, t0 in minimisers:
-                g = _SYM_INDEX[_matmul((h.a, h.b, h.c, h.d), inv)]
-                if best is None or g[0] < best[0][0]:
-                    best = (g, h, t0)
-            (_, g), h, t0 = best
-            hx, hy = h(m)
-            out.append(self._decision(plan, g, (t0[0] - hx, t0[1] - hy)))
+            for hn, t in hs:
+                ig = _COMPOSE[hn, fr]  # (position in SYMMETRIES, g = h F^-1)
+                if best is None or ig[0] < best[0][0]:
+                    best = (ig, t)
+            (_, g), t = best
+            out.append(self._decision(plan, g, t))
         return out
 
     def _decision(self, plan: Plan, g, t: Node) -> Decision:
@@ -1015,6 +1015,11 @@ def _matmul(m: tuple, n: tuple) -> tuple:
 
 _SYM_INDEX = {(g.a, g.b, g.c, g.d): (i, g) for i, g in enumerate(SYMMETRIES)}
 """matrix -> (position in SYMMETRIES, the symmetry)."""
+
+_COMPOSE = {(h.name, (f.a, f.b, f.c, f.d)): _SYM_INDEX[_matmul((h.a, h.b, h.c, h.d), (f.a, f.c, f.b, f.d))]
+            for h in SYMMETRIES for f in SYMMETRIES}
+"""(name of h, matrix of a frame F) -> (position in SYMMETRIES, h F^-1); frames are orthogonal,
+so F^-1 is the transpose."""
 
 
 def canonical_cells_all(cells) -> tuple:

@@ -364,12 +364,14 @@ class FastChecker(Checker):
         while sid < len(keys):
             key = keys[sid]
             recs, anc = key
-            pk = tuple(r // 18 for r in recs)
+            pk = tuple([r // 18 for r in recs])
             ci = cache.config(pk)
             node = ci.node
             # rules fired by the robots that may Look here
+            idle_recs = [r for r in recs if (r >> 1) % 9 == IDLE]
+            pending = len(idle_recs) < len(recs)
             if async_:
-                idle_pos = tuple(sorted({r // 18 for r in recs if (r >> 1) % 9 == IDLE}))
+                idle_pos = tuple(sorted({r // 18 for r in idle_recs}))
             else:
                 idle_pos = pk
             rules = ci.rules.get(idle_pos)
@@ -377,7 +379,6 @@ class FastChecker(Checker):
                 rules = frozenset().union(*[node(p)[3] for p in idle_pos])
                 ci.rules[idle_pos] = rules
             rule_counts.update(rules)
-            pending = any((r >> 1) % 9 != IDLE for r in recs)
             # state properties
             if check_u and "never-U" not in found:
                 if not ((scope == "distinct" and len(ci.counts) < len(recs)) or (scope == "quiescent" and pending)):
@@ -605,14 +606,20 @@ class FastChecker(Checker):
                     if Mt is None:
                         Mt = M[t] = {}
                     if i is not None:
-                        src = recs[:i] + recs[i + 1:] + (recs[i],)
-                        last = len(src) - 1
-                        for j, (a, b) in enumerate(zip(src, img)):
-                            val = Ms[a] + (inc if j == last else 0)
-                            if val > Mt.get(b, -1):
+                        # img[j] is the image of the j-th record of rest = recs without recs[i]
+                        # (their values, already at most k, are carried over), img[-1] that of
+                        # the robot that acted, whose value grows by inc
+                        get = Mt.get
+                        for a, b in zip(recs[:i] + recs[i + 1:], img):
+                            val = Ms[a]
+                            if val > get(b, -1):
                                 Mt[b] = val
-                                if val > k:
-                                    exceeded = True
+                        b = img[-1]
+                        val = Ms[recs[i]] + inc
+                        if val > get(b, -1):
+                            Mt[b] = val
+                            if val > k:
+                                exceeded = True
                     else:
                         for j, (a, b) in enumerate(zip(recs, img)):
                             val = Ms[a] + (1 if j in inc else 0)
