@@ -46,7 +46,7 @@ def to_global(robot: Node, frame: Linear, local_move: Node) -> Node:
     return translate(frame.inverse()(local_move), robot)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Decision:
     """The result of Compute: ``move`` (local: (0,0) or a neighbour of it), and what the
     model believes: ``cls`` (I1..I4, U, or "final"/"gathered"), ``phase``, ``target`` (local
@@ -65,33 +65,46 @@ class Decision:
             raise ValueError(f"a robot may only stay or move to a neighbour, not to {self.move}")
 
 
+_MOVE_OBJECTS = {m: m for m in MOVES}
+
+
 class LazyDecision(Decision):
     """A :class:`Decision` whose ``extra`` dict is built on first access, by
     ``build(*args)``: the checker reads only the move, class, phase, target and rule of most
-    decisions, so building every extra dict would be wasted work.  Compares and hashes as the
-    :class:`Decision` with the same fields (``extra`` never takes part in either)."""
+    decisions, and a worker keeps millions of them, so building every extra dict would be
+    wasted time and memory.  Compares and hashes as the :class:`Decision` with the same
+    fields (``extra`` never takes part in either)."""
+
+    __slots__ = ("_lazy", "_extra")
 
     @classmethod
     def make(cls, move: Node, dcls, phase, target, rule: str, note: str, build, args: tuple) -> "LazyDecision":
         if move not in MOVES:
             raise ValueError(f"a robot may only stay or move to a neighbour, not to {move}")
         obj = object.__new__(cls)
-        obj.__dict__.update(move=move, cls=dcls, phase=phase, target=target, rule=rule, note=note,
-                            _build=build, _args=args)
+        put = object.__setattr__
+        put(obj, "move", _MOVE_OBJECTS[move])  # one shared tuple per move
+        put(obj, "cls", dcls)
+        put(obj, "phase", phase)
+        put(obj, "target", target)
+        put(obj, "rule", rule)
+        put(obj, "note", note)
+        put(obj, "_lazy", (build,) + tuple(args))
         return obj
 
     @property
     def extra(self) -> dict:
-        d = self.__dict__
-        ex = d.get("_extra")
-        if ex is None:
-            ex = d["_extra"] = d["_build"](*d["_args"])
-        return ex
+        try:
+            return self._extra
+        except AttributeError:
+            build, *args = self._lazy
+            ex = build(*args)
+            object.__setattr__(self, "_extra", ex)
+            return ex
 
     @extra.setter
     def extra(self, value: dict) -> None:  # dataclasses.replace builds through __init__
-        self.__dict__["_extra"] = value
-        self.__dict__["_build"] = None
+        object.__setattr__(self, "_extra", value)
 
     def _fields(self) -> tuple:
         return (self.move, self.cls, self.phase, self.target, self.rule, self.note)

@@ -962,8 +962,8 @@ class GatheringModel:
                 ig = _COMPOSE[hn, fr]  # (position in SYMMETRIES, g = h F^-1)
                 if best is None or ig[0] < best[0][0]:
                     best = (ig, t)
-            (_, g), t = best
-            out.append(self._decision(plan, g, t))
+            (_, _, ginv), t = best
+            out.append(self._decision_inv(plan, ginv, t))
         return out
 
     def _decision(self, plan: Plan, g, t: Node) -> Decision:
@@ -971,7 +971,10 @@ class GatheringModel:
         ``t``, onto the canonical configuration of ``plan`` (so the robot is on ``t``).  The
         extra fields (the plan's, with the selected robots and the robot's alternative steps
         in its own frame) are built on first access (:func:`_decision_extra`)."""
-        ginv = g.inverse()
+        return self._decision_inv(plan, g.inverse(), t)
+
+    def _decision_inv(self, plan: Plan, ginv, t: Node) -> Decision:
+        """:meth:`_decision` given the inverse of g."""
         a, b, c, d = ginv.a, ginv.b, ginv.c, ginv.d
         tx, ty = t
         move = STAY
@@ -983,8 +986,14 @@ class GatheringModel:
         if plan.target is not None:
             x, y = plan.target
             target = (a * (x - tx) + b * (y - ty), c * (x - tx) + d * (y - ty))
+            target = _NODES.setdefault(target, target)  # one shared tuple per node (memory)
         return LazyDecision.make(move, plan.cls, plan.phase, target, plan.rule, plan.note, _decision_extra,
                                  (plan, ginv, t))
+
+
+_NODES: dict = {}
+"""Interned node tuples: a worker keeps millions of decisions, whose targets (relative
+coordinates, a few hundred distinct ones) would otherwise each be a tuple of their own."""
 
 
 def _decision_extra(plan: Plan, ginv, t: Node) -> dict:
@@ -1018,8 +1027,9 @@ _SYM_INDEX = {(g.a, g.b, g.c, g.d): (i, g) for i, g in enumerate(SYMMETRIES)}
 
 _COMPOSE = {(h.name, (f.a, f.b, f.c, f.d)): _SYM_INDEX[_matmul((h.a, h.b, h.c, h.d), (f.a, f.c, f.b, f.d))]
             for h in SYMMETRIES for f in SYMMETRIES}
-"""(name of h, matrix of a frame F) -> (position in SYMMETRIES, h F^-1); frames are orthogonal,
-so F^-1 is the transpose."""
+_COMPOSE = {hf: (i, g, g.inverse()) for hf, (i, g) in _COMPOSE.items()}
+"""(name of h, matrix of a frame F) -> (position in SYMMETRIES, g = h F^-1, g^-1); frames are
+orthogonal, so F^-1 is the transpose."""
 
 
 def canonical_cells_all(cells) -> tuple:

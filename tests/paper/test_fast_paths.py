@@ -13,7 +13,7 @@ from itertools import combinations, product
 from hypothesis import given, settings
 from strategies import configurations
 
-from verifier.modelcheck.engine import weak_canonical
+from verifier.paper.symmetry import weak_canonical
 from verifier.paper.classes import in_U, in_U_of_key
 from verifier.paper.configuration import Configuration
 from verifier.paper.definitions import gm_class, gm_class_graph

@@ -71,6 +71,7 @@ from typing import Callable, Iterable
 from models.base import Snapshot
 from ..paper.configuration import Configuration
 from ..paper.grid import SYMMETRIES, Node
+from ..paper.symmetry import weak_canonical  # the canonical weak form from counts (fast)
 
 SCHEDULERS = ("async", "ssync", "fsync")
 
@@ -102,20 +103,6 @@ def _image(records, anchor, m):
     else:
         anc = anchor
     return (tuple(recs), anc), (mx, my)
-
-
-def weak_canonical(counts: dict) -> tuple:
-    """Canonical form of the lambda-labelled configuration (positions only), fast."""
-    best = None
-    items = [(x, y, 1 if k == 1 else 2) for (x, y), k in counts.items()]
-    for a, b, c, d in MATS:
-        xs = [a * x + b * y for x, y, _ in items]
-        ys = [c * x + d * y for x, y, _ in items]
-        mx, my = min(xs), min(ys)
-        key = sorted((X - mx, Y - my, lam) for X, Y, (_, _, lam) in zip(xs, ys, items))
-        if best is None or key < best:
-            best = key
-    return tuple(best)
 
 
 def canonical(records: Iterable[Record], anchor: tuple = ()) -> Key:
@@ -179,6 +166,10 @@ class NodeInfo:
         return any(mv == (0, 0) for mv, _ in self.options)
 
 
+_NODES: dict = {}
+"""Interned relative moves and targets of :meth:`Oracle.info` (a few hundred distinct ones)."""
+
+
 class Oracle:
     """A model's Compute, memoised per snapshot and per relative weak configuration.
 
@@ -234,10 +225,12 @@ class Oracle:
             ia, ib, ic, id_ = im
             mx, my = dec.move
             mv = (ia * mx + ib * my, ic * mx + id_ * my)
+            mv = _NODES.setdefault(mv, mv)  # shared tuples: millions of NodeInfo are kept
             tg = None
             if dec.target is not None:
                 tx, ty = dec.target
                 tg = (ia * tx + ib * ty, ic * tx + id_ * ty)
+                tg = _NODES.setdefault(tg, tg)
             decisions.append(dec)
             moves.append(mv)
             targets.append(tg)

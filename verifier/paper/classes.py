@@ -200,6 +200,10 @@ def in_U_of_key(key: tuple, reading: str = "literal", R: Configuration | None = 
 
 
 def configuration_class(R: Configuration, u_reading: str = "literal") -> str:
-    """"U" if R is in U (under ``u_reading``), otherwise its class I1-I4."""
-    return "U" if in_U(R, u_reading) else algorithm_class(R)
+    """"U" if R is in U (under ``u_reading``), otherwise its class I1-I4.  U is decided
+    through the per-orbit memo of :func:`in_U_of_key`."""
+    from .symmetry import weak_canonical
+
+    W = R.weak()
+    return "U" if in_U_of_key(weak_canonical(dict(W.items())), u_reading, W) else algorithm_class(R)
 

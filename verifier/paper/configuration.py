@@ -65,7 +65,11 @@ class Configuration:
         return [v for v, c in self._key for _ in range(c)]
 
     def weak(self) -> "Configuration":
-        """What robots perceive: each multiplicity replaced by exactly 2 robots (lambda only)."""
+        """What robots perceive: each multiplicity replaced by exactly 2 robots (lambda only).
+        A configuration with no node above 2 is its own weak form (configurations are
+        immutable, so it is returned itself)."""
+        if all(c <= 2 for c in self._mult.values()):
+            return self
         return Configuration({v: min(c, 2) for v, c in self._mult.items()})
 
     def has_multiplicity(self) -> bool:

@@ -436,6 +436,23 @@ def canonical_form(R: Configuration, weak: bool = False) -> tuple[tuple[int, int
     return best
 
 
+def weak_canonical(counts: dict) -> tuple:
+    """:func:`canonical_form` with ``weak=True`` of the configuration with these counts
+    (node -> number of robots), on plain tuples: the least over the 8 images of the sorted
+    (x, y, lambda) translated to the origin.  The tests compare the two."""
+    best = None
+    items = [(x, y, 1 if k == 1 else 2) for (x, y), k in counts.items()]
+    for g in SYMMETRIES:
+        a, b, c, d = g.a, g.b, g.c, g.d
+        xs = [a * x + b * y for x, y, _ in items]
+        ys = [c * x + d * y for x, y, _ in items]
+        mx, my = min(xs), min(ys)
+        key = sorted([(X - mx, Y - my, lam) for X, Y, (_, _, lam) in zip(xs, ys, items)])
+        if best is None or key < best:
+            best = key
+    return tuple(best)
+
+
 def canonical_transform(R: Configuration) -> tuple[Linear, Node]:
     """(g, t) such that v -> g(v) + t maps R onto its canonical form (first such g)."""
     best, arg = None, None
