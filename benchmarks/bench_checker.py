@@ -14,7 +14,9 @@ the ratio of the states per second; and whether the engines agree configuration 
 configuration (verdict and set of violated properties and kinds; a configuration on which the
 reference stops at the state bound is compared on the violations it found, which the fast
 engine must also report).  The load average at the start and at the end is recorded: several
-processes share this machine's 2 cores.
+processes share this machine's 2 cores.  A section of bench.md headed
+"## Side by side with another checkout" (see :data:`KEPT_HEADING`) is kept when bench.md is
+rewritten.
 """
 
 from __future__ import annotations
@@ -58,6 +60,11 @@ def run_engine(engine: str, configs: list, model_name: str, scheduler: str, max_
         "incomplete": sum(not p["complete"] for p in per),
         "per_configuration": per,
     }
+
+
+KEPT_HEADING = "## Side by side with another checkout"
+"""bench.md keeps the section under this heading when it is rewritten: measurements of two
+checkouts running the same command, made by hand (no single run can make them)."""
 
 
 def compare(ref: dict, fast: dict) -> dict:
@@ -141,7 +148,13 @@ def main() -> None:
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.json").write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n", encoding="utf-8")
-    (out / "bench.md").write_text(render_md(doc), encoding="utf-8")
+    md = out / "bench.md"
+    kept = ""
+    if md.exists():  # a hand-written side-by-side section (two checkouts, same command) is kept
+        text = md.read_text(encoding="utf-8")
+        if KEPT_HEADING in text:
+            kept = "\n" + text[text.index(KEPT_HEADING):]
+    md.write_text(render_md(doc) + kept, encoding="utf-8")
     print(render_md(doc))
 
 
