@@ -201,9 +201,9 @@ def automorphisms_fast(W: Configuration, include_identity: bool = False) -> tupl
 
 def automorphisms_plain(W: Configuration, include_identity: bool = False) -> tuple[Automorphism, ...]:
     """Aut(W) as the definition reads, on configurations (the reference that
-    :func:`automorphisms_fast` is tested against): for each point symmetry g, the only candidate translation maps the lower-left
-    corner of the MER of g(W) to that of W, and g + t is an automorphism iff it maps W onto
-    itself."""
+    :func:`automorphisms_fast` is tested against): for each point symmetry g, the only
+    candidate translation maps the lower-left corner of the MER of g(W) to that of W, and
+    g + t is an automorphism iff it maps W onto itself."""
     if len(W) == 0:
         return ()
     xmin, ymin, _, _ = bounding_box(W.nodes)
