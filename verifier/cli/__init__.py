@@ -15,7 +15,7 @@ import sys
 import click
 
 from ..claims import interrupts
-from . import analyze, claims, coverage, export, failures, run, suite, ugaps
+from . import analyze, claims, coverage, export, mechanisms, run, suite, ugaps
 
 
 class OneLineErrors(click.Group):
@@ -64,7 +64,7 @@ main.add_command(analyze.analyze)
 main.add_command(suite.run_all)
 main.add_command(ugaps.u_gaps_cmd)
 main.add_command(coverage.coverage_cmd)
-main.add_command(failures.failures_cmd)
+main.add_command(mechanisms.failures_cmd)
 main.add_command(export.export_cmd)
 main.add_command(export.figures_cmd)
 for _cmd in claims.CLAIM_COMMANDS + [claims.claims]:

@@ -149,7 +149,7 @@ def _violations(lines: list[dict]) -> list[str]:
 
 FAILURES_PREFIX = "failures-"
 """``checker/failures-<sweep stem>.jsonl``: the mechanism of each violating configuration of that
-sweep (``verify failures``, :mod:`verifier.modelcheck.failures`)."""
+sweep (``verify failures``, :mod:`verifier.modelcheck.mechanisms`)."""
 
 MECHANISM_ROWS = 5
 """Rows per shape table of the mechanisms in REPORT.md (the .md beside the file has more)."""
@@ -167,7 +167,7 @@ def mechanism_lines(sweep: Path, domain: set[str]) -> list[str]:
     """Why the configurations of ``domain`` that violate in ``sweep`` fail, from the committed
     :func:`failures_file` (none if it is missing; a note if it covers fewer configurations than
     the sweep's violations)."""
-    from ..modelcheck.failures import mechanism_tables, summarise_mechanisms
+    from ..modelcheck.mechanisms import mechanism_tables, summarise_mechanisms
     from ..modelcheck.sweep import open_text
 
     path = failures_file(sweep)

@@ -1,5 +1,5 @@
 """``verify failures``: the mechanism of each violating configuration of a sweep file
-(:func:`verifier.modelcheck.failures.classify`)."""
+(:func:`verifier.modelcheck.mechanisms.classify`)."""
 
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ def failures_cmd(sweep, model_name, option_pairs, scheduler, out, report, title)
     dead state, whether that state is partitive, the last one-orbit state before it."""
     from models.registry import ModelError, load_model, parse_options
 
-    from ..modelcheck.failures import classify, render_mechanisms, summarise_mechanisms
+    from ..modelcheck.mechanisms import classify, render_mechanisms, summarise_mechanisms
 
     if not os.path.isfile(sweep):
         raise UserError(f"no such sweep file: {sweep}")

@@ -1,12 +1,12 @@
-"""verifier.modelcheck.failures: a violating configuration's traces reduced to a mechanism."""
+"""verifier.modelcheck.mechanisms: a violating configuration's traces reduced to a mechanism."""
 
 import json
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from verifier.modelcheck import failures
-from verifier.modelcheck.failures import (classify, dead_state_kind, final_configuration, label,
+from verifier.modelcheck import mechanisms
+from verifier.modelcheck.mechanisms import (classify, dead_state_kind, final_configuration, label,
                                           one_orbit_off, orbit_entry, shape, summarise_mechanisms)
 from verifier.paper.configuration import Configuration
 from verifier.paper.grid import SYMMETRIES
@@ -76,8 +76,8 @@ def _line(config, verdict="violation", violations=None):
 def test_the_square_under_the_repaired_model_passes_through_its_end_state():
     """specs/repairs.md, 'What resists: the 3x3 square': every trace ends after the four
     corners are left around the multiplicity on the centre."""
-    with failures.checker_worker("gathering-repaired"):
-        rec = failures.recheck(_line(SQUARE, violations={"gathering": ["dead-end"]}))
+    with mechanisms.checker_worker("gathering-repaired"):
+        rec = mechanisms.recheck(_line(SQUARE, violations={"gathering": ["dead-end"]}))
     assert "mismatch" not in rec
     assert rec["dead_end"]["orbit_entry"]["shape"] == shape(SQUARE_END)
     # the adversary can go on from the end state to two neighbouring multiplicities, nothing else
@@ -90,11 +90,11 @@ def test_the_square_under_the_repaired_model_passes_through_its_end_state():
 def test_a_configuration_that_gathers_reaches_no_ungatherable_state():
     from verifier.paper.configuration import parse_config
 
-    with failures.checker_worker("gathering"):
-        assert failures.reach_ungatherable(parse_config("0,0 0,1 0,2 1,0 1,1 2,0 2,1 3,0 3,1")) is None
+    with mechanisms.checker_worker("gathering"):
+        assert mechanisms.reach_ungatherable(parse_config("0,0 0,1 0,2 1,0 1,1 2,0 2,1 3,0 3,1")) is None
     # a partitive C(0) is reached by the empty execution
-    with failures.checker_worker("stay"):
-        u = failures.reach_ungatherable(parse_config("0,0 1,0"))
+    with mechanisms.checker_worker("stay"):
+        u = mechanisms.reach_ungatherable(parse_config("0,0 1,0"))
     assert u["events"] == 0 and u["confirmed"]
 
 
