@@ -1,0 +1,607 @@
+"""Does ANY algorithm gather from a given state?  An exact game solver (issue 17).
+
+The question
+------------
+A *state* is a multiset of robots, each a node and a remaining travel budget (how many more
+edges it may walk: k minus what it has walked, k the radius of C(0), the optimality of
+Theorem 3), and a target node m.  The question: is there an algorithm such that every
+execution from this state ends with every robot on m and no robot over its budget?
+
+The class of algorithms quantified over (the paper's model, Section 2)
+---------------------------------------------------------------------
+Every algorithm whose robots are oblivious, anonymous, deterministic and disoriented (no
+common axes, no common chirality), see the whole configuration with global-weak
+multiplicity detection (each occupied node labelled "one robot" or "a multiplicity", lambda of
+Section 2, never the count, never a budget), and in Compute either stay or move to one
+adjacent node.  The decision is a function of the robot's snapshot in its local frame.
+
+*Equivariance is no loss.*  The adversary chooses a robot's local frame at each activation
+(the paper gives each robot "its own local coordinate system" and nothing more; we read it as
+a frame the adversary may pick at every Look).  For any algorithm f, fix one frame per orbit
+of (weak configuration, robot node) under the grid's automorphisms (translations and the 8
+point symmetries) and let f' answer every member of the orbit with the image of f's answer
+there.  At every (W, v) the destinations f' offers the adversary are the images of one move
+under the stabiliser of v in Aut(W) (Section 2's automorphisms, respecting lambda), a subset
+of what f offers.  So if no algorithm of the form "one decision per orbit, executed as any of
+its images under the stabiliser" wins, no algorithm wins; that is the class searched.  Its
+decisions are the *observations*: :func:`observation` (the weak configuration seen from the
+robot, up to the 8 symmetries), mapped to a *decision class* (:func:`decision_classes`: the
+local moves up to the observation's own symmetries).  Two states with the same observation
+get the same decision, whatever the hidden counts and budgets.
+
+Nothing else is restricted: a robot may step away from m if its budget allows it (it must
+then come back, parity); robots on m may leave it.  The budgets make every move cost one unit
+of a finite resource, so every execution makes finitely many moves and the game graph is a
+DAG (rounds in which no robot moves change nothing and are skipped).
+
+The adversary
+-------------
+``ssync`` (default): each round a non-empty set of robots is activated; each activated robot
+whose observation has a non-trivial stabiliser executes any of the images of its decision
+(robots on one node resolved independently).  Fairness: a robot whose decision is a move is
+activated eventually, so a fair execution stops only in a state where every robot's decision
+is "stay": it wins iff that state is gathered on m.  Two sub-schedulers, whose executions are
+SSYNC executions, so that their "no" is stronger and their "yes" weaker: ``fsync`` (every
+robot every round) and ``centralized`` (one robot a round).  SSYNC executions are ASYNC
+executions (a Look followed at once by its Move), so **"no algorithm under SSYNC" implies "no
+algorithm under ASYNC"; a "yes" under SSYNC says nothing about ASYNC.**
+
+Method (encoding, solving, decoding kept apart)
+-----------------------------------------------
+* :func:`encode` explores every state reachable under *some* algorithm (every decision class
+  that no robot of the state would pay beyond its budget) and writes the game as CNF over
+  ``reach[s]`` (state s is reached) and ``x[o, c]`` (observation o takes decision class c):
+  exactly one class per observation; a reached state forbids the classes that some of its
+  robots cannot afford; a reached state that is not gathered needs a mover; a reached state
+  and the decisions of the robots the adversary activates imply the successor is reached; a
+  gathered state makes its observation stay.  States are taken up to the symmetries of the
+  grid fixing m (the class is equivariant, so symmetric states have the same value).
+* :func:`solve` asks z3 (as a SAT problem, DIMACS) for a model: UNSAT is an exhaustive "no"
+  over the whole class; SAT gives a strategy; a time or state bound gives "unknown", never
+  "no".
+* :func:`decode` reads the strategy (observation -> move) back, restricted to the
+  observations its own executions meet, and :func:`recheck` explores every adversary play of
+  it directly (plain states in the given coordinates, no quotient, its own successor loop),
+  and :func:`recheck_with_engine` runs it through the model checker of :mod:`.engine` as a
+  tiny model (:class:`StrategyModel`).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from itertools import combinations_with_replacement, product
+from pathlib import Path
+
+from models.base import MOVES, STAY, Decision, Snapshot
+from ..paper.configuration import Configuration, render_ascii, to_pairs_string
+from ..paper.grid import SYMMETRIES, Node, manhattan, translate
+from ..paper.impossibility import ungatherable
+from ..paper.symmetry import admits_partitive_automorphism, automorphisms
+
+SCHEDULERS = ("ssync", "fsync", "centralized")
+
+CLASS_TEXT = (
+    "every algorithm whose robots are oblivious, anonymous, deterministic and disoriented (no common "
+    "axes, no chirality), see the whole configuration with global-weak multiplicity detection, and in "
+    "each Compute stay or move to one adjacent node, deciding from the configuration up to the grid's "
+    "8 symmetries and translations (a symmetric view executes any symmetric image of its move, chosen "
+    "by the adversary at each activation); no further restriction (robots may detour or leave m "
+    "within their budgets)"
+)
+
+Robot = tuple[int, int, int]  # (x, y, remaining budget)
+State = tuple[Robot, ...]  # sorted multiset
+
+
+# ---------------------------------------------------------------------------------------
+# The question
+# ---------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Question:
+    """Robots ``(x, y, budget)`` and the target ``m`` (every robot must end on m)."""
+
+    robots: tuple[Robot, ...]
+    target: Node
+    scheduler: str = "ssync"
+
+    def __post_init__(self):
+        if self.scheduler not in SCHEDULERS:
+            raise ValueError(f"unknown scheduler {self.scheduler!r}; choose from {', '.join(SCHEDULERS)}")
+        if not self.robots:
+            raise ValueError("no robot")
+        for x, y, b in self.robots:
+            if b < 0:
+                raise ValueError(f"the robot on {(x, y)} has a negative budget")
+
+    @staticmethod
+    def of(config: Configuration, target: Node, budget: int | None = None, budgets: dict | None = None,
+           scheduler: str = "ssync") -> "Question":
+        """Every robot of ``config`` (multiplicities counted) with budget ``budget``, or when
+        None its distance to m (no slack: robots on m stay); ``budgets`` overrides per node."""
+        robots = []
+        for v in config.robots():
+            b = manhattan(v, target) if budget is None else budget
+            if budgets and v in budgets:
+                b = budgets[v]
+            robots.append((v[0], v[1], b))
+        return Question(tuple(sorted(robots)), tuple(target), scheduler)
+
+    def config(self) -> Configuration:
+        return Configuration([(x, y) for x, y, _ in self.robots])
+
+    def relative(self) -> State:
+        """The robots with m moved to the origin."""
+        mx, my = self.target
+        return tuple(sorted((x - mx, y - my, b) for x, y, b in self.robots))
+
+
+# ---------------------------------------------------------------------------------------
+# Observations and decisions (Section 2: snapshot, lambda, automorphisms)
+# ---------------------------------------------------------------------------------------
+def weak_configuration(state: State) -> Configuration:
+    """What every robot sees of ``state``: the occupied nodes with lambda (Section 2)."""
+    return Configuration(Counter((x, y) for x, y, _ in state)).weak()
+
+
+def observation(W: Configuration, v: Node):
+    """(key, g0): the snapshot of a robot on v, ``(x, y, lambda)`` cells with the robot at
+    the origin, least over the 8 frames (the key), and a frame g0 giving it.  Robots whose
+    snapshots are images of each other under a grid automorphism get the same key."""
+    best = None
+    for g in SYMMETRIES:
+        cells = tuple(sorted((*g((u[0] - v[0], u[1] - v[1])), W.lam(u)) for u in W.nodes))
+        if best is None or cells < best[0]:
+            best = (cells, g)
+    return best
+
+
+def key_stabiliser(key) -> list:
+    """The point symmetries mapping the observation ``key`` onto itself."""
+    cells = set(key)
+    return [g for g in SYMMETRIES if {(*g((x, y)), lam) for x, y, lam in key} == cells]
+
+
+def decision_classes(key) -> tuple[Node, ...]:
+    """The decisions open to a robot with this observation: the 5 local moves (stay and
+    the 4 neighbours) up to the observation's own symmetries, one representative each
+    (a move and its symmetric image give the adversary the same choices)."""
+    stab = key_stabiliser(key)
+    reps, seen = [], set()
+    for d in MOVES:
+        if d in seen:
+            continue
+        seen.update(g(d) for g in stab)
+        reps.append(d)
+    return tuple(reps)
+
+
+def images(W: Configuration, v: Node, g0, d: Node) -> tuple[Node, ...]:
+    """The global destinations of a robot on v deciding the local move d in the key frame
+    g0: v + g0^-1(d) and its images under the automorphisms of W fixing v (Section 2;
+    :func:`verifier.paper.symmetry.automorphisms`), any of which the adversary may pick."""
+    w = translate(g0.inverse()(d), v)
+    return tuple(sorted({phi(w) for phi in automorphisms(W, include_identity=True) if phi(v) == v}))
+
+
+def affordable(robot: Robot, w: Node, m: Node) -> bool:
+    """A robot with budget b on v may step to w iff it can still reach m: b - 1 >= d(w, m)
+    (a stay is always affordable)."""
+    x, y, b = robot
+    if (x, y) == w:
+        return True
+    return b - 1 >= manhattan(w, m)
+
+
+def gathered(state: State, m: Node) -> bool:
+    return all((x, y) == m for x, y, _ in state)
+
+
+def canonical_state(state: State) -> State:
+    """``state`` (m at the origin) up to the 8 symmetries fixing the origin: the least
+    sorted image.  Exact: the class of algorithms is equivariant, so a state and its image
+    have the same executions up to that image."""
+    return min(tuple(sorted((*g((x, y)), b) for x, y, b in state)) for g in SYMMETRIES)
+
+
+@dataclass
+class StateInfo:
+    """One state's robots by node and each node's observation."""
+
+    state: State
+    W: Configuration
+    groups: dict  # (x, y, b) -> count
+    node_obs: dict  # node -> (key, g0)
+
+    @staticmethod
+    def of(state: State) -> "StateInfo":
+        W = weak_configuration(state)
+        return StateInfo(state, W, dict(Counter(state)), {v: observation(W, v) for v in W.nodes})
+
+    def observations(self) -> list:
+        return sorted({k for k, _ in self.node_obs.values()})
+
+    def dests(self, v: Node, d: Node) -> tuple[Node, ...]:
+        key, g0 = self.node_obs[v]
+        return images(self.W, v, g0, d)
+
+    def affordable_class(self, key, d: Node, m: Node) -> bool:
+        """Every robot of this observation can afford every image of d."""
+        for (x, y, b), _ in self.groups.items():
+            if self.node_obs[(x, y)][0] != key:
+                continue
+            if not all(affordable((x, y, b), w, m) for w in self.dests((x, y), d)):
+                return False
+        return True
+
+
+def apply_moves(state: State, moved: list) -> State:
+    """The state after each robot ``(x, y, b)`` of ``moved`` steps to its destination."""
+    rest = Counter(state)
+    for r, w in moved:
+        rest[r] -= 1
+    out = [r for r, c in rest.items() for _ in range(c)]
+    out += [(w[0], w[1], r[2] - (0 if (r[0], r[1]) == w else 1)) for r, w in moved]
+    return tuple(sorted(out))
+
+
+def activations(info: StateInfo, decided: dict, scheduler: str):
+    """Every way the adversary may activate robots of ``info`` whose observation is in
+    ``decided`` (key -> decision, never stay), yielding (keys of the activated robots,
+    [(robot, destination), ...]).  ``ssync``: any non-empty set, each robot any image of its
+    decision (robots on one node independently); ``centralized``: one robot; ``fsync``:
+    every robot of ``decided`` (the caller passes every observation)."""
+    movers = [(r, c) for r, c in info.groups.items() if info.node_obs[(r[0], r[1])][0] in decided]
+    per = []
+    for r, c in movers:
+        key = info.node_obs[(r[0], r[1])][0]
+        d = decided[key]
+        dests = info.dests((r[0], r[1]), d)
+        if scheduler == "fsync":
+            opts = list(combinations_with_replacement(dests, c))
+        else:
+            opts = list(combinations_with_replacement((None,) + dests, c))
+        per.append((r, key, opts))
+    if scheduler == "centralized":
+        for r, key, _ in per:
+            for w in info.dests((r[0], r[1]), decided[key]):
+                yield frozenset([key]), [(r, w)]
+        return
+    for combo in product(*[p[2] for p in per]):
+        moved, keys = [], set()
+        for (r, key, _), choice in zip(per, combo):
+            for w in choice:
+                if w is not None:
+                    moved.append((r, w))
+                    keys.add(key)
+        if moved:
+            yield frozenset(keys), moved
+
+
+# ---------------------------------------------------------------------------------------
+# Encoding
+# ---------------------------------------------------------------------------------------
+@dataclass
+class Encoding:
+    question: Question
+    states: dict = field(default_factory=dict)  # canonical state -> reach variable
+    xvars: dict = field(default_factory=dict)  # (key, decision) -> variable
+    classes: dict = field(default_factory=dict)  # key -> decision classes
+    clauses: set = field(default_factory=set)
+    complete: bool = True
+    nvars: int = 0
+
+    def var(self) -> int:
+        self.nvars += 1
+        return self.nvars
+
+    def reach(self, s: State) -> tuple[int, bool]:
+        v = self.states.get(s)
+        if v is not None:
+            return v, False
+        v = self.states[s] = self.var()
+        return v, True
+
+    def x(self, key, d: Node) -> int:
+        if key not in self.classes:
+            self.classes[key] = decision_classes(key)
+            vs = [self.xvars.setdefault((key, c), self.var()) for c in self.classes[key]]
+            self.clauses.add(tuple(vs))  # at least one decision
+            for i in range(len(vs)):
+                for j in range(i + 1, len(vs)):
+                    self.clauses.add((-vs[i], -vs[j]))  # at most one
+        return self.xvars[(key, d)]
+
+    def dimacs(self) -> str:
+        lines = [f"p cnf {self.nvars} {len(self.clauses)}"]
+        lines += [" ".join(map(str, c)) + " 0" for c in sorted(self.clauses)]
+        return "\n".join(lines) + "\n"
+
+
+def encode(q: Question, max_states: int = 200_000) -> Encoding:
+    """The game from ``q`` as CNF (see the module docstring).  States beyond ``max_states``
+    are not expanded and the encoding is marked incomplete."""
+    m0 = (0, 0)
+    enc = Encoding(q)
+    start = canonical_state(q.relative())
+    r0, _ = enc.reach(start)
+    enc.clauses.add((r0,))
+    queue = [start]
+    while queue:
+        s = queue.pop()
+        rs = enc.states[s]
+        info = StateInfo.of(s)
+        keys = info.observations()
+        if gathered(s, m0):
+            enc.clauses.add((-rs, enc.x(keys[0], STAY)))
+            continue
+        feasible = {}
+        movers_lits = []
+        for key in keys:
+            ok = []
+            for d in decision_classes(key):
+                if d == STAY:
+                    enc.x(key, d)
+                    continue
+                if info.affordable_class(key, d, m0):
+                    ok.append(d)
+                    movers_lits.append(enc.x(key, d))
+                else:
+                    enc.clauses.add((-rs, -enc.x(key, d)))
+            feasible[key] = ok
+        enc.clauses.add(tuple([-rs] + movers_lits))  # not gathered: someone must move
+        for choice in _choices(keys, feasible, q.scheduler):
+            decided = {k: d for k, d in choice.items() if d != STAY}
+            if not decided:
+                continue
+            for used, moved in activations(info, decided, q.scheduler):
+                if q.scheduler != "fsync" and used != decided.keys():
+                    continue  # the same clause comes from the choice of the activated alone
+                s2 = canonical_state(apply_moves(s, moved))
+                if s2 not in enc.states and len(enc.states) >= max_states:
+                    enc.complete = False
+                    continue
+                r2, new = enc.reach(s2)
+                if new:
+                    queue.append(s2)
+                ante = used if q.scheduler != "fsync" else choice.keys()
+                enc.clauses.add(tuple(sorted([-rs, r2] + [-enc.x(k, choice[k]) for k in ante])))
+    return enc
+
+
+def _choices(keys, feasible: dict, scheduler: str):
+    """The joint decisions whose activations :func:`encode` enumerates.  Under SSYNC and
+    the centralized scheduler a successor depends only on the activated robots' decisions,
+    so each observation is taken on its own (one move decided at a time, the others staying,
+    and every combination of moves for the sets of several); under FSYNC every robot is
+    activated and the joint decision (stays included) is enumerated."""
+    if scheduler == "fsync":
+        for combo in product(*[[STAY] + feasible[k] for k in keys]):
+            yield dict(zip(keys, combo))
+        return
+    opts = [[None] + feasible[k] for k in keys]
+    for combo in product(*opts):
+        yield {k: d for k, d in zip(keys, combo) if d is not None}
+
+
+# ---------------------------------------------------------------------------------------
+# Solving
+# ---------------------------------------------------------------------------------------
+def solve(enc: Encoding, timeout_s: float = 600.0) -> tuple[str, set | None]:
+    """z3 on the DIMACS of ``enc``: ("sat", the true variables), ("unsat", None) or
+    ("unknown", None) when the solver gives up or runs out of time."""
+    import z3
+
+    s = z3.SolverFor("QF_FD")
+    s.set("timeout", int(timeout_s * 1000))
+    s.from_string(enc.dimacs())
+    r = s.check()
+    if r == z3.unsat:
+        return "unsat", None
+    if r != z3.sat:
+        return "unknown", None
+    model = s.model()
+    true = set()
+    for dcl in model.decls():
+        name = dcl.name()
+        if name.startswith("k!") and z3.is_true(model[dcl]):
+            true.add(int(name[2:]))
+    return "sat", true
+
+
+# ---------------------------------------------------------------------------------------
+# Decoding and re-checking
+# ---------------------------------------------------------------------------------------
+def decode(enc: Encoding, true: set) -> dict:
+    """The strategy of a model: observation key -> local move (in the key's frame)."""
+    return {key: d for (key, d), v in enc.xvars.items() if v in true}
+
+
+def _decided(strategy: dict, key) -> Node:
+    if key not in strategy:
+        raise KeyError(key)
+    return strategy[key]
+
+
+@dataclass
+class Recheck:
+    ok: bool
+    states: int
+    message: str
+    used: dict  # the observations met -> move
+
+
+def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
+    """Every adversary play of ``strategy`` from ``q``, explored state by state in the
+    question's own coordinates (no quotient): every reached state that is not gathered on m
+    has a robot whose decision is a move, every image of every decided move is within the
+    robot's budget, every observation met has a decision, and the gathered state stays."""
+    m = q.target
+    start = tuple(sorted(q.robots))
+    seen = {start}
+    stack = [start]
+    used: dict = {}
+    while stack:
+        s = stack.pop()
+        W = weak_configuration(s)
+        obs = {v: observation(W, v) for v in W.nodes}
+        decided = {}
+        for v, (key, g0) in obs.items():
+            if key not in strategy:
+                return Recheck(False, len(seen), f"no decision for the observation of {v} in {_show(s)}", used)
+            used[key] = strategy[key]
+            d = strategy[key]
+            if d != STAY:
+                decided[v] = images(W, v, g0, d)
+        if gathered(s, m):
+            if decided:
+                return Recheck(False, len(seen), f"the gathered state {_show(s)} does not stay", used)
+            continue
+        if not decided:
+            return Recheck(False, len(seen), f"dead end: nobody moves in {_show(s)}", used)
+        robots = sorted(Counter(s).items())
+        per = []
+        for r, c in robots:
+            v = (r[0], r[1])
+            if v not in decided:
+                continue
+            for w in decided[v]:
+                if not affordable(r, w, m):
+                    return Recheck(False, len(seen), f"the robot on {v} (budget {r[2]}) cannot afford {w} in {_show(s)}", used)
+            if q.scheduler == "fsync":
+                per.append([[(r, w) for w in ch] for ch in combinations_with_replacement(decided[v], c)])
+            else:
+                per.append([[(r, w) for w in ch if w is not None]
+                            for ch in combinations_with_replacement((None,) + decided[v], c)])
+        if q.scheduler == "centralized":
+            rounds = [[(r, w)] for r, c in robots if (r[0], r[1]) in decided for w in decided[(r[0], r[1])]]
+        else:
+            rounds = [sum(ch, []) for ch in product(*per)]
+        for moved in rounds:
+            if not moved:
+                continue
+            s2 = apply_moves(s, moved)
+            if s2 not in seen:
+                if len(seen) >= max_states:
+                    return Recheck(False, len(seen), f"state bound {max_states} reached", used)
+                seen.add(s2)
+                stack.append(s2)
+    return Recheck(True, len(seen), "every play gathers on m within the budgets", used)
+
+
+class StrategyModel:
+    """A strategy as a model of :mod:`models.base`: Compute looks the snapshot's
+    observation up and returns its move in the robot's local frame; an observation with no
+    decision is an error (the strategy was not closed)."""
+
+    name = "endgame-strategy"
+    rules = ["table"]
+
+    def __init__(self, strategy: dict):
+        self.strategy = strategy
+
+    def compute(self, snapshot: Snapshot) -> Decision:
+        best = None
+        for g in SYMMETRIES:
+            cells = tuple(sorted((*g((x, y)), lam) for x, y, lam in snapshot.cells))
+            if best is None or cells < best[0]:
+                best = (cells, g)
+        key, g = best
+        d = _decided(self.strategy, key)
+        return Decision(move=g.inverse()(d), rule="table")
+
+
+def recheck_with_engine(q: Question, strategy: dict, scheduler: str = "ssync", max_states: int = 200_000) -> dict:
+    """The strategy through :class:`verifier.modelcheck.engine.Checker` from the question's
+    configuration (gathering and optimality).  The engine's optimality allows every robot
+    the radius k of that configuration, so it checks the budgets only when every robot has
+    budget k; :func:`recheck` checks them exactly."""
+    from ..paper.definitions import radius
+    from .engine import Checker
+
+    k = radius(q.config())
+    if max(b for _, _, b in q.robots) > k:
+        return {"verdict": "not run", "states": None,
+                "message": f"a budget exceeds the radius k = {k}, which the engine's optimality allows every robot"}
+    chk = Checker(StrategyModel(strategy), scheduler=scheduler, properties=["gathering", "optimality"],
+                  max_states=max_states)
+    try:
+        res = chk.run(q.config())
+    except KeyError:
+        return {"verdict": "violation", "message": "an observation with no decision was reached", "states": None}
+    msgs = [v.message for v in res.violations]
+    return {"verdict": res.verdict, "states": res.states, "message": "; ".join(msgs)}
+
+
+# ---------------------------------------------------------------------------------------
+# The whole decision
+# ---------------------------------------------------------------------------------------
+@dataclass
+class Verdict:
+    question: Question
+    answer: str  # "yes", "no", "unknown"
+    reason: str
+    states: int
+    observations: int
+    clauses: int
+    seconds: float
+    strategy: dict | None = None
+    recheck: Recheck | None = None
+    engine: dict | None = None
+
+    def to_json(self) -> dict:
+        q = self.question
+        d = {
+            "robots": [list(r) for r in q.robots],
+            "configuration": to_pairs_string(q.config()),
+            "target": list(q.target),
+            "scheduler": q.scheduler,
+            "answer": self.answer,
+            "reason": self.reason,
+            "class": CLASS_TEXT,
+            "states": self.states,
+            "observations": self.observations,
+            "clauses": self.clauses,
+            "seconds": round(self.seconds, 2),
+        }
+        if self.strategy is not None:
+            d["strategy"] = [{"observation": [list(c) for c in key], "move": list(mv)}
+                             for key, mv in sorted(self.strategy.items())]
+            d["recheck"] = {"ok": self.recheck.ok, "states": self.recheck.states, "message": self.recheck.message}
+            if self.engine is not None:
+                d["engine_recheck"] = self.engine
+        return d
+
+
+def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, engine: bool = True) -> Verdict:
+    """Encode, solve, decode, re-check.  "no" only from UNSAT of a complete encoding;
+    "yes" only with a strategy that :func:`recheck` confirms; otherwise "unknown"."""
+    t0 = time.perf_counter()
+    enc = encode(q, max_states)
+    stats = dict(states=len(enc.states), observations=len(enc.classes), clauses=len(enc.clauses))
+    if not enc.complete:
+        return Verdict(q, "unknown", f"state bound {max_states} reached", seconds=time.perf_counter() - t0, **stats)
+    res, true = solve(enc, timeout_s)
+    if res == "unsat":
+        return Verdict(q, "no", "no algorithm of the class: the game's CNF over every reachable state is unsatisfiable",
+                       seconds=time.perf_counter() - t0, **stats)
+    if res == "unknown":
+        return Verdict(q, "unknown", f"the SAT solver gave up (timeout {timeout_s} s)",
+                       seconds=time.perf_counter() - t0, **stats)
+    strategy = decode(enc, true)
+    rc = recheck(q, strategy)
+    if not rc.ok:
+        raise AssertionError(f"ENCODING BUG: the strategy found fails its re-check: {rc.message}")
+    eng = None
+    if engine and q.scheduler in ("ssync", "fsync"):  # the engine has no centralized scheduler
+        eng = recheck_with_engine(q, rc.used, q.scheduler)
+        if eng["verdict"] not in ("verified", "not run"):
+            raise AssertionError(f"ENCODING BUG: the model checker rejects the strategy: {eng['message']}")
+    return Verdict(q, "yes", "a strategy found and re-checked on every adversary play",
+                   seconds=time.perf_counter() - t0, strategy=rc.used, recheck=rc, engine=eng, **stats)
+
+
+def _show(s: State) -> str:
+    return " ".join(f"{x},{y}(b{b})" for x, y, b in s)
