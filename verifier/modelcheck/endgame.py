@@ -78,10 +78,10 @@ from pathlib import Path
 from models.base import MOVES, STAY, Decision, Snapshot
 from ..paper.configuration import Configuration, render_ascii, to_pairs_string
 from ..paper.grid import SYMMETRIES, Node, manhattan, translate
-from ..paper.impossibility import ungatherable
+from ..paper.impossibility import admits_certificate
 from ..paper.symmetry import admits_partitive_automorphism, automorphisms
 
-SCHEDULERS = ("ssync", "fsync", "centralized")
+SCHEDULERS = ("ssync", "fsync", "centralized", "async")
 
 CLASS_TEXT = (
     "every algorithm whose robots are oblivious, anonymous, deterministic and disoriented (no common "
@@ -323,6 +323,8 @@ class Encoding:
 def encode(q: Question, max_states: int = 200_000) -> Encoding:
     """The game from ``q`` as CNF (see the module docstring).  States beyond ``max_states``
     are not expanded and the encoding is marked incomplete."""
+    if q.scheduler == "async":
+        return encode_async(q, max_states)
     m0 = (0, 0)
     enc = Encoding(q)
     start = canonical_state(q.relative())
@@ -387,6 +389,158 @@ def _choices(keys, feasible: dict, scheduler: str):
 
 
 # ---------------------------------------------------------------------------------------
+# ASYNC: robots with pending moves
+# ---------------------------------------------------------------------------------------
+# A record is (x, y, budget, dx, dy): (dx, dy) the pending move a robot computed at its last
+# Look, (0, 0) when idle.  Transitions: the Look of an idle robot whose decision is a move
+# (the adversary picks the image; the robot becomes pending), or the Move of a pending robot
+# (it steps, whatever happened since, pays one unit of budget, and is idle).  A Look deciding
+# "stay" changes nothing.  Every transition lowers 2 * (sum of budgets) + (idle robots), so
+# the graph is a DAG, and a fair execution stops exactly in a state with no pending robot
+# where every robot's decision is "stay".
+AsyncRecord = tuple[int, int, int, int, int]
+
+
+def canonical_async(state) -> tuple:
+    """An ASYNC state (m at the origin) up to the 8 symmetries fixing the origin, pending
+    directions carried along."""
+    return min(tuple(sorted((*g((x, y)), b, *g((dx, dy))) for x, y, b, dx, dy in state)) for g in SYMMETRIES)
+
+
+def async_start(q: Question) -> tuple:
+    return tuple(sorted((x, y, b, 0, 0) for x, y, b in q.relative()))
+
+
+def _positions(state) -> tuple[Robot, ...]:
+    return tuple(sorted((r[0], r[1], r[2]) for r in state))
+
+
+def async_successors(state, decide_node):
+    """(look key or None, successor) for every transition; ``decide_node(v)`` gives the
+    (key, images of the decision) of an idle robot on v, or None when it stays."""
+    seen = set()
+    for i, r in enumerate(state):
+        if r in seen:
+            continue
+        seen.add(r)
+        x, y, b, dx, dy = r
+        rest = state[:i] + state[i + 1:]
+        if dx or dy:
+            yield None, tuple(sorted(rest + ((x + dx, y + dy, b - 1, 0, 0),)))
+            continue
+        dec = decide_node((x, y))
+        if dec is None:
+            continue
+        key, dests = dec
+        for w in dests:
+            yield key, tuple(sorted(rest + ((x, y, b, w[0] - x, w[1] - y),)))
+
+
+def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
+    """The ASYNC game as CNF: as :func:`encode`, with Looks and Moves as transitions."""
+    m0 = (0, 0)
+    enc = Encoding(q)
+    start = canonical_async(async_start(q))
+    r0, _ = enc.reach(start)
+    enc.clauses.add((r0,))
+    queue = [start]
+    while queue:
+        s = queue.pop()
+        rs = enc.states[s]
+        info = StateInfo.of(_positions(s))
+        idle = {(x, y) for x, y, _, dx, dy in s if not (dx or dy)}
+        pending = any(r[3] or r[4] for r in s)
+        if not pending and gathered(_positions(s), m0):
+            enc.clauses.add((-rs, enc.x(info.observations()[0], STAY)))
+            continue
+        idle_info = StateInfo(info.state, info.W,
+                              dict(Counter((x, y, b) for x, y, b, dx, dy in s if not (dx or dy))), info.node_obs)
+        movers_lits = []
+        feasible: dict = {}
+        for key in sorted({info.node_obs[v][0] for v in idle}):
+            for d in decision_classes(key):
+                if d == STAY:
+                    enc.x(key, d)
+                elif idle_info.affordable_class(key, d, m0):
+                    feasible.setdefault(key, []).append(d)
+                    movers_lits.append(enc.x(key, d))
+                else:
+                    enc.clauses.add((-rs, -enc.x(key, d)))
+        if not pending:
+            enc.clauses.add(tuple([-rs] + movers_lits))
+        succ = []
+        for i, r in enumerate(sorted(set(s))):
+            x, y, b, dx, dy = r
+            rest = list(s)
+            rest.remove(r)
+            if dx or dy:
+                succ.append(((), tuple(sorted(rest + [(x + dx, y + dy, b - 1, 0, 0)]))))
+                continue
+            key = info.node_obs[(x, y)][0]
+            for d in feasible.get(key, []):
+                for w in info.dests((x, y), d):
+                    succ.append((((key, d),), tuple(sorted(rest + [(x, y, b, w[0] - x, w[1] - y)]))))
+        for ante, s2 in succ:
+            s2 = canonical_async(s2)
+            if s2 not in enc.states and len(enc.states) >= max_states:
+                enc.complete = False
+                continue
+            r2, new = enc.reach(s2)
+            if new:
+                queue.append(s2)
+            enc.clauses.add(tuple(sorted([-rs, r2] + [-enc.x(k, d) for k, d in ante])))
+    return enc
+
+
+def recheck_async(q: Question, strategy: dict, max_states: int = 2_000_000) -> "Recheck":
+    """:func:`recheck` for ASYNC: every interleaving of Looks and Moves of ``strategy``."""
+    m = q.target
+    start = tuple(sorted((x, y, b, 0, 0) for x, y, b in q.robots))
+    seen = {start}
+    stack = [start]
+    used: dict = {}
+    while stack:
+        s = stack.pop()
+        pos = _positions(s)
+        W = weak_configuration(pos)
+        obs = {v: observation(W, v) for v in W.nodes}
+        for v, (key, _) in obs.items():
+            if key not in strategy:
+                return Recheck(False, len(seen), f"no decision for the observation of {v} in {_show(pos)}", used, key)
+            used[key] = strategy[key]
+        pending = any(r[3] or r[4] for r in s)
+        movers = {v for v, (key, _) in obs.items() if strategy[key] != STAY}
+        if not pending and gathered(pos, m):
+            if movers:
+                return Recheck(False, len(seen), f"the gathered state {_show(pos)} does not stay", used)
+            continue
+        idle_movers = {x_y for x_y in movers if any((r[0], r[1]) == x_y and not (r[3] or r[4]) for r in s)}
+        if not pending and not idle_movers:
+            return Recheck(False, len(seen), f"dead end: nobody moves in {_show(pos)}", used)
+        for r in s:
+            if not (r[3] or r[4]) and (r[0], r[1]) in movers:
+                key, g0 = obs[(r[0], r[1])]
+                for w in images(W, (r[0], r[1]), g0, strategy[key]):
+                    if not affordable(r[:3], w, m):
+                        return Recheck(False, len(seen), f"the robot on {(r[0], r[1])} (budget {r[2]}) cannot afford {w} "
+                                                         f"in {_show(pos)}", used)
+
+        def node_decision(v):
+            if v not in movers:
+                return None
+            key, g0 = obs[v]
+            return key, images(W, v, g0, strategy[key])
+
+        for _, s2 in async_successors(s, node_decision):
+            if s2 not in seen:
+                if len(seen) >= max_states:
+                    return Recheck(False, len(seen), f"state bound {max_states} reached", used)
+                seen.add(s2)
+                stack.append(s2)
+    return Recheck(True, len(seen), "every play gathers on m within the budgets", used)
+
+
+# ---------------------------------------------------------------------------------------
 # Solving
 # ---------------------------------------------------------------------------------------
 def solve(enc: Encoding, timeout_s: float = 600.0) -> tuple[str, set | None]:
@@ -431,6 +585,7 @@ class Recheck:
     states: int
     message: str
     used: dict  # the observations met -> move
+    missing: tuple | None = None  # the first observation met without a decision
 
 
 def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
@@ -450,7 +605,7 @@ def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
         decided = {}
         for v, (key, g0) in obs.items():
             if key not in strategy:
-                return Recheck(False, len(seen), f"no decision for the observation of {v} in {_show(s)}", used)
+                return Recheck(False, len(seen), f"no decision for the observation of {v} in {_show(s)}", used, key)
             used[key] = strategy[key]
             d = strategy[key]
             if d != STAY:
@@ -489,6 +644,36 @@ def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
                 seen.add(s2)
                 stack.append(s2)
     return Recheck(True, len(seen), "every play gathers on m within the budgets", used)
+
+
+def search_lazy(q: Question, max_nodes: int = 100_000) -> tuple[str, dict | None]:
+    """A second, independent solver for small games: a depth-first search over strategies
+    that fixes an observation's decision only when :func:`recheck` (or
+    :func:`recheck_async`) first meets it, trying every decision class.  Exhaustive: every
+    strategy agrees with one branch on the observations its plays meet, and a failure found
+    by the re-check involves decided observations only, so it refutes every extension.
+    ("yes", strategy), ("no", None), or ("unknown", None) after ``max_nodes`` re-checks."""
+    check = recheck_async if q.scheduler == "async" else recheck
+    budget = [max_nodes]
+
+    def dfs(strategy: dict):
+        if budget[0] <= 0:
+            return "unknown", None
+        budget[0] -= 1
+        rc = check(q, strategy)
+        if rc.ok:
+            return "yes", rc.used
+        if rc.missing is None:
+            return "no", None
+        unknown = False
+        for d in decision_classes(rc.missing):
+            res, found = dfs({**strategy, rc.missing: d})
+            if res == "yes":
+                return res, found
+            unknown |= res == "unknown"
+        return ("unknown" if unknown else "no"), None
+
+    return dfs({})
 
 
 class StrategyModel:
@@ -591,11 +776,11 @@ def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, eng
         return Verdict(q, "unknown", f"the SAT solver gave up (timeout {timeout_s} s)",
                        seconds=time.perf_counter() - t0, **stats)
     strategy = decode(enc, true)
-    rc = recheck(q, strategy)
+    rc = recheck_async(q, strategy) if q.scheduler == "async" else recheck(q, strategy)
     if not rc.ok:
         raise AssertionError(f"ENCODING BUG: the strategy found fails its re-check: {rc.message}")
     eng = None
-    if engine and q.scheduler in ("ssync", "fsync"):  # the engine has no centralized scheduler
+    if engine and q.scheduler in ("ssync", "fsync", "async"):  # the engine has no centralized scheduler
         eng = recheck_with_engine(q, rc.used, q.scheduler)
         if eng["verdict"] not in ("verified", "not run"):
             raise AssertionError(f"ENCODING BUG: the model checker rejects the strategy: {eng['message']}")
@@ -605,3 +790,152 @@ def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, eng
 
 def _show(s: State) -> str:
     return " ".join(f"{x},{y}(b{b})" for x, y, b in s)
+
+
+# ---------------------------------------------------------------------------------------
+# The named states (specs/repairs.md, "What resists") and the committed results
+# ---------------------------------------------------------------------------------------
+def _robots(pairs: str, budget_of) -> tuple[Robot, ...]:
+    from ..paper.configuration import parse_config
+
+    return tuple(sorted((x, y, budget_of(i, (x, y))) for i, (x, y) in enumerate(parse_config(pairs).robots())))
+
+
+def _no_slack(m: Node):
+    return lambda _i, v: manhattan(v, m)
+
+
+SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+NAMED: tuple[tuple[str, str, tuple, Node], ...] = (
+    ("square-end", "F7's end state: the 3x3 square's five inner robots on m = (1,1), the four corners left; "
+     "budgets = distances (robots on m stay)",
+     _robots("1,1 1,1 1,1 1,1 1,1 0,0 0,2 2,0 2,2", _no_slack((1, 1))), (1, 1)),
+    ("square-end-trace", "the same with the budgets of the trace: the centre robot never moved (budget 2), "
+     "the four edge robots walked one edge (budget 1)",
+     tuple(sorted([(1, 1, 2)] + [(1, 1, 1)] * 4 + [(0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])), (1, 1)),
+    ("orbit-5x3", "the corners of the 5x3 box around m = (2,1), five robots on m; budgets = distances (3)",
+     _robots("2,1 2,1 2,1 2,1 2,1 0,0 4,0 0,2 4,2", _no_slack((2, 1))), (2, 1)),
+    ("orbit-5x5", "the corners of the 5x5 box around m = (2,2), five robots on m; budgets = distances (4)",
+     _robots("2,2 2,2 2,2 2,2 2,2 0,0 0,4 4,0 4,4", _no_slack((2, 2))), (2, 2)),
+    ("square-two-edges-opposite", "the 3x3 square with the centre and two opposite edge robots on m "
+     "((1,0), (1,2) arrived: budget 1), two edge robots and the corners still out (budget 2)",
+     tuple(sorted([(1, 1, 2), (1, 1, 1), (1, 1, 1), (0, 1, 2), (2, 1, 2), (0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])),
+     (1, 1)),
+    ("square-two-edges-adjacent", "the 3x3 square with the centre and two adjacent edge robots on m "
+     "((1,0), (0,1) arrived: budget 1), the other two edge robots and the corners still out (budget 2)",
+     tuple(sorted([(1, 1, 2), (1, 1, 1), (1, 1, 1), (1, 2, 2), (2, 1, 2), (0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])),
+     (1, 1)),
+    ("square-c0", "C(0) of the 3x3 square (Theorem 3's counterexample, finding F7): every robot budget k = 2",
+     _robots(SQUARE, lambda _i, _v: 2), (1, 1)),
+)
+"""(name, description, robots (x, y, budget), target)."""
+
+NAMED_SCHEDULERS = ("ssync", "async", "fsync", "centralized")
+
+
+def named_question(name: str, scheduler: str = "ssync") -> Question:
+    for n, _, robots, m in NAMED:
+        if n == name:
+            return Question(robots, m, scheduler)
+    raise KeyError(name)
+
+
+def _strategy_rows(v: Verdict, limit: int | None = None) -> list[str]:
+    """The strategy in words: for each observation (drawn with the observer as ``O`` or,
+    on a multiplicity, ``#``), the move in the observation's frame."""
+    rows = []
+    names = {(1, 0): "+x", (-1, 0): "-x", (0, 1): "+y", (0, -1): "-y", (0, 0): "stay"}
+    for key, mv in sorted(v.strategy.items(), key=lambda kv: (len(kv[0]), kv[0])):
+        if mv == STAY:
+            continue
+        conf = Configuration({(x, y): lam for x, y, lam in key})
+        marks = {(0, 0): "@"}
+        pic = render_ascii(conf, marks=marks, marked_multiplicity="#").replace("\n", "/")
+        rows.append(f"`{pic}` -> {names[mv]}")
+    return rows if limit is None else rows[:limit]
+
+
+def run_named(names=None, schedulers=NAMED_SCHEDULERS, max_states: int = 400_000, timeout_s: float = 900.0,
+              progress=None) -> list[dict]:
+    """Decide every named state under every scheduler; one JSON record each."""
+    out = []
+    for name, desc, robots, m in NAMED:
+        if names and name not in names:
+            continue
+        for sch in schedulers:
+            q = Question(robots, m, sch)
+            if progress:
+                progress(f"{name} {sch}")
+            v = decide(q, max_states=max_states, timeout_s=timeout_s)
+            rec = {"name": name, "description": desc, **v.to_json()}
+            W = q.config()
+            rec["partitive"] = admits_partitive_automorphism(W)
+            rec["certificate"] = admits_certificate(W)
+            if v.strategy is not None:
+                rec["strategy_moves"] = _strategy_rows(v)
+            out.append(rec)
+    return out
+
+
+def render_named(records: list[dict], command: str) -> str:
+    """results/checker/endgame.md from the records of :func:`run_named`."""
+    lines = [
+        "# Can any algorithm gather from the states where the repaired model fails? (issue 17)",
+        "",
+        f"Made by `{command}` (`verifier/modelcheck/endgame.py`; the JSON next to this file has every "
+        "record and every strategy found).",
+        "",
+        f"**The class of algorithms:** {CLASS_TEXT}.",
+        "",
+        "**The question:** does some algorithm of the class make every execution from the state end with "
+        "every robot on m, no robot walking more than its budget (the optimality of Theorem 3: k minus what "
+        "it has walked)?  `no`: the CNF of the game over every state reachable under any algorithm of the "
+        "class is unsatisfiable (exhaustive over the class); `yes`: a strategy was found and re-checked on "
+        "every adversary play, by a plain exploration and by the model checker as a tiny model; `unknown`: "
+        "a bound was hit.",
+        "",
+        "**Schedulers.** `ssync`: any non-empty set of robots each round; `async`: Looks and Moves "
+        "interleaved, a robot moving on an old snapshot; `fsync` and `centralized` (one robot a round): "
+        "sub-schedulers of SSYNC.  Every SSYNC execution is an ASYNC one, and every FSYNC or centralized "
+        "execution an SSYNC one, so a `no` carries over to every larger scheduler "
+        "(centralized/fsync -> ssync -> async) and a `yes` to every smaller one; nothing else follows.",
+        "",
+        "| state | robots (x,y,budget) | m | scheduler | answer | states | observations | clauses | "
+        "strategy: observations with a move | re-check: states | model checker | seconds |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in records:
+        robots = " ".join(f"{x},{y},{b}" for x, y, b in r["robots"])
+        moves = len(r.get("strategy_moves", [])) if r["answer"] == "yes" else ""
+        rc = r["recheck"]["states"] if "recheck" in r else ""
+        eng = r.get("engine_recheck", {}).get("verdict", "") if r["answer"] == "yes" else ""
+        lines.append(f"| {r['name']} | {robots} | {tuple(r['target'])} | {r['scheduler']} | **{r['answer']}** | "
+                     f"{r['states']} | {r['observations']} | {r['clauses']} | {moves} | {rc} | {eng} | {r['seconds']} |")
+    lines += ["", "## The states", ""]
+    seen = set()
+    for r in records:
+        if r["name"] in seen:
+            continue
+        seen.add(r["name"])
+        lines.append(f"* **{r['name']}**: {r['description']}.")
+    for r in records:
+        if r["answer"] == "yes" and r["scheduler"] in ("ssync", "async"):
+            lines += ["", f"## The strategy found for {r['name']} under {r['scheduler'].upper()}", "",
+                      "Each observation with a move, drawn top row first in the observation's own frame "
+                      "(`O` the observing robot, `#` the observing robot on a multiplicity, `2` "
+                      "multiplicities, `o` single robots, rows separated by `/`), and the move in that frame; every other observation "
+                      "met stays.  Under a symmetric view the adversary picks any symmetric image of the move.",
+                      ""]
+            lines += [f"* {row}" for row in r["strategy_moves"]]
+    return "\n".join(lines) + "\n"
+
+
+def write_named(directory: str, command: str, **kw) -> tuple[str, str]:
+    recs = run_named(**kw)
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    js, md = d / "endgame.json", d / "endgame.md"
+    js.write_text(json.dumps({"command": command, "class": CLASS_TEXT, "records": recs}, indent=1, sort_keys=True) + "\n",
+                  encoding="utf-8")
+    md.write_text(render_named(recs, command), encoding="utf-8")
+    return str(js), str(md)

@@ -1,0 +1,179 @@
+"""The endgame solver (verifier.modelcheck.endgame): hand-computed answers, a brute force over
+every strategy on small games, symmetry invariance, the re-checks, bounds, the command."""
+
+from __future__ import annotations
+
+import json
+import pytest
+from click.testing import CliRunner
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from verifier.cli import main
+from verifier.modelcheck import endgame as eg
+from verifier.paper.configuration import parse_config
+from verifier.paper.grid import SYMMETRIES
+from verifier.paper.symmetry import admits_partitive_automorphism
+
+
+def q_of(pairs, m, budget=None, scheduler="ssync", budgets=None):
+    return eg.Question.of(parse_config(pairs), m, budget, budgets, scheduler)
+
+
+def answer(pairs, m, budget=None, scheduler="ssync", **kw):
+    return eg.decide(q_of(pairs, m, budget, scheduler), **kw)
+
+
+# -- hand-computed answers ---------------------------------------------------------------
+@pytest.mark.parametrize("scheduler", ["ssync", "async", "fsync", "centralized"])
+def test_three_on_a_line_gather_on_the_middle(scheduler):
+    # the end robots see the same view, fixed by the reflection in the line: step inwards
+    v = answer("0,0 1,0 2,0", (1, 0), scheduler=scheduler)
+    assert v.answer == "yes" and v.recheck.ok
+    moves = [mv for mv in v.strategy.values() if mv != eg.STAY]
+    assert moves  # the end robots step towards the middle
+    if v.engine is not None:
+        assert v.engine["verdict"] == "verified"
+
+
+def test_two_robots_meet_between_them_only_under_fsync():
+    # the two robots see mirror images (a partitive reflection once they are adjacent):
+    # the classic two-robot impossibility under SSYNC, while FSYNC moves both at once
+    for sch in ("ssync", "async", "centralized"):
+        assert answer("0,0 2,0", (1, 0), scheduler=sch).answer == "no"
+    v = answer("0,0 2,0", (1, 0), scheduler="fsync")
+    assert v.answer == "yes" and v.engine["verdict"] == "verified"
+
+
+@pytest.mark.parametrize("scheduler", ["ssync", "async", "fsync", "centralized"])
+def test_m_and_a_neighbour_both_multiplicities_is_lost(scheduler):
+    W = parse_config("0,0 0,0 1,0 1,0")
+    assert admits_partitive_automorphism(W)
+    assert answer("0,0 0,0 1,0 1,0", (0, 0), scheduler=scheduler).answer == "no"
+
+
+def test_one_robot_steps_towards_a_visible_multiplicity():
+    v = answer("0,0 0,0 2,0", (0, 0))
+    assert v.answer == "yes"
+    # at (2,0) and again at (1,0) the robot's decision, in its observation's frame, points at
+    # the multiplicity: it lies at t times the move, t > 0
+    moves = [(k, d) for k, d in v.strategy.items() if d != eg.STAY]
+    assert len(moves) == 2
+    for key, (dx, dy) in moves:
+        (mx, my), = [(x, y) for x, y, lam in key if lam == 2]
+        assert any((mx, my) == (t * dx, t * dy) for t in (1, 2))
+
+
+def test_a_lone_robot_cannot_find_an_empty_target():
+    # alone, its view is fixed by all 8 symmetries: the adversary picks the direction
+    assert answer("0,0", (2, 0)).answer == "no"
+    assert answer("0,0", (0, 0)).answer == "yes"
+
+
+def test_a_budget_below_the_distance_is_lost_at_once():
+    assert answer("0,0 0,0 3,0", (0, 0), budget=2).answer == "no"
+
+
+# -- the square's end state (finding F7) --------------------------------------------------
+def test_square_end_state():
+    for sch, expected in (("ssync", "no"), ("async", "no"), ("fsync", "yes"), ("centralized", "yes")):
+        v = eg.decide(eg.named_question("square-end", sch))
+        assert v.answer == expected, sch
+
+
+# -- a second solver: a depth-first search over strategies, no SAT --------------------------
+SMALL = [
+    ("0,0 2,0", (1, 0), None), ("0,0 1,0 2,0", (1, 0), None), ("0,0 0,0 2,0", (0, 0), None),
+    ("0,0 0,0 1,0 1,0", (0, 0), None), ("0,0 2,0", (1, 0), 3), ("0,0 1,1", (0, 0), None),
+    ("0,0 0,0 1,1 2,2", (0, 0), None), ("0,1 1,0 1,1 1,1", (1, 1), None), ("0,0 1,0 1,0 3,0", (1, 0), None),
+]
+
+
+@pytest.mark.parametrize("pairs,m,budget", SMALL)
+@pytest.mark.parametrize("scheduler", ["ssync", "async", "fsync", "centralized"])
+def test_solver_agrees_with_the_lazy_search(pairs, m, budget, scheduler):
+    q = q_of(pairs, m, budget, scheduler)
+    res, strategy = eg.search_lazy(q)
+    assert res != "unknown"
+    assert eg.decide(q, engine=False).answer == res
+    if res == "yes":
+        assert eg.recheck(q, strategy).ok if scheduler != "async" else eg.recheck_async(q, strategy).ok
+
+
+def test_lazy_search_on_the_square_end_state():
+    for sch, expected in (("ssync", "no"), ("centralized", "yes"), ("fsync", "yes")):
+        assert eg.search_lazy(eg.named_question("square-end", sch))[0] == expected
+
+
+# -- symmetry: the verdict does not depend on where or how the state is drawn -------------
+@st.composite
+def small_states(draw):
+    n = draw(st.integers(1, 3))
+    pts = draw(st.lists(st.tuples(st.integers(-1, 1), st.integers(-1, 1)), min_size=n, max_size=n))
+    pts.append((0, 0))
+    slack = draw(st.lists(st.integers(0, 2), min_size=len(pts), max_size=len(pts)))
+    robots = tuple(sorted((x, y, abs(x) + abs(y) + s) for (x, y), s in zip(pts, slack)))
+    g = draw(st.sampled_from(SYMMETRIES))
+    t = draw(st.tuples(st.integers(-5, 5), st.integers(-5, 5)))
+    return robots, g, t
+
+
+@settings(max_examples=25, deadline=None)
+@given(small_states())
+def test_verdict_invariant_under_grid_automorphisms(case):
+    robots, g, t = case
+    a = eg.decide(eg.Question(robots, (0, 0)), engine=False).answer
+    moved = tuple(sorted((*(c + s for c, s in zip(g((x, y)), t)), b) for x, y, b in robots))
+    assert eg.decide(eg.Question(moved, t), engine=False).answer == a
+
+
+# -- the re-checks, the bounds ------------------------------------------------------------
+def test_found_strategy_rechecks_and_a_broken_one_does_not():
+    q = q_of("0,0 1,0 2,0", (1, 0))
+    v = eg.decide(q)
+    assert eg.recheck(q, v.strategy).ok
+    assert eg.recheck_with_engine(q, v.strategy)["verdict"] == "verified"
+    broken = {k: eg.STAY for k in v.strategy}  # nobody moves: a dead end
+    rc = eg.recheck(q, broken)
+    assert not rc.ok and "dead end" in rc.message
+
+
+def test_square_c0_strategy_under_ssync_rechecks_with_the_model_checker():
+    q = eg.named_question("square-c0", "fsync")
+    v = eg.decide(q)
+    assert v.answer == "yes" and v.engine["verdict"] == "verified"
+
+
+def test_a_bounded_search_is_unknown_never_no():
+    v = eg.decide(eg.named_question("square-end"), max_states=5)
+    assert v.answer == "unknown" and "bound" in v.reason
+
+
+def test_observation_of_equivalent_robots_is_equal():
+    s = eg.named_question("square-end").relative()
+    info = eg.StateInfo.of(s)
+    corners = {info.node_obs[v][0] for v in [(-1, -1), (1, 1), (-1, 1), (1, -1)]}
+    assert len(corners) == 1
+    key = corners.pop()
+    # a corner's two steps towards m are mirror images: one decision class besides stay
+    assert len(eg.decision_classes(key)) == 3  # stay, towards m (either way), away (either way)
+
+
+# -- the command ------------------------------------------------------------------------------
+def test_cli_endgame():
+    r = CliRunner().invoke(main, ["endgame", "0,0 4,0 0,2 4,2", "--multiplicity", "2,1", "--target", "2,1",
+                                  "--json"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.output)
+    assert d["answer"] == "no" and d["scheduler"] == "ssync"
+    r = CliRunner().invoke(main, ["endgame", "0,0 1,0 2,0", "--target", "1,0"])
+    assert r.exit_code == 0 and "answer: YES" in r.output and "strategy:" in r.output
+
+
+@pytest.mark.parametrize("args", [["endgame", "0,0"], ["endgame", "0,0", "--target", "1,x"],
+                                  ["endgame", "0,0", "--target", "0,0", "--budget-at", "5,5=1"],
+                                  ["endgame", "0,0", "--target", "0,0", "--budget-at", "0,0"]])
+def test_cli_bad_input_one_line(args):
+    r = CliRunner().invoke(main, args)
+    assert r.exit_code == 2
+    assert r.output.strip().count("\n") == 0 and r.output.startswith("Error:")

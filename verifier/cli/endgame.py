@@ -1,0 +1,119 @@
+"""``verify endgame``: does any algorithm of the paper's model gather a state on m within its
+robots' budgets (:mod:`verifier.modelcheck.endgame`)?"""
+
+from __future__ import annotations
+
+import json
+import re
+
+import click
+
+from ..paper.configuration import Configuration
+from ..paper.grid import Node
+from .params import CONFIG, UserError
+
+
+def _node(text: str, what: str) -> Node:
+    m = re.fullmatch(r"\s*\(?\s*(-?\d+)\s*,\s*(-?\d+)\s*\)?\s*", text)
+    if not m:
+        raise UserError(f"bad {what} {text!r}: expected a node 'X,Y'")
+    return int(m.group(1)), int(m.group(2))
+
+
+def _budget_at(text: str) -> tuple[Node, int]:
+    node, sep, b = text.partition("=")
+    if not sep or not re.fullmatch(r"\s*\d+\s*", b):
+        raise UserError(f"bad --budget-at {text!r}: expected 'X,Y=B' with B a non-negative integer")
+    return _node(node, "--budget-at node"), int(b)
+
+
+@click.command("endgame")
+@click.argument("config", type=CONFIG, required=False)
+@click.option("--target", "target_text", metavar="X,Y", help="The node m every robot must end on.")
+@click.option("--multiplicity", "mult_texts", multiple=True, metavar="X,Y",
+              help="A node holding a multiplicity (two robots more than CONFIG lists there, or two if none); repeatable.")
+@click.option("--budget", type=click.IntRange(min=0), default=None,
+              help="Every robot's remaining travel budget (default: its distance to m, no slack).")
+@click.option("--budget-at", "budget_at", multiple=True, metavar="X,Y=B",
+              help="The budget of every robot on node X,Y (overrides --budget); repeatable.")
+@click.option("--scheduler", type=click.Choice(["ssync", "async", "fsync", "centralized"]), default="ssync",
+              show_default=True, help="The adversary (fsync and centralized are sub-schedulers of SSYNC).")
+@click.option("--max-states", type=click.IntRange(min=1), default=400_000, show_default=True,
+              help="States of the game expanded before answering unknown.")
+@click.option("--timeout", type=click.FloatRange(min=0.1), default=900.0, show_default=True,
+              help="Seconds for the SAT solver before answering unknown.")
+@click.option("--all-named", is_flag=True, help="Decide every named state (specs/repairs.md) under every scheduler.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
+              help="With --all-named: write DIR/endgame.json and DIR/endgame.md.")
+@click.option("--json", "as_json", is_flag=True, help="One JSON document.")
+def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
+                out_dir, as_json):
+    """Does ANY algorithm gather CONFIG on --target within the robots' budgets?
+
+    Decided exactly over every oblivious, anonymous, disoriented algorithm with weak
+    multiplicity detection (the paper's model) against the chosen adversary.  A 'no' under
+    SSYNC is a 'no' under ASYNC; a 'yes' comes with its strategy, re-checked on every play.
+    """
+    from ..modelcheck import endgame as eg
+
+    if all_named:
+        if config is not None or target_text:
+            raise UserError("--all-named takes no CONFIG and no --target")
+        command = "verify endgame --all-named" + (f" --out {out_dir}" if out_dir else "")
+        progress = (lambda msg: click.echo(f"... {msg}", err=True)) if not as_json else None
+        if out_dir:
+            js, md = eg.write_named(out_dir, command, max_states=max_states, timeout_s=timeout, progress=progress)
+            click.echo(f"wrote {js} and {md}")
+            return
+        recs = eg.run_named(max_states=max_states, timeout_s=timeout, progress=progress)
+        if as_json:
+            click.echo(json.dumps({"command": command, "records": recs}, sort_keys=True))
+        else:
+            for r in recs:
+                click.echo(f"{r['name']:28s} {r['scheduler']:12s} {r['answer']}")
+        return
+    if out_dir:
+        raise UserError("--out goes with --all-named")
+    if config is None:
+        raise UserError("give a CONFIG and --target (or --all-named)")
+    if not target_text:
+        raise UserError("--target X,Y is required")
+    m = _node(target_text, "--target")
+    counts = {v: config.multiplicity(v) for v in config.nodes}
+    for t in mult_texts:
+        v = _node(t, "--multiplicity")
+        counts[v] = max(2, counts.get(v, 0) + (2 if counts.get(v, 0) == 0 else 1))
+    config = Configuration(counts)
+    budgets = dict(_budget_at(t) for t in budget_at)
+    for v in budgets:
+        if v not in config:
+            raise UserError(f"--budget-at {v[0]},{v[1]}: no robot there")
+    try:
+        q = eg.Question.of(config, m, budget, budgets, scheduler)
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
+    for x, y, b in q.robots:
+        from ..paper.grid import manhattan
+
+        if b < manhattan((x, y), m):
+            click.echo(f"note: the robot on {x},{y} has budget {b} < its distance {manhattan((x, y), m)} to m: "
+                       "the answer is no at once", err=True)
+            break
+    v = eg.decide(q, max_states=max_states, timeout_s=timeout)
+    if as_json:
+        click.echo(json.dumps(v.to_json(), sort_keys=True))
+        return
+    click.echo(f"state: {' '.join(f'{x},{y}(budget {b})' for x, y, b in q.robots)}; m = {m}; scheduler {scheduler}")
+    click.echo(f"class: {eg.CLASS_TEXT}")
+    click.echo(f"answer: {v.answer.upper()}: {v.reason}")
+    click.echo(f"game: {v.states} states, {v.observations} observations, {v.clauses} clauses, {v.seconds:.1f} s")
+    if scheduler in ("ssync", "fsync", "centralized") and v.answer == "no":
+        click.echo("so no algorithm of the class gathers it under ASYNC either (an SSYNC execution is an ASYNC one)")
+    if v.answer == "yes":
+        click.echo(f"re-check: {v.recheck.message} ({v.recheck.states} states)")
+        if v.engine:
+            click.echo(f"model checker ({scheduler}): {v.engine['verdict']} {v.engine['message']}".rstrip())
+        rows = eg._strategy_rows(v)
+        click.echo(f"strategy: {len(rows)} observations move, every other one met stays:")
+        for row in rows:
+            click.echo(f"  {row}")
