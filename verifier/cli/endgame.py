@@ -43,11 +43,13 @@ def _budget_at(text: str) -> tuple[Node, int]:
 @click.option("--timeout", type=click.FloatRange(min=0.1), default=900.0, show_default=True,
               help="Seconds for the SAT solver before answering unknown.")
 @click.option("--all-named", is_flag=True, help="Decide every named state (specs/repairs.md) under every scheduler.")
+@click.option("--only", "only", multiple=True, metavar="NAME",
+              help="With --all-named: only this named state (repeatable); --out then keeps the other records.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
               help="With --all-named: write DIR/endgame.json and DIR/endgame.md.")
 @click.option("--json", "as_json", is_flag=True, help="One JSON document.")
 def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
-                out_dir, as_json):
+                only, out_dir, as_json):
     """Does ANY algorithm gather CONFIG on --target within the robots' budgets?
 
     Decided exactly over every oblivious, anonymous, disoriented algorithm with weak
@@ -59,21 +61,26 @@ def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, m
     if all_named:
         if config is not None or target_text:
             raise UserError("--all-named takes no CONFIG and no --target")
+        known = [n for n, *_ in eg.NAMED]
+        bad = [n for n in only if n not in known]
+        if bad:
+            raise UserError(f"unknown named state {bad[0]!r}; choose from {', '.join(known)}")
         command = "verify endgame --all-named" + (f" --out {out_dir}" if out_dir else "")
         progress = (lambda msg: click.echo(f"... {msg}", err=True)) if not as_json else None
         if out_dir:
-            js, md = eg.write_named(out_dir, command, max_states=max_states, timeout_s=timeout, progress=progress)
+            js, md = eg.write_named(out_dir, command, names=list(only) or None, max_states=max_states, timeout_s=timeout,
+                                    progress=progress)
             click.echo(f"wrote {js} and {md}")
             return
-        recs = eg.run_named(max_states=max_states, timeout_s=timeout, progress=progress)
+        recs = eg.run_named(names=list(only) or None, max_states=max_states, timeout_s=timeout, progress=progress)
         if as_json:
             click.echo(json.dumps({"command": command, "records": recs}, sort_keys=True))
         else:
             for r in recs:
                 click.echo(f"{r['name']:28s} {r['scheduler']:12s} {r['answer']}")
         return
-    if out_dir:
-        raise UserError("--out goes with --all-named")
+    if out_dir or only:
+        raise UserError("--out and --only go with --all-named")
     if config is None:
         raise UserError("give a CONFIG and --target (or --all-named)")
     if not target_text:

@@ -806,35 +806,37 @@ def _no_slack(m: Node):
 
 
 SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
-NAMED: tuple[tuple[str, str, tuple, Node], ...] = (
+TRACE_5X3 = "0,0 0,1 0,2 1,0 1,2 2,0 3,2 4,0 4,2"
+_M_5X3 = [(2, 1, 2), (2, 1, 1), (2, 1, 1)]  # (2,0) walked 1 edge, (0,1) and (1,2) walked 2
+_CORNERS_5X3 = [(0, 0, 3), (4, 0, 3), (0, 2, 3), (4, 2, 3)]
+ALL = ("ssync", "async", "fsync", "centralized")
+NAMED: tuple[tuple[str, str, tuple, Node, tuple], ...] = (
     ("square-end", "F7's end state: the 3x3 square's five inner robots on m = (1,1), the four corners left; "
      "budgets = distances (robots on m stay)",
-     _robots("1,1 1,1 1,1 1,1 1,1 0,0 0,2 2,0 2,2", _no_slack((1, 1))), (1, 1)),
+     _robots("1,1 1,1 1,1 1,1 1,1 0,0 0,2 2,0 2,2", _no_slack((1, 1))), (1, 1), ALL),
     ("square-end-trace", "the same with the budgets of the trace: the centre robot never moved (budget 2), "
      "the four edge robots walked one edge (budget 1)",
-     tuple(sorted([(1, 1, 2)] + [(1, 1, 1)] * 4 + [(0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])), (1, 1)),
+     tuple(sorted([(1, 1, 2)] + [(1, 1, 1)] * 4 + [(0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])), (1, 1),
+     ("ssync", "async")),
     ("orbit-5x3", "the corners of the 5x3 box around m = (2,1), five robots on m; budgets = distances (3)",
-     _robots("2,1 2,1 2,1 2,1 2,1 0,0 4,0 0,2 4,2", _no_slack((2, 1))), (2, 1)),
+     _robots("2,1 2,1 2,1 2,1 2,1 0,0 4,0 0,2 4,2", _no_slack((2, 1))), (2, 1), ALL),
     ("orbit-5x5", "the corners of the 5x5 box around m = (2,2), five robots on m; budgets = distances (4)",
-     _robots("2,2 2,2 2,2 2,2 2,2 0,0 0,4 4,0 4,4", _no_slack((2, 2))), (2, 2)),
-    ("square-two-edges-opposite", "the 3x3 square with the centre and two opposite edge robots on m "
-     "((1,0), (1,2) arrived: budget 1), two edge robots and the corners still out (budget 2)",
-     tuple(sorted([(1, 1, 2), (1, 1, 1), (1, 1, 1), (0, 1, 2), (2, 1, 2), (0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])),
-     (1, 1)),
-    ("square-two-edges-adjacent", "the 3x3 square with the centre and two adjacent edge robots on m "
-     "((1,0), (0,1) arrived: budget 1), the other two edge robots and the corners still out (budget 2)",
-     tuple(sorted([(1, 1, 2), (1, 1, 1), (1, 1, 1), (1, 2, 2), (2, 1, 2), (0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])),
-     (1, 1)),
+     _robots("2,2 2,2 2,2 2,2 2,2 0,0 0,4 4,0 4,4", _no_slack((2, 2))), (2, 2), ("ssync", "fsync", "centralized")),
+    ("orbit-5x3-two-inner", f"an earlier state of the trace of `{TRACE_5X3}` (repaired model, ASYNC, "
+     "after event 14): three robots on m = (2,1) (budgets 2, 1, 1), two on (1,1) and (3,1) (budget 2, "
+     "a half-turn about m), the four corners (budget 3)",
+     tuple(sorted(_M_5X3 + [(1, 1, 2), (3, 1, 2)] + _CORNERS_5X3)), (2, 1), ("ssync", "fsync", "centralized")),
+    ("orbit-5x3-four-out", f"an earlier state of the same trace (after event 10): three robots on m, "
+     "(1,0) and (3,2) not moved yet (budget 3), the four corners (budget 3)",
+     tuple(sorted(_M_5X3 + [(1, 0, 3), (3, 2, 3)] + _CORNERS_5X3)), (2, 1), ("ssync",)),
     ("square-c0", "C(0) of the 3x3 square (Theorem 3's counterexample, finding F7): every robot budget k = 2",
-     _robots(SQUARE, lambda _i, _v: 2), (1, 1)),
+     _robots(SQUARE, lambda _i, _v: 2), (1, 1), ("ssync", "fsync", "centralized")),
 )
-"""(name, description, robots (x, y, budget), target)."""
-
-NAMED_SCHEDULERS = ("ssync", "async", "fsync", "centralized")
+"""(name, description, robots (x, y, budget), target, schedulers run by ``--all-named``)."""
 
 
 def named_question(name: str, scheduler: str = "ssync") -> Question:
-    for n, _, robots, m in NAMED:
+    for n, _, robots, m, _ in NAMED:
         if n == name:
             return Question(robots, m, scheduler)
     raise KeyError(name)
@@ -855,11 +857,10 @@ def _strategy_rows(v: Verdict, limit: int | None = None) -> list[str]:
     return rows if limit is None else rows[:limit]
 
 
-def run_named(names=None, schedulers=NAMED_SCHEDULERS, max_states: int = 400_000, timeout_s: float = 900.0,
-              progress=None) -> list[dict]:
-    """Decide every named state under every scheduler; one JSON record each."""
+def run_named(names=None, max_states: int = 400_000, timeout_s: float = 900.0, progress=None) -> list[dict]:
+    """Decide every named state under its schedulers; one JSON record each."""
     out = []
-    for name, desc, robots, m in NAMED:
+    for name, desc, robots, m, schedulers in NAMED:
         if names and name not in names:
             continue
         for sch in schedulers:
@@ -930,11 +931,17 @@ def render_named(records: list[dict], command: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_named(directory: str, command: str, **kw) -> tuple[str, str]:
-    recs = run_named(**kw)
+def write_named(directory: str, command: str, names=None, **kw) -> tuple[str, str]:
+    """Run the named states (``names``: only those, keeping the other records of an existing
+    ``endgame.json``) and write ``endgame.json`` and ``endgame.md``."""
+    recs = run_named(names=names, **kw)
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
     js, md = d / "endgame.json", d / "endgame.md"
+    if names and js.exists():
+        old = [r for r in json.loads(js.read_text(encoding="utf-8"))["records"] if r["name"] not in names]
+        order = {(n, sch): (i, j) for i, (n, _, _, _, schs) in enumerate(NAMED) for j, sch in enumerate(schs)}
+        recs = sorted(old + recs, key=lambda r: order.get((r["name"], r["scheduler"]), (len(NAMED), 0)))
     js.write_text(json.dumps({"command": command, "class": CLASS_TEXT, "records": recs}, indent=1, sort_keys=True) + "\n",
                   encoding="utf-8")
     md.write_text(render_named(recs, command), encoding="utf-8")
