@@ -6,6 +6,8 @@ Section 2 under ASYNC, SSYNC and FSYNC, the algorithm Gathering() of Section 4 (
 * :mod:`.trace`: counterexample traces (format, rendering) and their replay;
 * :mod:`.sweep`: every initial configuration of a box, and the algorithm claims over it;
 * :mod:`.simulate`: random fair schedules, for sizes beyond exhaustive search;
+* :mod:`.endgame`: whether *any* algorithm of the paper's model gathers a given state (an exact
+  game solver; strategies re-checked through :mod:`.engine`);
 * :mod:`.executors`: where the batches of a sweep run (this process, a local pool), by name;
 * :mod:`.cluster`: the same on a Dask cluster (``--cluster ADDRESS|local``).
 
