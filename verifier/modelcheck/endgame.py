@@ -64,6 +64,8 @@ Method (encoding, solving, decoding kept apart)
   it directly (plain states in the given coordinates, no quotient, its own successor loop),
   and :func:`recheck_with_engine` runs it through the model checker of :mod:`.engine` as a
   tiny model (:class:`StrategyModel`).
+* :func:`search_lazy` is a second solver without SAT, for small games (the tests compare the
+  two): a depth-first search over strategies fixing a decision when a play first meets it.
 """
 
 from __future__ import annotations
