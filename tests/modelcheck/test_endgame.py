@@ -178,3 +178,14 @@ def test_cli_bad_input_one_line(args):
     r = CliRunner().invoke(main, args)
     assert r.exit_code == 2
     assert r.output.strip().count("\n") == 0 and r.output.startswith("Error:")
+
+
+def test_seeded_lazy_search_never_says_no():
+    q = q_of("0,0 2,0", (1, 0), scheduler="ssync")  # no algorithm
+    assert eg.search_lazy(q)[0] == "no"
+    seed = {k: eg.STAY for k in eg.encode(q).classes}
+    assert eg.search_lazy(q, seed=seed)[0] == "unknown"
+    q3 = q_of("0,0 1,0 2,0", (1, 0), scheduler="async")
+    found = eg.decide(q_of("0,0 1,0 2,0", (1, 0)), engine=False).strategy
+    res, strategy = eg.search_lazy(q3, seed=found)
+    assert res == "yes" and eg.recheck_async(q3, strategy).ok

@@ -648,13 +648,15 @@ def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
     return Recheck(True, len(seen), "every play gathers on m within the budgets", used)
 
 
-def search_lazy(q: Question, max_nodes: int = 100_000) -> tuple[str, dict | None]:
+def search_lazy(q: Question, max_nodes: int = 100_000, seed: dict | None = None) -> tuple[str, dict | None]:
     """A second, independent solver for small games: a depth-first search over strategies
     that fixes an observation's decision only when :func:`recheck` (or
     :func:`recheck_async`) first meets it, trying every decision class.  Exhaustive: every
     strategy agrees with one branch on the observations its plays meet, and a failure found
     by the re-check involves decided observations only, so it refutes every extension.
-    ("yes", strategy), ("no", None), or ("unknown", None) after ``max_nodes`` re-checks."""
+    ("yes", strategy), ("no", None), or ("unknown", None) after ``max_nodes`` re-checks.
+    ``seed``: decisions fixed in advance (e.g. a strategy found under another scheduler); the
+    search is then exhaustive only over its extensions, so its "no" is reported "unknown"."""
     check = recheck_async if q.scheduler == "async" else recheck
     budget = [max_nodes]
 
@@ -675,7 +677,8 @@ def search_lazy(q: Question, max_nodes: int = 100_000) -> tuple[str, dict | None
             unknown |= res == "unknown"
         return ("unknown" if unknown else "no"), None
 
-    return dfs({})
+    res, found = dfs(dict(seed or {}))
+    return ("unknown" if seed and res == "no" else res), found
 
 
 class StrategyModel:
