@@ -862,6 +862,30 @@ def _strategy_rows(v: Verdict, limit: int | None = None) -> list[str]:
     return rows if limit is None else rows[:limit]
 
 
+def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
+    """One play of ``strategy`` in the question's coordinates, for reading: each round, the
+    state (ASCII, top row first, rows separated by ``/``) and every robot whose decision is a
+    move with its destinations (the adversary picks one when there are several); the round
+    shown activates every mover, each on its first destination."""
+    s = tuple(sorted(q.robots))
+    out = []
+    for _ in range(rounds):
+        W = weak_configuration(s)
+        moves = {}
+        for v in W.nodes:
+            key, g0 = observation(W, v)
+            if strategy.get(key, STAY) != STAY:
+                moves[v] = images(W, v, g0, strategy[key])
+        pic = render_ascii(Configuration(Counter((x, y) for x, y, _ in s))).replace("\n", "/")
+        desc = "; ".join(f"{v[0]},{v[1]} -> " + " or ".join(f"{w[0]},{w[1]}" for w in ws) for v, ws in sorted(moves.items()))
+        out.append(f"`{pic}`: " + (desc or ("gathered" if gathered(s, q.target) else "nobody moves")))
+        if not moves:
+            break
+        moved = [(r, moves[(r[0], r[1])][0]) for r in s if (r[0], r[1]) in moves]
+        s = apply_moves(s, moved)
+    return out
+
+
 def run_named(names=None, max_states: int = 400_000, timeout_s: float = 900.0, progress=None) -> list[dict]:
     """Decide every named state under its schedulers; one JSON record each."""
     out = []
@@ -879,6 +903,7 @@ def run_named(names=None, max_states: int = 400_000, timeout_s: float = 900.0, p
             rec["certificate"] = admits_certificate(W)
             if v.strategy is not None:
                 rec["strategy_moves"] = _strategy_rows(v)
+                rec["main_line"] = main_line(q, v.strategy)
             out.append(rec)
     return out
 
@@ -932,6 +957,10 @@ def render_named(records: list[dict], command: str) -> str:
                       "multiplicities, `o` single robots, rows separated by `/`), and the move in that frame; every other observation "
                       "met stays.  Under a symmetric view the adversary picks any symmetric image of the move.",
                       ""]
+            lines += ["One play (every robot whose decision is a move moves, each to the first of its "
+                      "destinations; coordinates of the state, top row first):", ""]
+            lines += [f"{i + 1}. {row}" for i, row in enumerate(r.get("main_line", []))]
+            lines += ["", "The whole strategy:", ""]
             lines += [f"* {row}" for row in r["strategy_moves"]]
     return "\n".join(lines) + "\n"
 
