@@ -886,6 +886,13 @@ def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
     return out
 
 
+def _main_line_of_record(r: dict) -> list[str]:
+    """:func:`main_line` from a JSON record (robots, target, strategy)."""
+    q = Question(tuple(tuple(x) for x in r["robots"]), tuple(r["target"]), r["scheduler"])
+    strategy = {tuple(tuple(c) for c in e["observation"]): tuple(e["move"]) for e in r["strategy"]}
+    return main_line(q, strategy)
+
+
 def run_named(names=None, max_states: int = 400_000, timeout_s: float = 900.0, progress=None) -> list[dict]:
     """Decide every named state under its schedulers; one JSON record each."""
     out = []
@@ -959,7 +966,7 @@ def render_named(records: list[dict], command: str) -> str:
                       ""]
             lines += ["One play (every robot whose decision is a move moves, each to the first of its "
                       "destinations; coordinates of the state, top row first):", ""]
-            lines += [f"{i + 1}. {row}" for i, row in enumerate(r.get("main_line", []))]
+            lines += [f"{i + 1}. {row}" for i, row in enumerate(r.get("main_line") or _main_line_of_record(r))]
             lines += ["", "The whole strategy:", ""]
             lines += [f"* {row}" for row in r["strategy_moves"]]
     return "\n".join(lines) + "\n"
