@@ -866,8 +866,12 @@ def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
     """One play of ``strategy`` in the question's coordinates, for reading: each round, the
     state (ASCII, top row first, rows separated by ``/``) and every robot whose decision is a
     move with its destinations (the adversary picks one when there are several); the round
-    shown activates every mover, each on its first destination."""
+    shown activates every mover (one robot, the first, under the centralized scheduler), each
+    on its first destination."""
     s = tuple(sorted(q.robots))
+    xs = [x for x, _, _ in s] + [q.target[0]]
+    ys = [y for _, y, _ in s] + [q.target[1]]
+    extent = (min(xs), min(ys), max(xs), max(ys))
     out = []
     for _ in range(rounds):
         W = weak_configuration(s)
@@ -876,13 +880,13 @@ def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
             key, g0 = observation(W, v)
             if strategy.get(key, STAY) != STAY:
                 moves[v] = images(W, v, g0, strategy[key])
-        pic = render_ascii(Configuration(Counter((x, y) for x, y, _ in s))).replace("\n", "/")
+        pic = render_ascii(Configuration(Counter((x, y) for x, y, _ in s)), extent=extent).replace("\n", "/")
         desc = "; ".join(f"{v[0]},{v[1]} -> " + " or ".join(f"{w[0]},{w[1]}" for w in ws) for v, ws in sorted(moves.items()))
         out.append(f"`{pic}`: " + (desc or ("gathered" if gathered(s, q.target) else "nobody moves")))
         if not moves:
             break
         moved = [(r, moves[(r[0], r[1])][0]) for r in s if (r[0], r[1]) in moves]
-        s = apply_moves(s, moved)
+        s = apply_moves(s, moved[:1] if q.scheduler == "centralized" else moved)
     return out
 
 
@@ -965,7 +969,8 @@ def render_named(records: list[dict], command: str) -> str:
                       "met stays.  Under a symmetric view the adversary picks any symmetric image of the move.",
                       ""]
             lines += ["One play (every robot whose decision is a move moves, each to the first of its "
-                      "destinations; coordinates of the state, top row first):", ""]
+                      "destinations; the pictures cover the state's box, top row first, rows separated by `/`; "
+                      "the moves are in the state's coordinates):", ""]
             lines += [f"{i + 1}. {row}" for i, row in enumerate(r.get("main_line") or _main_line_of_record(r))]
             lines += ["", "The whole strategy:", ""]
             lines += [f"* {row}" for row in r["strategy_moves"]]
