@@ -830,7 +830,7 @@ NAMED: tuple[tuple[str, str, tuple, Node, tuple], ...] = (
     ("orbit-5x3-two-inner", f"an earlier state of the trace of `{TRACE_5X3}` (repaired model, ASYNC, "
      "after event 14): three robots on m = (2,1) (budgets 2, 1, 1), two on (1,1) and (3,1) (budget 2, "
      "a half-turn about m), the four corners (budget 3)",
-     tuple(sorted(_M_5X3 + [(1, 1, 2), (3, 1, 2)] + _CORNERS_5X3)), (2, 1), ("ssync", "fsync", "centralized")),
+     tuple(sorted(_M_5X3 + [(1, 1, 2), (3, 1, 2)] + _CORNERS_5X3)), (2, 1), ("ssync", "fsync", "centralized", "async")),
     ("orbit-5x3-four-out", f"an earlier state of the same trace (after event 10): three robots on m, "
      "(1,0) and (3,2) not moved yet (budget 3), the four corners (budget 3)",
      tuple(sorted(_M_5X3 + [(1, 0, 3), (3, 2, 3)] + _CORNERS_5X3)), (2, 1), ("ssync",)),
