@@ -167,3 +167,24 @@ def test_fixed_and_broken_are_counted_configuration_by_configuration(tmp_path):
     text = "\n".join(repaired_section(tmp_path))
     assert "| I1 | 3 | 2 | 1 | 2 | 0 | 1 | 1 |" in text
     assert "| all | 3 | 2 | 1 | 2 | 0 | 1 | 1 |" in text
+
+
+def test_the_endgame_table_matches_one_orbit_states_by_shape(tmp_path):
+    """A made-up endgame file with one state lost under SSYNC (so under ASYNC) and one record
+    passing through a translated, rotated copy of it."""
+    from verifier.report.repaired import endgame_lines
+
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    end = {"command": "verify endgame --all-named", "records": [
+        {"name": "lost", "configuration": "0,0 0,2 1,1 1,1 2,0 2,2", "scheduler": "ssync", "answer": "no"},
+        {"name": "won", "configuration": "0,0 1,1 1,1", "scheduler": "async", "answer": "yes"}]}
+    (checker / "endgame.json").write_text(json.dumps(end), encoding="utf-8")
+    recs = [{"config": FREE_I1, "class": "I1", "ungatherable": {"confirmed": True,
+             "orbit_entry": {"shape": "0,0 0,2 1,1* 2,0 2,2"}}},
+            {"config": FREE_I2, "class": "I2"}]
+    text = "\n".join(endgame_lines(checker, recs))
+    assert "| lost | `0,0 0,2 1,1* 2,0 2,2` | 1 | no | no (from SSYNC) |" in text
+    assert "| won | `0,0 1,1*` | 0 |  | yes |" in text
+    assert "So 1 of those 2 failing configurations pass" in text
+    assert endgame_lines(tmp_path / "none", recs) == []

@@ -163,16 +163,16 @@ def failures_file(sweep: Path) -> Path:
     return packed if packed.exists() and not plain.exists() else plain
 
 
-def mechanism_lines(sweep: Path, domain: set[str]) -> list[str]:
+def mechanism_lines(sweep: Path, domain: set[str]) -> tuple[list[str], list[dict]]:
     """Why the configurations of ``domain`` that violate in ``sweep`` fail, from the committed
-    :func:`failures_file` (none if it is missing; a note if it covers fewer configurations than
-    the sweep's violations)."""
+    :func:`failures_file` (no lines if it is missing; a note if it covers fewer configurations
+    than the sweep's violations); and the records read."""
     from ..modelcheck.mechanisms import mechanism_tables, summarise_mechanisms
     from ..modelcheck.sweep import open_text
 
     path = failures_file(sweep)
     if not path.exists():
-        return []
+        return [], []
     with open_text(str(path)) as fh:
         recs = [r for r in map(json.loads, filter(str.strip, fh)) if r["config"] in domain]
     violating = {ln["config"] for ln in read_lines(sweep) if ln["verdict"] == "violation"} & domain
@@ -183,7 +183,49 @@ def mechanism_lines(sweep: Path, domain: set[str]) -> list[str]:
     missing = len(violating - {r["config"] for r in recs})
     if missing:
         out.insert(1, f"(The file covers {len(recs)} of the {len(violating)} violating configurations.)")
-    return out
+    return out, recs
+
+
+ENDGAME_FILE = "endgame.json"
+"""``checker/endgame.json``: whether any algorithm gathers from named states (``verify endgame
+--all-named``, :mod:`verifier.modelcheck.endgame`)."""
+
+
+def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
+    """The named states of :data:`ENDGAME_FILE` with each scheduler's answer, and how many of the
+    failing configurations of ``records`` (the largest committed set of mechanism records) pass
+    through each as their last one-orbit state (matched by shape up to the grid's symmetries and
+    translations)."""
+    from ..modelcheck.mechanisms import _entry, shape
+
+    path = checker / ENDGAME_FILE
+    if not path.exists():
+        return []
+    data = json.loads(path.read_text(encoding="utf-8"))
+    through = Counter(e["shape"] for e in map(_entry, records) if e)
+    names: dict = {}
+    for r in data["records"]:
+        row = names.setdefault(r["name"], {"shape": shape(parse_config(r["configuration"])), "answers": {}})
+        row["answers"][r["scheduler"]] = r["answer"]
+    scheds = ("ssync", "async", "fsync", "centralized")
+    out = [f"Can any algorithm gather from these states? (`checker/endgame.md`, made by `{data['command']}`: an exact "
+           "game over every algorithm of the paper's robot model, within the robots' travel budgets; `no` under SSYNC "
+           "implies `no` under ASYNC, `yes` under ASYNC implies `yes` under SSYNC and below.)", "",
+           "| state | shape | failing configurations of the largest sweep above passing through it last | " + " | ".join(scheds) + " |",
+           "|---|---|---|" + "---|" * len(scheds)]
+    for name, row in names.items():
+        cells = [row["answers"].get(sc, "") for sc in scheds]
+        if not cells[1] and cells[0] == "no":
+            cells[1] = "no (from SSYNC)"
+        out.append(f"| {name} | `{row['shape']}` | {through.get(row['shape'], 0)} | " + " | ".join(cells) + " |")
+    lost = {row["shape"] for row in names.values()
+            if row["answers"].get("async") == "no" or row["answers"].get("ssync") == "no"}
+    n_lost = sum(through.get(sh, 0) for sh in lost)
+    if records:
+        out += ["", f"So {n_lost} of those {len(records)} failing configurations pass, under the repaired model, through "
+                "a state from which no algorithm of the class gathers under ASYNC: a change of the rules applied in "
+                "that state cannot repair them; a repair has to act before it (the order of the finalisation)."]
+    return out + [""]
 
 
 def repaired_section(results_dir: Path | str = "results") -> list[str]:
@@ -232,6 +274,7 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         lines.append("No sweep of the repaired model is committed under `results/checker/`.")
         lines.append("")
         return lines
+    most: list[dict] = []  # the largest set of mechanism records, for the endgame table
     for key in repaired_keys:
         _, n, box, sample = key
         rep_all = read_lines(sweeps[key])
@@ -259,7 +302,10 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
                          "paper's model verifies and the repaired one does not (configuration by configuration).")
             lines.append("")
         bad = _violations(rep)
-        lines += mechanism_lines(sweeps[key], {ln["config"] for ln in rep})
+        why, recs = mechanism_lines(sweeps[key], {ln["config"] for ln in rep})
+        lines += why
+        if len(recs) > len(most):
+            most = recs
         if bad:
             lines.append("Configurations of the domain on which the repaired model still violates a property "
                          "(why they resist: `specs/repairs.md`, \"What resists\"):")
@@ -270,6 +316,11 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         else:
             lines.append("No configuration of the domain violates a property under the repaired model.")
         lines.append("")
+    end = endgame_lines(checker, most)
+    if end:
+        lines.append("### What no algorithm can do")
+        lines.append("")
+        lines += end
     return lines
 
 
