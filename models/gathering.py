@@ -223,7 +223,8 @@ def rule_of(ctx: Ctx, name: str, default):
     model built on this one, e.g. :mod:`models.gathering_repaired`).  The hook points are
     ``line_robot_may_step_off`` (:func:`line_robot_may_step_off`), ``interior_movers``
     (:func:`interior_movers`), ``unique_interior_approaches`` (:func:`unique_interior_approaches`),
-    ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`) and, in
+    ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`),
+    ``i1_sym_rank`` (:func:`i1_line_rank`) and, in
     :func:`models.gathering_core.ranked_steps`, ``step_contest``."""
     return ctx.overrides.get(name, default)
 
@@ -462,20 +463,26 @@ def i1_asymmetric(ctx: Ctx, m: Node, M: Diamond) -> Plan:
                 extra={"stage": stage, "condition": cond})
 
 
-def i1_line_rank(ctx: Ctx, m: Node):
+def i1_line_rank(ctx: Ctx, m: Node, final: bool = False):
     """The ranking of "the movable robots closest to l ... minimum views" (I1 Case 1 and 2
-    of the symmetric cases), by option ``i1_sym_rank``:
+    of the symmetric cases, and with ``final`` the symmetric finalisation, whose target m is
+    the multiplicity), by option ``i1_sym_rank``:
 
     * ``line`` (default): distance to l, but robots *on* l after every off-axis pair (the text
       speaks of pairs, "exactly two such robots"; a robot left on l is one that could not
       step off);
     * ``line-literal``: distance to l as written, so a robot on l (distance 0) comes first;
     * ``target``: distance to m (the wording of Lemmas 26-27).
-    Every key ends with the view."""
+    In the finalisation the distance to m breaks ties after the distance to l.  Every key ends
+    with the view.  Hook point ``i1_sym_rank`` (:func:`rule_of`): the repaired model refines it."""
     mode = ctx.opts["i1_sym_rank"]
     if mode == "line":
+        if final:
+            return lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), _d(v, m), ctx.view(v))
         return lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), ctx.view(v))
     if mode == "line-literal":
+        if final:
+            return lambda v: (ctx.dist_to_axis(v), _d(v, m), ctx.view(v))
         return lambda v: (ctx.dist_to_axis(v), ctx.view(v))
     return lambda v: (_d(v, m), ctx.view(v))
 
@@ -548,7 +555,7 @@ def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     if movers:
         return Plan("I1", "symmetry-breaking", "I1-sym-robot-on-line", m, movers,
                     extra={"axis": phi.axis})
-    sel, stage = i1_staged(ctx, m, M, i1_line_rank(ctx, m))
+    sel, stage = i1_staged(ctx, m, M, rule_of(ctx, "i1_sym_rank", i1_line_rank)(ctx, m))
     rule = "I1-sym-HV" if phi.axis in ("vertical", "horizontal") else "I1-sym-diagonal"
     return Plan("I1", "creating-multiplicity", rule, m, move_towards(ctx, sel, m, "ir"),
                 extra={"stage": stage, "axis": phi.axis})
@@ -797,13 +804,7 @@ def finalisation(ctx: Ctx) -> Plan:
             sel, rule = pick(others, rank_d), "final-I1-asym"
     elif sym == "reflection":
         if cls == "I1":
-            mode = ctx.opts["i1_sym_rank"]
-            if mode == "line":
-                rank = lambda v: (ctx.on_axis(v), ctx.dist_to_axis(v), _d(v, t), ctx.view(v))  # noqa: E731
-            elif mode == "line-literal":
-                rank = lambda v: (ctx.dist_to_axis(v), _d(v, t), ctx.view(v))  # noqa: E731
-            else:
-                rank = rank_d
+            rank = rule_of(ctx, "i1_sym_rank", i1_line_rank)(ctx, t, final=True)
             sel, rule = pick(others, rank), "final-I1-sym-line"
         else:
             sel, rule = pick(interior_first or others, rank_d), "final-I3"

@@ -30,6 +30,7 @@ from .gathering import RULES as PAPER_RULES
 from .gathering import (
     GatheringModel,
     final_select,
+    i1_line_rank,
     i3_no_target,
     interior_movers,
     line_robot_may_step_off,
@@ -93,6 +94,30 @@ def contested_step(ctx: Ctx, v: Node, w: Node, t: Node) -> int:
         return 0
     dw = manhattan(w, t)
     return int(any(u != v and u != t and manhattan(u, w) + dw == manhattan(u, t) for u in ctx.nodes))
+
+
+def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
+    """Change R11 (amends R1, I1 symmetric cases and their finalisation): in the state of
+    :func:`square_orbit_left`, R1's ranking (the movable robots closest to m) takes the paper's
+    first key back, robots *on* l after every pair off l (:func:`models.gathering.i1_line_rank`,
+    ``i1_sym_rank=line``); then the distance to m, then the view.  Applies only where R1 does
+    (``i1_sym_rank=target``); otherwise the ranking of the option in force.  Only the rules
+    :data:`R11_RULES` call it."""
+    rank = i1_line_rank(ctx, m, final)
+    if ctx.opts["repairs"] < 11 or ctx.opts["i1_sym_rank"] != "target" or not square_orbit_left(ctx, m):
+        return rank
+    return lambda v: (ctx.on_axis(v), manhattan(v, m), ctx.view(v))
+
+
+def square_orbit_left(ctx: Ctx, m: Node) -> bool:
+    """Whether the robots off l and off m are exactly four, invariant under the half-turn
+    about m (so all at one distance from m), with some robot on l off m: the state in which
+    moving the robots on l first (R1) leaves the four as one orbit, the corners of a box
+    around m (the square mechanism)."""
+    off = {v for v in ctx.nodes if v != m and not ctx.on_axis(v)}
+    half_turn = {(2 * m[0] - x, 2 * m[1] - y) for x, y in off}
+    return (len(off) == 4 and half_turn == off
+            and any(ctx.on_axis(v) for v in ctx.nodes if v != m))
 
 
 def i3_candidates(ctx: Ctx, shape: str) -> list[Node]:
@@ -181,7 +206,17 @@ REPAIRS: list[dict] = [
     {"id": "R10", "hook": ("step_contest", contested_step),
      "paragraph": "moving towards the target (every phase): which of the two steps",
      "change": "a free step that is also another robot's step towards the target comes after an uncontested one"},
+    {"id": "R11", "hook": ("i1_sym_rank", line_robots_last),
+     "paragraph": "I1, symmetric cases, Case 1 and Case 2, and the symmetric finalisation (amends R1)",
+     "change": "when the robots off l are four forming a half-turn orbit about m, they move (by pairs) "
+               "before the robots on l, so that no square orbit is left",
+     # the only rules whose plans the change can alter (R11_RULES; the incremental re-check of a
+     # committed sweep re-runs only the configurations whose exploration fired one of them)
+     "rules": ["I1-sym-HV", "I1-sym-diagonal", "final-I1-sym-line"]},
 ]
+
+
+R11_RULES = next(r["rules"] for r in REPAIRS if r["id"] == "R11")
 
 
 def _options_table() -> dict:

@@ -233,12 +233,74 @@ def test_r10_an_uncontested_step_first():
     assert nine.movers == {(3, 0): [[(2, 0)], [(3, 1)]]} and ten.movers == {(3, 0): [[(3, 1)], [(2, 0)]]}
 
 
+def test_r11_robots_on_l_after_the_pairs():
+    """Horizontal axis y = 1, multiplicity on m = (2,1), five robots (the state the motivating
+    configuration of R11 reaches after three robots have joined m):
+        o...o
+        o.2..       R1-R10 (closest to m): (0,1), on l at distance 2, moves and leaves the four
+        o...o       corners, one orbit (the 5x3 square mechanism); R11: the robots on l go after
+                    the pairs, so a pair of corners moves while (0,1) still breaks the orbit.
+    """
+    R = Configuration({(2, 1): 2, (0, 0): 1, (0, 1): 1, (0, 2): 1, (4, 0): 1, (4, 2): 1})
+    ten, eleven = (GatheringRepairedModel({"repairs": k}).plan(R) for k in (10, 11))
+    assert ten.rule == eleven.rule == "final-I1-sym-line"
+    assert ten.movers == {(0, 1): [[(1, 1)]]}
+    assert set(eleven.movers) == {(0, 0), (0, 2)}
+    # R11 amends R1 only: under the paper's ranking (an explicit i1_sym_rank=line) nothing changes
+    line = [GatheringRepairedModel({"repairs": k, "i1_sym_rank": "line"}).plan(R) for k in (10, 11)]
+    assert line[0].movers == line[1].movers
+
+
+def _symmetric_cases(rng, n):
+    """Random configurations with a line of symmetry (vertical x = 2 or diagonal y = x),
+    multiplicities sometimes, so that the symmetric I1 rules are reached."""
+    out = []
+    while len(out) < n:
+        half = {(rng.randrange(5), rng.randrange(5)) for _ in range(rng.randrange(3, 6))}
+        axis = rng.choice(("v", "d"))
+        cells = {}
+        for x, y in half:
+            cells[(x, y)] = 1
+            cells[(4 - x, y) if axis == "v" else (y, x)] = 1
+        if rng.random() < 0.6:
+            cells[rng.choice(sorted(cells))] = 2
+        out.append(Configuration(cells))
+    return out
+
+
+def test_r11_alters_only_the_plans_of_its_rules():
+    """What the incremental re-check of the 5x5 sweep relies on (verifier.modelcheck.sweep.
+    needs_recheck): R11's plan differs from R1-R10's only on configurations whose R1-R10 plan
+    fires one of R11_RULES; checked on random symmetric and asymmetric configurations, some of
+    which it does change."""
+    from models.gathering_repaired import R11_RULES
+
+    rng = random.Random(11)
+    ten, eleven = GatheringRepairedModel({"repairs": 10}), GatheringRepairedModel({"repairs": 11})
+    cases = _symmetric_cases(rng, 150)
+    for _ in range(60):
+        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
+        cases.append(Configuration(cells))
+    # every configuration planned while exploring R11's and R1's motivating configurations
+    for text in ("0,0 0,1 0,2 1,1 2,0 2,1 3,1 4,0 4,2", "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"):
+        Checker(ten, "async", options=dict(ten.options)).run(C(text))
+    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in ten.planned()]
+    differ = 0
+    for R in cases:
+        a, b = ten.plan(R), eleven.plan(R)
+        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
+            differ += 1
+            assert a.rule in R11_RULES and b.rule == a.rule
+    assert differ > 0
+
+
 # The motivating configuration of each change from R7 on (specs/repairs.md; the seeded 5x5 sample)
 MOTIVATING = {
     7: "0,0 1,0 1,2 1,3 2,0 2,4 3,2 3,3 4,0",
     8: "0,1 0,2 1,0 1,1 1,3 1,4 2,0 3,1 4,1",
     9: "0,0 1,0 1,1 2,0 2,2 3,1 3,3 4,3 4,4",
     10: "0,1 0,3 1,0 1,3 2,0 3,0 3,2 3,4 4,3",
+    11: "0,0 0,1 0,2 1,1 2,0 2,1 3,1 4,0 4,2",
 }
 
 
@@ -248,6 +310,14 @@ def test_each_change_repairs_its_motivating_configuration(k):
     assert not admits_certificate(R)
     assert verdict(GatheringRepairedModel({"repairs": k - 1}), R) == "violation"
     assert verdict(GatheringRepairedModel({"repairs": k}), R) == "verified"
+
+
+def test_r1_motivating_configuration_still_verifies_with_r11():
+    """R11 amends R1; R1's own motivating configuration (specs/repairs.md) keeps verifying."""
+    R = C("0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1")
+    assert verdict(GatheringRepairedModel({"repairs": 0}), R) == "violation"
+    assert verdict(GatheringRepairedModel({"repairs": 1}), R) == "verified"
+    assert verdict(GatheringRepairedModel(), R) == "verified"
 
 
 def test_the_five_by_three_orbit_resists():

@@ -725,3 +725,79 @@ def check_algorithm_claims(claims: Iterable, robots, box: int, scheduler: str = 
             "batch_seconds": round(time.perf_counter() - t0, 3),
         }
     return out
+
+
+# ---------------------------------------------------------------------------------------
+# Re-checking a committed sweep after a change that alters only some rules' plans
+# ---------------------------------------------------------------------------------------
+def needs_recheck(line: dict, changed_rules) -> bool:
+    """Whether a committed sweep line must be re-run after a change of the model whose plans
+    differ from the old ones only on configurations whose *old* plan has a rule in
+    ``changed_rules``.
+
+    Why the other lines stand: ``line["rules"]`` holds every rule that fired in the line's
+    exploration, i.e. the rule of the plan of every configuration on which some robot took a
+    Look (every engine records, per explored state, the rules of the decisions of the robots
+    that may Look there, and a robot computes only when it Looks).  If none of them is in
+    ``changed_rules``, every Compute of that exploration returns the same decision under the
+    new model (same plan, hence the same moves and the same equivalent steps), so by induction
+    on the breadth-first exploration the new model reaches exactly the same states with the
+    same transitions, and the verdict, violations, traces and rule counts are the old ones.
+    The state cap changes nothing: the same states are explored in the same order.  A line
+    without a ``rules`` record (an error) is re-run."""
+    rules = line.get("rules")
+    if not isinstance(rules, dict) or line.get("verdict") == "error":
+        return True
+    return any(r in rules for r in changed_rules)
+
+
+def recheck(old: str, out: str, changed_rules, model: str = "gathering", options: dict | None = None,
+            scheduler: str = "async", workers: int = 1, max_states: int = 200_000,
+            engine: str = DEFAULT_ENGINE, rerun: str | None = None, progress=None, executor=None) -> dict:
+    """Write ``out``: the lines of the sweep file ``old`` in the same order, those for which
+    :func:`needs_recheck` holds replaced by a fresh run under ``model`` and ``options``.
+    The fresh lines are appended to ``rerun`` (default ``out`` + ``.rerun.jsonl``) as they
+    come, so an interrupted call resumes where it stopped (call again); ``out`` is written
+    only when every line is re-run.  Returns counts: ``lines``, ``rerun``, ``done``,
+    ``complete`` and, when complete, ``changed`` (old -> new verdict by class)."""
+    options = dict(options or {})
+    changed_rules = set(changed_rules)
+    rerun = rerun or out + ".rerun.jsonl"
+    with open_text(old) as fh:
+        old_lines = [json.loads(raw) for raw in fh if raw.strip()]
+    todo_keys = [ln["config"] for ln in old_lines if needs_recheck(ln, changed_rules)]
+    done = read_done(rerun)
+    keys = [k for k in todo_keys if k not in done]
+    advance = progress(len(todo_keys), len(todo_keys) - len(keys)) if progress else None
+    if keys:
+        from .executors import LocalPool, batches
+
+        ex = executor or LocalPool(workers)
+        results = ex.map(f"{__name__}:check_batch", worker_init(model, options, scheduler, max_states, engine=engine),
+                         batches(keys, ex.batch_size(len(keys))))
+        try:
+            with open_text(rerun, "a") as fh:
+                for _, result in results:
+                    for line in result:
+                        line.pop("traces", None)
+                        if line["config"] in done:
+                            continue
+                        fh.write(json.dumps(line, sort_keys=True) + "\n")
+                        fh.flush()
+                        done[line["config"]] = line
+                        if advance:
+                            advance(line)
+        finally:
+            results.close()
+    info = {"lines": len(old_lines), "rerun": len(todo_keys), "done": sum(1 for k in todo_keys if k in done)}
+    info["complete"] = info["done"] == info["rerun"]
+    if info["complete"]:
+        changed: Counter = Counter()
+        with open_text(out, "w") as fh:
+            for ln in old_lines:
+                new = done.get(ln["config"], ln) if needs_recheck(ln, changed_rules) else ln
+                if new.get("verdict") != ln.get("verdict"):
+                    changed[(ln["class"], ln.get("verdict"), new.get("verdict"))] += 1
+                fh.write(json.dumps(new, sort_keys=True) + "\n")
+        info["changed"] = {f"{c} {a} -> {b}": n for (c, a, b), n in sorted(changed.items())}
+    return info
