@@ -110,14 +110,17 @@ def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
 
 
 def square_orbit_left(ctx: Ctx, m: Node) -> bool:
-    """Whether the robots off l and off m are exactly four, invariant under the half-turn
-    about m (so all at one distance from m), with some robot on l off m: the state in which
-    moving the robots on l first (R1) leaves the four as one orbit, the corners of a box
-    around m (the square mechanism)."""
-    off = {v for v in ctx.nodes if v != m and not ctx.on_axis(v)}
-    half_turn = {(2 * m[0] - x, 2 * m[1] - y) for x, y in off}
-    return (len(off) == 4 and half_turn == off
-            and any(ctx.on_axis(v) for v in ctx.nodes if v != m))
+    """Whether moving first the robots on l that are closer to m than every robot off l (what
+    R1's ranking does) leaves exactly four robots off m, mapped onto themselves by the half-turn
+    about m: one orbit, the corners of a box around m (the square mechanism)."""
+    off = [v for v in ctx.nodes if v != m and not ctx.on_axis(v)]
+    if not off:
+        return False
+    near = min(manhattan(v, m) for v in off)
+    ahead = {v for v in ctx.nodes if v != m and ctx.on_axis(v) and manhattan(v, m) < near}
+    left = {v for v in ctx.nodes if v != m} - ahead
+    half_turn = {(2 * m[0] - x, 2 * m[1] - y) for x, y in left}
+    return bool(ahead) and len(left) == 4 and half_turn == left
 
 
 def i3_candidates(ctx: Ctx, shape: str) -> list[Node]:
@@ -208,8 +211,8 @@ REPAIRS: list[dict] = [
      "change": "a free step that is also another robot's step towards the target comes after an uncontested one"},
     {"id": "R11", "hook": ("i1_sym_rank", line_robots_last),
      "paragraph": "I1, symmetric cases, Case 1 and Case 2, and the symmetric finalisation (amends R1)",
-     "change": "when the robots off l are four forming a half-turn orbit about m, they move (by pairs) "
-               "before the robots on l, so that no square orbit is left",
+     "change": "when moving the robots on l first would leave four robots forming a half-turn orbit about m, "
+               "the pairs off l move before the robots on l, so that no square orbit is left",
      # the only rules whose plans the change can alter (R11_RULES; the incremental re-check of a
      # committed sweep re-runs only the configurations whose exploration fired one of them)
      "rules": ["I1-sym-HV", "I1-sym-diagonal", "final-I1-sym-line"]},
