@@ -57,3 +57,20 @@ def test_recheck_reports_a_changed_verdict(tmp_path):
     old.write_text(json.dumps(ln) + "\n")
     info = recheck(str(old), str(tmp_path / "new.jsonl"), R11_RULES, model="gathering-repaired")
     assert info["changed"] == {f"{ln['class']} violation -> verified": 1}
+
+
+def test_recheck_resumes_from_a_cut_gzip_rerun_file(tmp_path):
+    """An interrupted run leaves a gzip stream without its end; the next call reads what is
+    there, rewrites the file and re-runs the rest."""
+    import gzip
+
+    picked = _pick(2, 0)
+    old = tmp_path / "old.jsonl"
+    old.write_text("".join(json.dumps(ln) + "\n" for ln in picked))
+    rerun = tmp_path / "rerun.jsonl.gz"
+    data = gzip.compress((json.dumps(picked[0]) + "\n").encode())
+    rerun.write_bytes(data[:-6])  # cut inside the trailer
+    info = recheck(str(old), str(tmp_path / "new.jsonl"), R11_RULES, model="gathering-repaired", rerun=str(rerun))
+    assert info["complete"] and info["done"] == 2
+    with gzip.open(rerun, "rt") as fh:
+        assert len(fh.read().splitlines()) == 2

@@ -751,6 +751,30 @@ def needs_recheck(line: dict, changed_rules) -> bool:
     return any(r in rules for r in changed_rules)
 
 
+def _read_rerun(path: str) -> dict:
+    """The lines of a re-run file, by configuration, tolerating a gzip stream or a last line cut
+    by an interruption; the file is rewritten without the cut part, so appending stays valid."""
+    done: dict = {}
+    if not os.path.exists(path):
+        return done
+    try:
+        with open_text(path) as fh:
+            for raw in fh:
+                try:
+                    line = json.loads(raw)
+                except json.JSONDecodeError:
+                    continue
+                done[line["config"]] = line
+    except EOFError:
+        pass
+    tmp = path + ".tmp"
+    with open_text(tmp + (".gz" if path.endswith(".gz") else ""), "w") as fh:
+        for line in done.values():
+            fh.write(json.dumps(line, sort_keys=True) + "\n")
+    os.replace(tmp + (".gz" if path.endswith(".gz") else ""), path)
+    return done
+
+
 def recheck(old: str, out: str, changed_rules, model: str = "gathering", options: dict | None = None,
             scheduler: str = "async", workers: int = 1, max_states: int = 200_000,
             engine: str = DEFAULT_ENGINE, rerun: str | None = None, progress=None, executor=None) -> dict:
@@ -766,7 +790,7 @@ def recheck(old: str, out: str, changed_rules, model: str = "gathering", options
     with open_text(old) as fh:
         old_lines = [json.loads(raw) for raw in fh if raw.strip()]
     todo_keys = [ln["config"] for ln in old_lines if needs_recheck(ln, changed_rules)]
-    done = read_done(rerun)
+    done = _read_rerun(rerun)
     keys = [k for k in todo_keys if k not in done]
     advance = progress(len(todo_keys), len(todo_keys) - len(keys)) if progress else None
     if keys:
