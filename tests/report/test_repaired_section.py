@@ -188,3 +188,19 @@ def test_the_endgame_table_matches_one_orbit_states_by_shape(tmp_path):
     assert "| won | `0,0 1,1*` | 0 |  | yes |" in text
     assert "So 1 of those 2 failing configurations pass" in text
     assert endgame_lines(tmp_path / "none", recs) == []
+
+
+def test_mechanisms_made_under_other_options_say_so(tmp_path):
+    from verifier.report.repaired import failures_file
+
+    checker = tmp_path / "checker"
+    checker.mkdir()
+    sweep = checker / "algorithm-gathering-repaired-n9-b4-async.jsonl"
+    write(sweep, [line(FREE_I1, "I1", "verified"), line(FREE_I2, "I2", "violation", {"gathering": ["dead-end"]})])
+    rec = {"config": FREE_I1, "class": "I1", "failures": {"gathering": ["dead-end"]}, "label": "dead end at C(0)",
+           "model": {"name": "gathering-repaired", "options": {"repairs": 10}}}
+    failures_file(sweep).write_text(json.dumps(rec) + "\n", encoding="utf-8")
+    text = "\n".join(repaired_section(tmp_path))
+    assert "--model gathering-repaired --option repairs=10 --out" in text
+    assert "The records were made with --option repairs=10" in text
+    assert "| dead end at C(0) | 1 |" in text and "The file covers" not in text

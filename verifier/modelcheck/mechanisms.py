@@ -207,12 +207,14 @@ def checker_worker(model: str, options: dict | None = None, scheduler: str = "as
 
 def recheck(line: dict) -> dict:
     """The mechanism of one sweep line, re-checked inside :func:`checker_worker` (its verdict and
-    violations must come back; if they do not, the record says so under ``"mismatch"``)."""
+    violations must come back; if they do not, the record says so under ``"mismatch"``).  The
+    record names the model and options it was made with (``"model"``)."""
     from . import sweep
 
     R = parse_config(line["config"])
     again = sweep.check_configuration(R)
     rec = mechanism(line, again.get("traces") or [], reach_ungatherable(R))
+    rec["model"] = {"name": sweep._WORKER["name"], "options": dict(sweep._WORKER["options"])}
     if again["verdict"] != line["verdict"] or again.get("violations") != line.get("violations"):
         rec["mismatch"] = {"verdict": again["verdict"], "violations": again.get("violations")}
     return rec

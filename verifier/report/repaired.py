@@ -175,13 +175,18 @@ def mechanism_lines(sweep: Path, domain: set[str]) -> tuple[list[str], list[dict
         return [], []
     with open_text(str(path)) as fh:
         recs = [r for r in map(json.loads, filter(str.strip, fh)) if r["config"] in domain]
-    violating = {ln["config"] for ln in read_lines(sweep) if ln["verdict"] == "violation"} & domain
+    opts = {json.dumps((r.get("model") or {}).get("options") or {}, sort_keys=True) for r in recs}
+    options = json.loads(opts.pop()) if len(opts) == 1 else {}
+    flags = "".join(f" --option {k}={v}" for k, v in sorted(options.items()))
+    earlier = (f" The records were made with{flags}, an earlier state of the model than this sweep's defaults: they "
+               "say why that model fails, configuration by configuration." if options else "")
     out = [f"Why they fail (`checker/{path.name}`, made by `verify failures checker/{sweep.name} --model "
-           f"gathering-repaired --out checker/{path.name}`; each configuration re-checked and its shortest traces "
-           "read back; shapes up to the grid's symmetries and translations, `*` a multiplicity):", "",
+           f"gathering-repaired{flags} --out checker/{path.name}`; each configuration re-checked and its shortest "
+           "traces read back; shapes up to the grid's symmetries and translations, `*` a multiplicity)." + earlier, "",
            *mechanism_tables(summarise_mechanisms(recs), MECHANISM_ROWS), ""]
+    violating = {ln["config"] for ln in read_lines(sweep) if ln["verdict"] == "violation"} & domain
     missing = len(violating - {r["config"] for r in recs})
-    if missing:
+    if missing and not options:
         out.insert(1, f"(The file covers {len(recs)} of the {len(violating)} violating configurations.)")
     return out, recs
 
