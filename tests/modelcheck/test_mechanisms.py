@@ -155,3 +155,15 @@ def test_the_command_names_the_failures_and_rejects_a_missing_file(tmp_path):
     assert "| dead end at C(0) | 1 |" in (tmp_path / "o.md").read_text()
     r = CliRunner().invoke(main, ["failures", str(tmp_path / "none.jsonl"), "--out", str(tmp_path / "x")])
     assert r.exit_code == 2 and "no such sweep file" in r.output
+
+
+def test_resuming_a_records_file_of_other_options_is_refused(tmp_path):
+    import pytest
+
+    sweep = tmp_path / "s.jsonl"
+    sweep.write_text(json.dumps(_line("0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 3,3", violations={"gathering": ["dead-end"]})) + "\n")
+    out = tmp_path / "m.jsonl"
+    recs = classify(str(sweep), "gathering", out=str(out))
+    assert recs[0]["model"] == {"name": "gathering", "options": {}}
+    with pytest.raises(ValueError, match="write to another file"):
+        classify(str(sweep), "gathering", {"u_reading": "literal"}, out=str(out))

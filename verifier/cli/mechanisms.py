@@ -38,6 +38,8 @@ def failures_cmd(sweep, model_name, option_pairs, scheduler, out, report, title)
         task = prog.add_task("configurations", total=None)
         try:
             recs = classify(sweep, model_name, opts, scheduler, out, progress=lambda i: prog.update(task, completed=i))
+        except ValueError as exc:
+            raise UserError(str(exc)) from None
         except KeyboardInterrupt:
             raise Interrupted(f"the records made so far are in {out}; run again to resume") from None
     if report:

@@ -229,6 +229,11 @@ def classify(path: str, model: str, options: dict | None = None, scheduler: str 
     if out and os.path.exists(out):
         with open_text(out) as fh:
             done = {r["config"]: r for r in map(json.loads, filter(str.strip, fh))}
+        want = {"name": model, "options": dict(options or {})}
+        other = next((r["model"] for r in done.values() if r.get("model", want) != want), None)
+        if other is not None:
+            raise ValueError(f"{out} holds records made with model {other['name']} and options {other['options']}, "
+                             f"not {want['options']}: write to another file")
     records = []
     fh = open_text(out, "a") if out else None
     try:
