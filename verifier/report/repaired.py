@@ -216,7 +216,7 @@ def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
     out = [f"Can any algorithm gather from these states? (`checker/endgame.md`, made by `{data['command']}`: an exact "
            "game over every algorithm of the paper's robot model, within the robots' travel budgets; `no` under SSYNC "
            "implies `no` under ASYNC, `yes` under ASYNC implies `yes` under SSYNC and below.)", "",
-           "| state | shape | failing configurations of the largest sweep above passing through it last | " + " | ".join(scheds) + " |",
+           "| state | shape | failing configurations of the largest mechanism file above passing through it last | " + " | ".join(scheds) + " |",
            "|---|---|---|" + "---|" * len(scheds)]
     for name, row in names.items():
         cells = [row["answers"].get(sc, "") for sc in scheds]
@@ -227,7 +227,10 @@ def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
             if row["answers"].get("async") == "no" or row["answers"].get("ssync") == "no"}
     n_lost = sum(through.get(sh, 0) for sh in lost)
     if records:
-        out += ["", f"So {n_lost} of those {len(records)} failing configurations pass, under the repaired model, through "
+        made = (records[0].get("model") or {}).get("options") or {}
+        under = ("the model that file was made with (" + ", ".join(f"{k}={v}" for k, v in sorted(made.items())) + ")"
+                 if made else "the repaired model")
+        out += ["", f"So {n_lost} of those {len(records)} failing configurations pass, under {under}, through "
                 "a state from which no algorithm of the class gathers under ASYNC: a change of the rules applied in "
                 "that state cannot repair them; a repair has to act before it (the order of the finalisation)."]
     return out + [""]
