@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 
 from verifier.modelcheck import mechanisms
 from verifier.modelcheck.mechanisms import (classify, dead_state_kind, final_configuration, label,
-                                          one_orbit_off, orbit_entry, shape, summarise_mechanisms)
+                                          one_orbit_off, orbit_entry, record_orbit_entry, shape,
+                                          summarise_mechanisms)
 from verifier.paper.configuration import Configuration
 from verifier.paper.grid import SYMMETRIES
 
@@ -167,3 +168,13 @@ def test_resuming_a_records_file_of_other_options_is_refused(tmp_path):
     assert recs[0]["model"] == {"name": "gathering", "options": {}}
     with pytest.raises(ValueError, match="write to another file"):
         classify(str(sweep), "gathering", {"u_reading": "literal"}, out=str(out))
+
+
+def test_record_orbit_entry_prefers_the_ungatherable_trace():
+    """The one-orbit state of a record is read from its trace into an ungatherable state when
+    there is one, else from its dead end's, else there is none."""
+    u = {"state": "u", "shape": "U"}
+    d = {"state": "d", "shape": "D"}
+    assert record_orbit_entry({"ungatherable": {"orbit_entry": u}, "dead_end": {"orbit_entry": d}}) == u
+    assert record_orbit_entry({"ungatherable": {}, "dead_end": {"orbit_entry": d}}) == d
+    assert record_orbit_entry({"dead_end": None}) is None

@@ -254,7 +254,7 @@ def classify(path: str, model: str, options: dict | None = None, scheduler: str 
     return records
 
 
-def _entry(rec: dict) -> dict | None:
+def record_orbit_entry(rec: dict) -> dict | None:
     """The one-orbit state of a record: on its trace into an ungatherable state if it has one,
     else on its dead end's."""
     for part in ("ungatherable", "dead_end"):
@@ -278,7 +278,7 @@ def _rows(rows: dict, name: str) -> list[dict]:
 
 def summarise_mechanisms(records: Iterable[dict]) -> dict:
     """Counts by label; by the shape of the ungatherable state reached, of the dead state and of
-    the one-orbit state passed last (:func:`_entry`); each row with its first configuration in
+    the one-orbit state passed last (:func:`record_orbit_entry`); each row with its first configuration in
     the order given and its count per class."""
     labels: Counter = Counter()
     ungatherable: dict = {}
@@ -291,7 +291,7 @@ def summarise_mechanisms(records: Iterable[dict]) -> dict:
             _tally(ungatherable, u["shape"], r)
         if r.get("dead_end"):
             _tally(dead, r["dead_end"]["shape"], r)
-        e = _entry(r)
+        e = record_orbit_entry(r)
         if e:
             _tally(entries, e["shape"], r)
     return {"labels": dict(labels.most_common()), "ungatherable": _rows(ungatherable, "shape"),

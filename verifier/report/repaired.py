@@ -201,13 +201,13 @@ def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
     failing configurations of ``records`` (the largest committed set of mechanism records) pass
     through each as their last one-orbit state (matched by shape up to the grid's symmetries and
     translations)."""
-    from ..modelcheck.mechanisms import _entry, shape
+    from ..modelcheck.mechanisms import record_orbit_entry, shape
 
     path = checker / ENDGAME_FILE
     if not path.exists():
         return []
     data = json.loads(path.read_text(encoding="utf-8"))
-    through = Counter(e["shape"] for e in map(_entry, records) if e)
+    through = Counter(e["shape"] for e in map(record_orbit_entry, records) if e)
     names: dict = {}
     for r in data["records"]:
         row = names.setdefault(r["name"], {"shape": shape(parse_config(r["configuration"])), "answers": {}})
