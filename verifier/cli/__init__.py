@@ -15,7 +15,7 @@ import sys
 import click
 
 from ..claims import interrupts
-from . import analyze, claims, coverage, endgame, export, mechanisms, run, suite, ugaps
+from . import analyze, claims, coverage, endgame, export, lemmas, mechanisms, run, suite, ugaps
 
 
 class OneLineErrors(click.Group):
@@ -65,6 +65,7 @@ main.add_command(suite.run_all)
 main.add_command(ugaps.u_gaps_cmd)
 main.add_command(coverage.coverage_cmd)
 main.add_command(mechanisms.failures_cmd)
+main.add_command(lemmas.lemmas_cmd)
 main.add_command(endgame.endgame_cmd)
 main.add_command(export.export_cmd)
 main.add_command(export.figures_cmd)

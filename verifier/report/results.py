@@ -279,7 +279,7 @@ def failures(rec: dict) -> list[dict]:
                     "command": rec.get("command"), "trace": rec.get("counterexample") if algo else None})
     for x in rec.get("extra_runs") or []:
         if x["verdict"] == "counterexample":
-            out.append({"what": rec["id"], "bound": f"{_bound_text(x)} ({x.get('method')}, committed run; "
+            out.append({"what": rec["id"], "bound": f"{_bound_text(x)} ({x.get('method')}, {x.get('source') or 'committed run'}; "
                                                     f"{rec['verdict']} at the profile's {_bound_text(rec)})",
                         "robots": x.get("counterexample_robots"), "fails": x.get("fails") or [],
                         "command": x["command"], "trace": x.get("file") if algo else None})
@@ -326,7 +326,7 @@ def _verdict_cell(r: dict) -> str:
     v = r["verdict"]
     cell = f"**{v}**" if v not in ("holds", "witness") else v
     for x in r.get("extra_runs") or []:
-        src = "re-run" if x.get("source") == "re-run" else "committed run"
+        src = {"re-run": "re-run", "committed sweep": "committed sweep"}.get(x.get("source"), "committed run")
         if "(async" not in (x.get("method") or "(async"):  # another scheduler: say which
             src += ", " + x["method"]
         cell += f"; {_bound_text(x)} ({src}): " + (f"**{x['verdict']}**" if x["verdict"] != "holds" else "holds")
@@ -357,7 +357,8 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
     if r.get("fails"):
         lines += ["", "What fails: " + "; ".join(f"{p['part']}: {p['text']}" for p in r["fails"]) + "."]
     for x in r.get("extra_runs") or []:
-        what = "re-run by verify all" if x.get("source") == "re-run" else "a committed run"
+        what = {"re-run": "re-run by verify all", "committed sweep": "a committed sweep"}.get(x.get("source"),
+                                                                                          "a committed run")
         text = f"At {_bound_text(x)} ({what}, `{x['command']}`): **{x['verdict']}**"
         if x["verdict"] == "counterexample" and x.get("file"):
             text += (f", from `{_pairs(x['counterexample_robots'])}`: {x.get('message')}; the trace "

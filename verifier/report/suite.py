@@ -71,7 +71,8 @@ def load_extra_runs(path: str | os.PathLike = DEFAULT_BOUNDS) -> list[dict]:
     known = set(all_claims()) | set(algorithm_claims())
     out = []
     for i, r in enumerate(runs):
-        missing = [k for k in ("claim", "box", "command") + (() if r.get("rerun") else ("file",)) if k not in r]
+        need = () if r.get("rerun") or "sweep" in r else ("file",)  # a re-run or a committed sweep has no trace file
+        missing = [k for k in ("claim", "box", "command") + need if k not in r]
         if missing:
             raise SuiteError(f"bounds file {path}: extra run {i + 1} has no {missing[0]!r}")
         cid = " ".join(str(r["claim"]).lower().split())
@@ -93,13 +94,19 @@ def reread_extra_run(run: dict) -> dict:
     hypothesis, and replaying it with the model must confirm the violation; then the verdict
     is ``counterexample``.  A configuration (configuration claim) must be a counterexample by
     the claim's own predicates, inside the bound.  Anything else is ``unknown``, with the
-    reason: a committed file never gives a verdict the checks do not confirm again."""
+    reason: a committed file never gives a verdict the checks do not confirm again.  An entry
+    ``sweep = FILE`` (the summary of a ``verify lemmas`` pass) is read by
+    :func:`verifier.report.lemma_sweeps.reread_sweep_run`."""
     from ..claims.dispatch import mer_side
     from ..modelcheck.trace import TraceError, load_trace, replay
 
     cid, box = run["claim"], run["box"]
     if run.get("rerun"):
         return rerun_extra_run(run)
+    if "sweep" in run:
+        from .lemma_sweeps import reread_sweep_run
+
+        return reread_sweep_run(run)
     path = ROOT / run["file"]
     out = {"box": box, "file": run["file"], "command": run["command"], "source": "committed run"}
 

@@ -1,0 +1,77 @@
+"""The files of ``verify lemmas`` (:mod:`verifier.modelcheck.claims_sweep`) and how ``verify
+all`` reads them back.
+
+``write_lemma_sweep`` writes, beside the pass's JSON lines: a JSON summary (per claim its
+verdict, counts and the file of its counterexample's trace), a Markdown table, and each
+counterexample trace as JSON, SVG, TikZ and HTML (as ``verify lemma N --export`` does).
+
+A bounds file entry ``[[extra_runs]]`` with ``sweep = "results/checker/....json"`` points at
+such a summary (:func:`reread_sweep_run`):
+
+* a counterexample is re-checked as every committed trace is: the trace must name the claim or
+  one of its properties, be of the run's model and scheduler, start from a configuration of the
+  bound that meets the claim's hypothesis, and replay;
+* ``holds`` / ``vacuous`` / ``unknown`` cannot be re-checked without the hour the pass took; the
+  verdict is read from the summary, and the record says so (``source = "committed sweep"``,
+  with the command that made it and its counts), never presented as a re-run.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .results import ROOT, repo_path, write_trace_files
+
+SOURCE = "committed sweep"
+
+
+def write_lemma_sweep(summary: dict, command: str, json_path: str, md_path: str | None = None,
+                      export_dir: str | None = None) -> dict:
+    """Write the summary JSON (and the Markdown table and the traces); returns the record."""
+    from ..modelcheck.claims_sweep import render_claims_sweep, summary_record
+
+    traces = {}
+    if export_dir:
+        for cid, r in summary["claims_results"].items():
+            if r["counterexample"]:
+                traces[cid] = write_trace_files(cid, r["counterexample"]["trace"], Path(export_dir))
+    rec = summary_record(summary, traces, command)
+    p = Path(json_path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    p.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    if md_path:
+        Path(md_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(md_path).write_text(render_claims_sweep(summary, command, traces), encoding="utf-8")
+    return rec
+
+
+def reread_sweep_run(run: dict) -> dict:
+    """The verdict at the bound of an extra run ``sweep = FILE`` (see the module docstring)."""
+    from .suite import reread_extra_run
+
+    cid, box = run["claim"], run["box"]
+    out = {"box": box, "file": run["sweep"], "command": run["command"], "source": SOURCE}
+    try:
+        data = json.loads((ROOT / run["sweep"]).read_text(encoding="utf-8"))
+        entry = data["claims"][cid]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        return {**out, "verdict": "unknown", "reason": f"cannot read {cid} from {run['sweep']}: {exc}"}
+    n = run.get("robots")
+    if (data.get("box"), data.get("model"), data.get("scheduler")) != (box, run.get("model", "gathering"),
+                                                                       run.get("scheduler", "async")) \
+            or (n is not None and data.get("robots") != str(n)):
+        return {**out, "verdict": "unknown",
+                "reason": f"{run['sweep']} is of box {data.get('box')}, {data.get('robots')} robots, model "
+                          f"{data.get('model')} under {data.get('scheduler')}, not the run's bound"}
+    if entry["verdict"] == "counterexample":
+        rec = reread_extra_run({k: v for k, v in run.items() if k != "sweep"} | {"file": entry["trace"]})
+        return {**rec, "source": SOURCE, "sweep": run["sweep"]}
+    counts = (f"read from {run['sweep']}, not re-run: {entry['matching']} initial configurations meet the "
+              f"hypothesis, {entry['states']} states, at most {data.get('max_states')} each"
+              + (f", {entry['incomplete']} past it" if entry.get("incomplete") else "")
+              + (", the pass was partial" if data.get("partial") or data.get("checked") != data.get("configurations")
+                 else ""))
+    return {**out, "robots": [int(data["robots"])] * 2 if str(data.get("robots", "")).isdigit() else None,
+            "method": f"model-checker ({data.get('scheduler')}, {data.get('model')})",
+            "verdict": entry["verdict"], "reason": counts, "refuting": entry.get("refuting")}
