@@ -79,7 +79,8 @@ def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_
     out = out or os.path.join(SCRATCH_DIR, f"lemmas-n{robots_text(n)}-b{box}-{scheduler}.jsonl")
     stem = out[:-3] if out.endswith(".gz") else out
     summary_path = summary_path or (stem[:-6] if stem.endswith(".jsonl") else stem) + ".json"
-    command = "verify lemmas " + " ".join(shlex.quote(a) for a in sys.argv[2:])
+    # the command that reproduces the pass: --resume changes nothing in it, so it is left out
+    command = "verify lemmas " + " ".join(shlex.quote(a) for a in sys.argv[2:] if a != "--resume")
     prog = ProgressBar(transient=False)
     state = {"states": 0, "refuted": 0, "t0": time.perf_counter()}
 

@@ -342,6 +342,24 @@ def in_U_cached(config: Configuration, counts: dict | None = None) -> bool:
     return in_U_of_key(weak_canonical(counts if counts is not None else dict(config.items())), "literal")
 
 
+_IN_U_OF_COUNTS: dict = {}
+_IN_U_OF_COUNTS_MAX = 200_000
+
+
+def in_U_of_counts(counts: dict) -> bool:
+    """:func:`in_U_cached` of a weak configuration given by its node counts, memoised on the
+    counts themselves (a bounded memo, emptied when full), so that a property evaluated in
+    every state of an exploration (Lemma 41's) pays for the canonical form once per
+    configuration, not once per state."""
+    key = frozenset(counts.items())
+    hit = _IN_U_OF_COUNTS.get(key)
+    if hit is None:
+        if len(_IN_U_OF_COUNTS) >= _IN_U_OF_COUNTS_MAX:
+            _IN_U_OF_COUNTS.clear()
+        hit = _IN_U_OF_COUNTS[key] = in_U_cached(None, counts)
+    return hit
+
+
 def never_u_check(view: StateView, _anchor) -> str | None:
     """Property 3 (Lemma 41), with the scope reading of the module docstring."""
     scope = view.ctx.options.get("u_scope", "all")
@@ -349,7 +367,7 @@ def never_u_check(view: StateView, _anchor) -> str | None:
         return None
     if scope == "quiescent" and view.has_pending():
         return None
-    if in_U_cached(view.config(), view.counts):
+    if in_U_of_counts(view.counts):
         return "the configuration is in U (Corollaries 2-4, literal reading)"
     return None
 

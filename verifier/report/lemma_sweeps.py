@@ -46,10 +46,10 @@ def write_lemma_sweep(summary: dict, command: str, json_path: str, md_path: str 
     return rec
 
 
-def reread_sweep_run(run: dict) -> dict:
-    """The verdict at the bound of an extra run ``sweep = FILE`` (see the module docstring)."""
-    from .suite import reread_extra_run
-
+def reread_sweep_run(run: dict, reread_trace) -> dict:
+    """The verdict at the bound of an extra run ``sweep = FILE`` (see the module docstring);
+    ``reread_trace(run)`` re-checks a committed trace (``verify all`` passes
+    :func:`verifier.report.suite.reread_extra_run`)."""
     cid, box = run["claim"], run["box"]
     out = {"box": box, "file": run["sweep"], "command": run["command"], "source": SOURCE}
     try:
@@ -65,7 +65,7 @@ def reread_sweep_run(run: dict) -> dict:
                 "reason": f"{run['sweep']} is of box {data.get('box')}, {data.get('robots')} robots, model "
                           f"{data.get('model')} under {data.get('scheduler')}, not the run's bound"}
     if entry["verdict"] == "counterexample":
-        rec = reread_extra_run({k: v for k, v in run.items() if k != "sweep"} | {"file": entry["trace"]})
+        rec = reread_trace({k: v for k, v in run.items() if k != "sweep"} | {"file": entry["trace"]})
         return {**rec, "source": SOURCE, "sweep": run["sweep"]}
     counts = (f"read from {run['sweep']}, not re-run: {entry['matching']} initial configurations meet the "
               f"hypothesis, {entry['states']} states, at most {data.get('max_states')} each"

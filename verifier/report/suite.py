@@ -106,7 +106,7 @@ def reread_extra_run(run: dict) -> dict:
     if "sweep" in run:
         from .lemma_sweeps import reread_sweep_run
 
-        return reread_sweep_run(run)
+        return reread_sweep_run(run, reread_extra_run)
     path = ROOT / run["file"]
     out = {"box": box, "file": run["file"], "command": run["command"], "source": "committed run"}
 
