@@ -181,3 +181,21 @@ def test_in_U_of_counts_is_in_U_literal_on_every_weak_configuration_of_a_small_b
             for chosen in combinations(nodes, k):
                 for counts in ({v: 1 for v in chosen}, {v: (3 if i == 0 else 1) for i, v in enumerate(chosen)}):
                     assert in_U_of_counts(counts) == in_U_literal(Configuration(counts)), counts
+
+
+def test_a_gzip_results_file_cut_mid_stream_resumes_from_what_it_holds(tmp_path):
+    """A sweep or a pass killed while writing a .gz file leaves a stream without its end
+    marker; resuming keeps the lines that can be read and redoes the rest."""
+    import gzip as gz
+
+    from verifier.modelcheck.claims_sweep import _lines_only
+    from verifier.modelcheck.sweep import read_done
+
+    path = tmp_path / "cut.jsonl.gz"
+    lines = [{"config": f"0,0 {i},1", "verdict": "verified"} for i in range(2000)]
+    blob = gz.compress("".join(json.dumps(x) + "\n" for x in lines).encode())
+    path.write_bytes(blob[: len(blob) // 2])  # the writer killed half-way
+    done = read_done(str(path))
+    assert 0 < len(done) < 2000
+    assert all(done[k] == lines[int(k.split()[1].split(",")[0])] for k in done)
+    assert set(_lines_only(str(path))) == set(done)

@@ -179,14 +179,17 @@ def _read_pass(path: str, header: dict) -> dict:
 
 def _lines_only(path: str) -> dict:
     done = {}
-    with open_text(path) as fh:
-        for raw in fh:
-            try:
-                line = json.loads(raw)
-            except json.JSONDecodeError:
-                continue  # a line cut by an interruption: that configuration is redone
-            if "config" in line:
-                done[line["config"]] = line
+    try:
+        with open_text(path) as fh:
+            for raw in fh:
+                try:
+                    line = json.loads(raw)
+                except json.JSONDecodeError:
+                    continue  # a line cut by an interruption: that configuration is redone
+                if "config" in line:
+                    done[line["config"]] = line
+    except EOFError:  # a gzip stream cut by an interruption (the process killed): what was read is kept
+        pass
     return done
 
 

@@ -229,16 +229,19 @@ def read_done(path: str) -> dict:
     done: dict = {}
     if not os.path.exists(path):
         return done
-    with open_text(path) as fh:
-        for raw in fh:
-            raw = raw.strip()
-            if not raw:
-                continue
-            try:
-                line = json.loads(raw)
-            except json.JSONDecodeError:
-                continue  # a line cut by an interruption: that configuration is redone
-            done[line["config"]] = line
+    try:
+        with open_text(path) as fh:
+            for raw in fh:
+                raw = raw.strip()
+                if not raw:
+                    continue
+                try:
+                    line = json.loads(raw)
+                except json.JSONDecodeError:
+                    continue  # a line cut by an interruption: that configuration is redone
+                done[line["config"]] = line
+    except EOFError:  # a gzip stream cut by an interruption: what was read is kept
+        pass
     return done
 
 
