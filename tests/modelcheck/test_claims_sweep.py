@@ -199,3 +199,19 @@ def test_a_gzip_results_file_cut_mid_stream_resumes_from_what_it_holds(tmp_path)
     assert 0 < len(done) < 2000
     assert all(done[k] == lines[int(k.split()[1].split(",")[0])] for k in done)
     assert set(_lines_only(str(path))) == set(done)
+
+
+def test_configurations_past_the_bound_are_retried_alone_with_a_larger_one(box4, tmp_path):
+    """With a state bound too small for some I3 explorations, the retry with a larger bound
+    gives back the verdicts, counts and counterexamples of the pass made with that bound."""
+    _, full = box4
+    small = claims_sweep(_claims(), 9, 4, str(tmp_path / "small.jsonl"), max_states=60)
+    assert any(r["incomplete"] for r in small["claims_results"].values())
+    retried = claims_sweep(_claims(), 9, 4, str(tmp_path / "retry.jsonl"), max_states=60, retry_states=200_000)
+    assert sum(r["retried"] for r in retried["claims_results"].values()) > 0
+    for cid, r in full["claims_results"].items():
+        g = retried["claims_results"][cid]
+        assert (g["verdict"], g["matching"], g["refuting"], g["incomplete"]) == \
+            (r["verdict"], r["matching"], r["refuting"], 0), cid
+        if r["counterexample"]:
+            assert g["counterexample"]["robots"] == r["counterexample"]["robots"], cid

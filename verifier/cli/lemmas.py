@@ -50,14 +50,17 @@ def selected_claims(names: tuple) -> list:
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True)
 @cluster_option()
 @click.option("--max-states", default=200_000, show_default=True, type=click.IntRange(1))
+@click.option("--retry-states", default=1_000_000, show_default=True, type=click.IntRange(0),
+              help="A configuration past --max-states that refutes nothing is explored again, claim by claim, "
+                   "with at most this many states (0: never).")
 @click.option("--out", default=None, help=f"The pass's lines (JSON; .gz gzipped) [default: ./{SCRATCH_DIR}/lemmas-nN-bB-SCHEDULER.jsonl].")
 @click.option("--summary", "summary_path", default=None, help="The JSON summary [default: --out with .json].")
 @click.option("--report", default=None, help="Also write the Markdown table here.")
 @click.option("--export", "export_dir", default=None, help="Write each counterexample's trace here (JSON, SVG, TikZ, HTML).")
 @click.option("--resume", is_flag=True, help="Keep the lines already in --out and check only the others.")
 @engine_option
-def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_states, out, summary_path, report,
-               export_dir, resume, engine):
+def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_states, retry_states, out,
+               summary_path, report, export_dir, resume, engine):
     """Check every algorithm claim on the initial configurations of ROBOTS robots in a BOX x BOX
     box, each configuration explored once for all the claims it concerns."""
     from models.registry import ModelError, load_model
@@ -100,7 +103,7 @@ def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_
         with open_executor(workers, cluster) as executor, prog:
             summary = claims_sweep(claims, n, box, out, scheduler, model_name, {}, workers, resume, max_states,
                                    progress, executor=executor, claim_source=CLAIM_SOURCE if cluster else None,
-                                   engine=engine)
+                                   engine=engine, retry_states=retry_states or None)
     except KeyboardInterrupt:
         raise Interrupted(f"the lines so far are kept in {out}; rerun with --resume") from None
     except ValueError as exc:

@@ -101,10 +101,11 @@ def check_claims_batch(init: dict, keys: list) -> list:
 def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = "async", model: str = "gathering",
                  options: dict | None = None, workers: int = 1, resume: bool = False, max_states: int = 200_000,
                  progress=None, executor=None, claim_source: str | None = None, engine: str = DEFAULT_ENGINE,
-                 limit: int | None = None) -> dict:
+                 limit: int | None = None, retry_states: int | None = None) -> dict:
     """Run the pass (see the module docstring), writing lines to ``out`` (``.gz``: gzipped);
     returns :func:`claims_sweep_summary`.  ``limit``: only the first that many initial
     configurations of the enumeration (tests; the summary then says the pass is partial).
+    ``retry_states``: see :func:`claims_sweep_summary`.
     A resumed file made with other claims, model, options, scheduler or state bound is refused
     (``ValueError``), so one file never mixes two passes."""
     claims = list(claims)
@@ -154,7 +155,8 @@ def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = 
     wall = time.perf_counter() - t1
     ordered = [lines[k] for k in (config_key(R) for R in configs) if k in lines]
     whole = limit is None and len(ordered) == len(configs)
-    summary = claims_sweep_summary(claims, ordered, model, scheduler, options, max_states, engine, complete_pass=whole)
+    summary = claims_sweep_summary(claims, ordered, model, scheduler, options, max_states, engine, complete_pass=whole,
+                                   retry_states=retry_states)
     summary.update(header, out=out, configurations=len(configs), resumed=len(done),
                    enumeration_seconds=round(t1 - t0, 3), wall_seconds=round(wall, 3),
                    executor=ex.label, partial=limit is not None, enumerated=enumerated_text(None))
@@ -201,11 +203,18 @@ def _differs(old: dict | None, new: dict) -> str:
 
 
 def claims_sweep_summary(claims: list, lines: list[dict], model: str, scheduler: str, options: dict,
-                         max_states: int, engine: str = DEFAULT_ENGINE, complete_pass: bool = True) -> dict:
+                         max_states: int, engine: str = DEFAULT_ENGINE, complete_pass: bool = True,
+                         retry_states: int | None = None) -> dict:
     """Per claim: the configurations meeting its hypothesis, how many refute it, how many
     stopped at the bound, states, and the counterexample (the first refuting configuration in
     the lines' order, explored again with the claim's properties alone and its shortest trace
-    replayed).  ``lines`` in enumeration order."""
+    replayed).  ``lines`` in enumeration order.
+
+    ``retry_states``: a configuration whose exploration stopped at ``max_states`` without
+    refuting a claim (``unknown``) is explored again with that claim alone and this larger
+    bound; its outcome there replaces ``unknown`` (``retried`` counts them, ``retried_states``
+    their states).  A refutation found only by a retry makes the claim's counterexample as
+    any other (the first in enumeration order)."""
     from models.registry import load_model
 
     from .engine import Oracle
@@ -216,13 +225,27 @@ def claims_sweep_summary(claims: list, lines: list[dict], model: str, scheduler:
     out = {}
     for c in claims:
         mine = [ln for ln in lines if c.id in ln.get("claims", {})]
-        refuting = [ln for ln in mine if ln["claims"][c.id] == "violated"]
-        unknown = sum(1 for ln in mine if ln["claims"][c.id] == "unknown")
+        outcome = {ln["config"]: ln["claims"][c.id] for ln in mine}
+        retried = retried_states = 0
+        bound_of: dict = {}  # the state bound each outcome was reached with, where it is not max_states
+        if retry_states and retry_states > max_states:
+            for ln in mine:
+                if outcome[ln["config"]] == "unknown":
+                    ch = make_checker(engine, mobj, scheduler, properties=list(c.builtin), claims=[c.as_property()],
+                                      max_states=retry_states, options=options, oracle=oracle)
+                    res = ch.run(parse_config(ln["config"]))
+                    outcome[ln["config"]] = claim_outcome(c, res.violations, res.complete)
+                    bound_of[ln["config"]] = retry_states
+                    retried += 1
+                    retried_states += res.states
+        refuting = [ln for ln in mine if outcome[ln["config"]] == "violated"]
+        unknown = sum(1 for ln in mine if outcome[ln["config"]] == "unknown")
         cx = None
         if refuting:
             R = parse_config(refuting[0]["config"])
             ch = make_checker(engine, mobj, scheduler, properties=list(c.builtin), claims=[c.as_property()],
-                              max_states=max_states, options=options, oracle=oracle)
+                              max_states=bound_of.get(refuting[0]["config"], max_states), options=options,
+                              oracle=oracle)
             res = ch.run(R)
             bad = [v for v in res.violations if c.violated_by(v.property)]
             if not bad:
@@ -245,6 +268,7 @@ def claims_sweep_summary(claims: list, lines: list[dict], model: str, scheduler:
             verdict = "holds"
         out[c.id] = {"claim": c.id, "statement": c.statement, "reading": c.reading, "verdict": verdict,
                      "matching": len(mine), "refuting": len(refuting), "incomplete": unknown,
+                     "retried": retried, "retried_states": retried_states, "retry_states": retry_states,
                      "states": sum(ln.get("states", 0) for ln in mine), "counterexample": cx}
     return {"claims_results": out, "checked": len(lines)}
 
@@ -268,7 +292,11 @@ def render_claims_sweep(summary: dict, command: str, traces: dict | None = None)
              "|---|---|---|---|---|---|"]
     for cid, r in s["claims_results"].items():
         v = r["verdict"] if r["verdict"] in ("holds", "vacuous") else f"**{r['verdict']}**"
-        lines.append(f"| {cid} | {v} | {r['matching']} | {r['refuting']} | {r['incomplete']} | {r['states']} |")
+        past = str(r["incomplete"])
+        if r.get("retried"):
+            past += (f" ({r['retried']} past {s['max_states']} re-explored alone with at most "
+                     f"{r['retry_states']}: {r['retried_states']} states)")
+        lines.append(f"| {cid} | {v} | {r['matching']} | {r['refuting']} | {past} | {r['states']} |")
     lines.append("")
     for cid, r in s["claims_results"].items():
         cx = r["counterexample"]

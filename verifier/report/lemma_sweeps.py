@@ -75,3 +75,49 @@ def reread_sweep_run(run: dict, reread_trace) -> dict:
     return {**out, "robots": [int(data["robots"])] * 2 if str(data.get("robots", "")).isdigit() else None,
             "method": f"model-checker ({data.get('scheduler')}, {data.get('model')})",
             "verdict": entry["verdict"], "reason": counts, "refuting": entry.get("refuting")}
+
+
+def sweep_properties(claim) -> tuple:
+    """The checker properties of ``verify algorithm``'s sweep that decide ``claim`` alone, if
+    any: the liveness parts and Theorem 3 are made of them (``claim.builtin``, and no state
+    property of their own), and Lemma 41's state property is the sweep's ``never-U``
+    (``specs.claims_algorithm.never_in_U`` calls it).  Empty for the other claims."""
+    if claim.id == "lemma 41":
+        return ("never-U",)
+    if claim.builtin and claim.check.__name__ == "_never":
+        return tuple(claim.builtin)
+    return ()
+
+
+def agreement_with_sweep(claims, lines: list[dict], sweep_lines: list[dict]) -> list[dict]:
+    """Where a claim is decided by the sweep's own properties, the configurations refuting it
+    in the pass against those violating the properties in the sweep (two runs with other
+    property sets, hence other anchors and state spaces): per claim, both counts and the
+    configurations only one of them has.  Only configurations both runs checked are compared."""
+    sweep = {ln["config"]: ln for ln in sweep_lines}
+    out = []
+    for c in claims:
+        props = sweep_properties(c)
+        if not props:
+            continue
+        meet = [ln for ln in lines if c.id in ln.get("claims", {}) and ln["config"] in sweep]
+        in_pass = {ln["config"] for ln in meet if ln["claims"][c.id] == "violated"}
+        in_sweep = {ln["config"] for ln in meet if any(p in (sweep[ln["config"]].get("violations") or {}) for p in props)}
+        out.append({"claim": c.id, "properties": list(props), "compared": len(meet), "pass": len(in_pass),
+                    "sweep": len(in_sweep), "only_pass": sorted(in_pass - in_sweep)[:5],
+                    "only_sweep": sorted(in_sweep - in_pass)[:5],
+                    "agree": in_pass == in_sweep})
+    return out
+
+
+def render_agreement(rows: list[dict], sweep_file: str) -> str:
+    """The agreement table (:func:`agreement_with_sweep`) as Markdown."""
+    lines = [f"Against the sweep of Gathering() (`{sweep_file}`), where a claim is made of the sweep's own "
+             "properties: the configurations refuting it here and those violating the properties there.", "",
+             "| claim | sweep properties | configurations compared | refute it here | violate them there | agree |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        diff = "" if r["agree"] else f" (only here: {r['only_pass']}; only there: {r['only_sweep']})"
+        lines.append(f"| {r['claim']} | {', '.join(r['properties'])} | {r['compared']} | {r['pass']} | {r['sweep']} | "
+                     f"{'yes' if r['agree'] else '**no**' + diff} |")
+    return "\n".join(lines) + "\n"
