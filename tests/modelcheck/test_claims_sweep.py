@@ -215,3 +215,17 @@ def test_configurations_past_the_bound_are_retried_alone_with_a_larger_one(box4,
             (r["verdict"], r["matching"], r["refuting"], 0), cid
         if r["counterexample"]:
             assert g["counterexample"]["robots"] == r["counterexample"]["robots"], cid
+
+
+def test_the_pass_agrees_with_the_committed_4x4_sweep_where_both_decide(tmp_path):
+    """Lemma 38's liveness part is the sweep's property 'gathering' on the I3 configurations:
+    the pass and the committed nine-robot 4x4 sweep name the same refuting configurations."""
+    from pathlib import Path
+
+    sweep = Path(__file__).resolve().parents[2] / "results" / "checker" / "algorithm-gathering-n9-b4-async.jsonl"
+    res = CliRunner().invoke(main, ["lemmas", "--robots", "9", "--box", "4", "--claim", "38",
+                                    "--out", str(tmp_path / "p.jsonl"), "--compare-sweep", str(sweep)])
+    assert res.exit_code == 0, res.output
+    rows = json.loads((tmp_path / "p.json").read_text())["agreement"]["rows"]
+    assert [(r["claim"], r["agree"]) for r in rows] == [("lemma 38 gathering", True)]
+    assert rows[0]["pass"] == rows[0]["sweep"] > 0

@@ -15,7 +15,7 @@ from ..claims.interrupts import Interrupted
 from ..report.catalogue import algorithm_claim, algorithm_claims
 from ..report.cluster_runs import CLAIM_SOURCE
 from .output import ProgressBar
-from .params import SCHEDULER, SCRATCH_DIR, UserError, cluster_option, engine_option, open_executor, parse_robots
+from .params import SCHEDULER, SCRATCH_DIR, CheckerBug, UserError, cluster_option, engine_option, open_executor, parse_robots
 
 
 def selected_claims(names: tuple) -> list:
@@ -58,9 +58,11 @@ def selected_claims(names: tuple) -> list:
 @click.option("--report", default=None, help="Also write the Markdown table here.")
 @click.option("--export", "export_dir", default=None, help="Write each counterexample's trace here (JSON, SVG, TikZ, HTML).")
 @click.option("--resume", is_flag=True, help="Keep the lines already in --out and check only the others.")
+@click.option("--compare-sweep", type=click.Path(dir_okay=False, exists=True), default=None,
+              help="A 'verify algorithm' results file of the same bound: the claims made of its properties must agree.")
 @engine_option
 def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_states, retry_states, out,
-               summary_path, report, export_dir, resume, engine):
+               summary_path, report, export_dir, resume, compare_sweep, engine):
     """Check every algorithm claim on the initial configurations of ROBOTS robots in a BOX x BOX
     box, each configuration explored once for all the claims it concerns."""
     from models.registry import ModelError, load_model
@@ -110,11 +112,17 @@ def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_
         raise UserError(str(exc)) from None
     except ClusterError as exc:
         raise UserError(f"{exc}: rerun with --resume") from None
-    write_lemma_sweep(summary, command, summary_path, report, export_dir)
+    rec = write_lemma_sweep(summary, command, summary_path, report, export_dir, claims, compare_sweep)
     width = max(len(c) for c in summary["claims_results"])
     for cid, r in summary["claims_results"].items():
         extra = (f"  from {' '.join(f'{x},{y}' for x, y in r['counterexample']['robots'])}"
                  if r["counterexample"] else "")
         click.echo(f"{cid:<{width}}  {r['verdict']:<15} {r['matching']:>7} meet it, {r['refuting']:>6} refute it{extra}")
+    for row in (rec.get("agreement") or {}).get("rows", []):
+        click.echo(f"{row['claim']}: {row['pass']} refute it here, {row['sweep']} violate {', '.join(row['properties'])} "
+                   f"in {compare_sweep}: " + ("agree" if row["agree"] else "DISAGREE"))
+    bad = [row["claim"] for row in (rec.get("agreement") or {}).get("rows", []) if not row["agree"]]
+    if bad:
+        raise CheckerBug(f"the pass and {compare_sweep} disagree on {', '.join(bad)}")
     click.echo(f"{summary['checked']} of {summary['configurations']} configurations, wall {summary['wall_seconds']} s; "
                f"lines in {out}, summary in {summary_path}")

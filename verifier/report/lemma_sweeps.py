@@ -27,9 +27,11 @@ SOURCE = "committed sweep"
 
 
 def write_lemma_sweep(summary: dict, command: str, json_path: str, md_path: str | None = None,
-                      export_dir: str | None = None) -> dict:
-    """Write the summary JSON (and the Markdown table and the traces); returns the record."""
-    from ..modelcheck.claims_sweep import render_claims_sweep, summary_record
+                      export_dir: str | None = None, claims=(), compare_sweep: str | None = None) -> dict:
+    """Write the summary JSON (and the Markdown table and the traces); returns the record.
+    ``compare_sweep``: a ``verify algorithm`` results file of the same bound and model, compared
+    with the pass where a claim is made of its properties (:func:`agreement_with_sweep`)."""
+    from ..modelcheck.claims_sweep import _lines_only, render_claims_sweep, summary_record
 
     traces = {}
     if export_dir:
@@ -37,12 +39,20 @@ def write_lemma_sweep(summary: dict, command: str, json_path: str, md_path: str 
             if r["counterexample"]:
                 traces[cid] = write_trace_files(cid, r["counterexample"]["trace"], Path(export_dir))
     rec = summary_record(summary, traces, command)
+    agreement_md = ""
+    if compare_sweep:
+        from ..modelcheck.sweep import read_done
+
+        lines = [ln for ln in _lines_only(summary["out"]).values()]
+        rows = agreement_with_sweep(claims, lines, list(read_done(compare_sweep).values()))
+        rec["agreement"] = {"sweep": compare_sweep, "rows": rows}
+        agreement_md = "\n" + render_agreement(rows, compare_sweep)
     p = Path(json_path)
     p.parent.mkdir(parents=True, exist_ok=True)
     p.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     if md_path:
         Path(md_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(md_path).write_text(render_claims_sweep(summary, command, traces), encoding="utf-8")
+        Path(md_path).write_text(render_claims_sweep(summary, command, traces) + agreement_md, encoding="utf-8")
     return rec
 
 
