@@ -229,3 +229,19 @@ def test_the_pass_agrees_with_the_committed_4x4_sweep_where_both_decide(tmp_path
     rows = json.loads((tmp_path / "p.json").read_text())["agreement"]["rows"]
     assert [(r["claim"], r["agree"]) for r in rows] == [("lemma 38 gathering", True)]
     assert rows[0]["pass"] == rows[0]["sweep"] > 0
+
+
+def test_summarise_only_reads_the_file_and_checks_nothing(box4, tmp_path):
+    import shutil
+
+    out, full = box4
+    copy = tmp_path / "copy.jsonl"
+    shutil.copy(out, copy)
+    before = copy.read_bytes()
+    again = claims_sweep(_claims(), 9, 4, str(copy), summarise_only=True)
+    assert copy.read_bytes() == before  # untouched: it may still be written by a running pass
+    assert again["resumed"] == 1415
+    assert {c: r["verdict"] for c, r in again["claims_results"].items()} == \
+        {c: r["verdict"] for c, r in full["claims_results"].items()}
+    with pytest.raises(ValueError, match="no such file"):
+        claims_sweep(_claims(), 9, 4, str(tmp_path / "none.jsonl"), summarise_only=True)

@@ -58,11 +58,13 @@ def selected_claims(names: tuple) -> list:
 @click.option("--report", default=None, help="Also write the Markdown table here.")
 @click.option("--export", "export_dir", default=None, help="Write each counterexample's trace here (JSON, SVG, TikZ, HTML).")
 @click.option("--resume", is_flag=True, help="Keep the lines already in --out and check only the others.")
+@click.option("--summarise-only", is_flag=True,
+              help="Check nothing: summarise the lines already in --out (a partial file gives a partial summary).")
 @click.option("--compare-sweep", type=click.Path(dir_okay=False, exists=True), default=None,
               help="A 'verify algorithm' results file of the same bound: the claims made of its properties must agree.")
 @engine_option
 def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_states, retry_states, out,
-               summary_path, report, export_dir, resume, compare_sweep, engine):
+               summary_path, report, export_dir, resume, summarise_only, compare_sweep, engine):
     """Check every algorithm claim on the initial configurations of ROBOTS robots in a BOX x BOX
     box, each configuration explored once for all the claims it concerns."""
     from models.registry import ModelError, load_model
@@ -84,8 +86,8 @@ def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_
     out = out or os.path.join(SCRATCH_DIR, f"lemmas-n{robots_text(n)}-b{box}-{scheduler}.jsonl")
     stem = out[:-3] if out.endswith(".gz") else out
     summary_path = summary_path or (stem[:-6] if stem.endswith(".jsonl") else stem) + ".json"
-    # the command that reproduces the pass: --resume changes nothing in it, so it is left out
-    command = "verify lemmas " + " ".join(shlex.quote(a) for a in sys.argv[2:] if a != "--resume")
+    # the command that reproduces the pass: --resume and --summarise-only change nothing in it
+    command = "verify lemmas " + " ".join(shlex.quote(a) for a in sys.argv[2:] if a not in ("--resume", "--summarise-only"))
     prog = ProgressBar(transient=False)
     state = {"states": 0, "refuted": 0, "t0": time.perf_counter()}
 
@@ -105,7 +107,7 @@ def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_
         with open_executor(workers, cluster) as executor, prog:
             summary = claims_sweep(claims, n, box, out, scheduler, model_name, {}, workers, resume, max_states,
                                    progress, executor=executor, claim_source=CLAIM_SOURCE if cluster else None,
-                                   engine=engine, retry_states=retry_states or None)
+                                   engine=engine, retry_states=retry_states or None, summarise_only=summarise_only)
     except KeyboardInterrupt:
         raise Interrupted(f"the lines so far are kept in {out}; rerun with --resume") from None
     except ValueError as exc:

@@ -101,11 +101,12 @@ def check_claims_batch(init: dict, keys: list) -> list:
 def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = "async", model: str = "gathering",
                  options: dict | None = None, workers: int = 1, resume: bool = False, max_states: int = 200_000,
                  progress=None, executor=None, claim_source: str | None = None, engine: str = DEFAULT_ENGINE,
-                 limit: int | None = None, retry_states: int | None = None) -> dict:
+                 limit: int | None = None, retry_states: int | None = None, summarise_only: bool = False) -> dict:
     """Run the pass (see the module docstring), writing lines to ``out`` (``.gz``: gzipped);
     returns :func:`claims_sweep_summary`.  ``limit``: only the first that many initial
     configurations of the enumeration (tests; the summary then says the pass is partial).
-    ``retry_states``: see :func:`claims_sweep_summary`.
+    ``retry_states``: see :func:`claims_sweep_summary`.  ``summarise_only``: check nothing new,
+    summarise the lines already in ``out`` (a partial file gives a partial summary).
     A resumed file made with other claims, model, options, scheduler or state bound is refused
     (``ValueError``), so one file never mixes two passes."""
     claims = list(claims)
@@ -118,14 +119,17 @@ def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = 
     header = {"pass": "claims", "claims": [c.id for c in claims], "model": model, "options": options,
               "scheduler": scheduler, "max_states": max_states, "robots": robots_text(robots), "box": box,
               "engine": engine}
-    done = _read_pass(out, header) if resume else {}
-    tmp = out[:-3] + ".tmp.gz" if out.endswith(".gz") else out + ".tmp"
-    with open_text(tmp, "w") as fh:  # the header, then what is kept (a torn last line is dropped)
-        fh.write(json.dumps({"header": header}, sort_keys=True) + "\n")
-        for line in done.values():
-            fh.write(json.dumps(line, sort_keys=True) + "\n")
-    os.replace(tmp, out)
-    todo = [config_key(R) for R in configs if config_key(R) not in done]
+    if summarise_only and not os.path.exists(out):
+        raise ValueError(f"no such file: {out}")
+    done = _read_pass(out, header) if resume or summarise_only else {}
+    if not summarise_only:  # the file is left as it is when only summarised (it may still be written)
+        tmp = out[:-3] + ".tmp.gz" if out.endswith(".gz") else out + ".tmp"
+        with open_text(tmp, "w") as fh:  # the header, then what is kept (a torn last line is dropped)
+            fh.write(json.dumps({"header": header}, sort_keys=True) + "\n")
+            for line in done.values():
+                fh.write(json.dumps(line, sort_keys=True) + "\n")
+        os.replace(tmp, out)
+    todo = [] if summarise_only else [config_key(R) for R in configs if config_key(R) not in done]
     advance = progress(len(configs), len(configs) - len(todo)) if progress else None
     lines = dict(done)
     from .executors import LocalPool, batches
@@ -138,20 +142,21 @@ def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = 
     if claim_source is None:
         _FORKED_CLAIMS.update({c.id: c for c in claims})
     t1 = time.perf_counter()
-    with open_text(out, "a") as fh:
-        results = ex.map(f"{__name__}:check_claims_batch", init, batches(todo, ex.batch_size(len(todo))))
-        try:
-            for _, result in results:
-                for line in result:
-                    if line["config"] in lines:
-                        continue
-                    fh.write(json.dumps(line, sort_keys=True) + "\n")
-                    fh.flush()
-                    lines[line["config"]] = line
-                    if advance:
-                        advance(line)
-        finally:
-            results.close()
+    if todo:
+        with open_text(out, "a") as fh:
+            results = ex.map(f"{__name__}:check_claims_batch", init, batches(todo, ex.batch_size(len(todo))))
+            try:
+                for _, result in results:
+                    for line in result:
+                        if line["config"] in lines:
+                            continue
+                        fh.write(json.dumps(line, sort_keys=True) + "\n")
+                        fh.flush()
+                        lines[line["config"]] = line
+                        if advance:
+                            advance(line)
+            finally:
+                results.close()
     wall = time.perf_counter() - t1
     ordered = [lines[k] for k in (config_key(R) for R in configs) if k in lines]
     whole = limit is None and len(ordered) == len(configs)
