@@ -60,7 +60,7 @@ def run_all(quick, profile, check_file, bounds_file, results_dir, only, family, 
 
         def on_record(rec):
             progress.advance(task)
-            more = "".join(f"; box {x['box']} ({'re-run' if x.get('source') == 're-run' else 'committed run'}"
+            more = "".join(f"; box {x['box']} ({x.get('source') or 'committed run'}"
                            f"{', ' + x['method'] if '(async' not in (x.get('method') or '(async') else ''}): {x['verdict']}"
                            for x in rec.get("extra_runs") or [])
             if rec.get("beside"):
