@@ -538,6 +538,40 @@ class Violation:
     counters: bool = True  # the path's keys carry travel counters (the fast engine's keys do not)
 
 
+_DEFERRED_FIELDS = frozenset({"message", "path", "loop_start", "bits_from", "final_key", "counters"})
+
+
+class DeferredViolation(Violation):
+    """A violation whose property and kind are decided, and whose trace (path, message, final
+    state, ...) is searched for only when one of those is first read (or :meth:`resolve` is
+    called): ``make()`` returns the eager :class:`Violation`.  An engine hands these out when
+    asked to (the fast engine's ``defer_traces``), so that a sweep that keeps no trace of a
+    configuration does not pay for the search that only rebuilds one.  ``make`` may raise (no
+    trace within the state bound): the error surfaces at the first read."""
+
+    def __init__(self, property: str, kind: str, make: Callable[[], Violation]):  # noqa: A002
+        object.__setattr__(self, "property", property)
+        object.__setattr__(self, "kind", kind)
+        object.__setattr__(self, "trace", None)
+        object.__setattr__(self, "_make", make)
+
+    def __getattribute__(self, name):
+        if name in _DEFERRED_FIELDS and object.__getattribute__(self, "_make") is not None:
+            object.__getattribute__(self, "resolve")()
+        return object.__getattribute__(self, name)
+
+    def resolve(self) -> "DeferredViolation":
+        make = object.__getattribute__(self, "_make")
+        if make is not None:
+            v = make()
+            for name in _DEFERRED_FIELDS:
+                object.__setattr__(self, name, getattr(v, name))
+            if v.property != self.property or v.kind != self.kind:  # pragma: no cover - a bug
+                raise AssertionError(f"deferred {self.property}/{self.kind} resolved as {v.property}/{v.kind}")
+            object.__setattr__(self, "_make", None)
+        return self
+
+
 @dataclass
 class Result:
     verdict: str  # "verified", "violation", "unknown"

@@ -101,12 +101,23 @@ def config_key(R: Configuration) -> str:
     return " ".join(f"{x},{y}" for x, y in R.robots())
 
 
+#: which violations of a sweep line get a trace (``check_configuration``'s ``line["traces"]``)
+TRACE_POLICIES = ("all", "first", "none")
+
+
 def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int, export: str | None,
                  claims: dict | None = None, engine: str = DEFAULT_ENGINE, readings: str = "default",
-                 readings_max_states: int | None = None):
+                 readings_max_states: int | None = None, traces: str = "all"):
     """Set up a worker.  ``claims``: the algorithm claims it may be asked about, by id (handed
     over at the fork, not pickled).  ``readings``: ``all`` checks every violating
-    configuration under every combination of options (:mod:`.readings`)."""
+    configuration under every combination of options (:mod:`.readings`).  ``traces``: which
+    violations of a line get a trace (the sweep's parent writes only the traces it exports):
+    ``all``; ``first``, only the first violation of each (class, property, kind) that this
+    worker meets (the sweep's ``--export`` without ``--export-all``: the parent exports the
+    first trace of each, in order of completion); ``none`` (no ``--export``).  Lines that
+    claims are checked with always get every trace."""
+    if traces not in TRACE_POLICIES:
+        raise ValueError(f"traces: one of {', '.join(TRACE_POLICIES)}, not {traces!r}")
     import gc
 
     from models.registry import load_model
@@ -120,7 +131,7 @@ def _init_worker(model_name: str, options: dict, scheduler: str, max_states: int
     model = load_model(model_name, options)
     _WORKER.update(model=model, name=model_name, options=options, scheduler=scheduler, max_states=max_states,
                    oracle=Oracle(model), export=export, claims=dict(claims or {}), engine=engine, readings=readings,
-                   readings_max_states=readings_max_states or max_states)
+                   readings_max_states=readings_max_states or max_states, traces=traces, traced=set())
 
 
 def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
@@ -131,10 +142,23 @@ def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
     t0 = time.perf_counter()
     cls = configuration_class(R)
     line = {"config": config_key(R), "class": cls}
+    policy = "all" if claims else w.get("traces", "all")
+    traced = w.setdefault("traced", set())
     try:
         ch = make_checker(w.get("engine", DEFAULT_ENGINE), w["model"], w["scheduler"], properties=properties,
                           claims=claims, max_states=w["max_states"], options=w["options"], oracle=w["oracle"])
+        if policy != "all" and hasattr(ch, "defer_traces"):
+            ch.defer_traces = True  # a trace search that only rebuilds a trace runs if the trace is kept
         res = ch.run(R)
+        if policy == "all":
+            wanted = list(res.violations)
+        elif policy == "none":
+            wanted = []
+        else:
+            wanted = [v for v in res.violations if (cls, v.property, v.kind) not in traced]
+        for v in wanted:
+            if hasattr(v, "resolve"):
+                v.resolve()  # a trace that cannot be found is an error line, as without deferring
     except Exception as exc:  # a model error must not stop a sweep: record it
         line.update(verdict="error", error=f"{type(exc).__name__}: {exc}", states=0, seconds=time.perf_counter() - t0,
                     violations={}, rules={})
@@ -145,9 +169,10 @@ def check_configuration(R: Configuration, claims=(), properties=None) -> dict:
     if res.violations and not claims:
         line.update(sweep_readings(R, w.get("readings", "default"), w["scheduler"], w["name"], w["options"],
                                    w.get("readings_max_states") or w["max_states"]))
-    if res.violations:
+    if res.violations and policy != "none":
         traces = []
-        for v in res.violations:
+        for v in wanted:
+            traced.add((cls, v.property, v.kind))
             tr = build_trace(v, R, w["model"], w["scheduler"], w["options"], w["name"], anchors=res.anchors,
                              claim=v.property if v.property.startswith(("lemma", "theorem")) else None, oracle=w["oracle"],
                              claim_properties={p.name: p for p in claims})
@@ -316,6 +341,8 @@ def sweep(robots, box: int, scheduler: str = "async", model: str = "gathering", 
         ex = executor or LocalPool(workers)
         keys = [config_key(R) for R in todo]
         extra = {"readings": readings, "readings_max_states": readings_max_states} if readings != "default" else {}
+        # the workers build only the traces this process may export (_init_worker)
+        extra["traces"] = "none" if not export else ("all" if export_all else "first")
         results = ex.map(f"{__name__}:check_batch",
                          worker_init(model, options, scheduler, max_states, engine=engine, **extra),
                          batches(keys, ex.batch_size(len(keys))))
@@ -797,7 +824,8 @@ def recheck(old: str, out: str, changed_rules, model: str = "gathering", options
         from .executors import LocalPool, batches
 
         ex = executor or LocalPool(workers)
-        results = ex.map(f"{__name__}:check_batch", worker_init(model, options, scheduler, max_states, engine=engine),
+        results = ex.map(f"{__name__}:check_batch",
+                         worker_init(model, options, scheduler, max_states, engine=engine, traces="none"),
                          batches(keys, ex.batch_size(len(keys))))
         try:
             with open_text(rerun, "a") as fh:

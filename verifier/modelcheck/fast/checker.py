@@ -68,6 +68,7 @@ from ..engine import (
     MATS,
     PROPERTY_NAMES,
     Checker,
+    DeferredViolation,
     LazyInfos,
     Oracle,
     Result,
@@ -299,6 +300,10 @@ class FastChecker(Checker):
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self.cache = fast_cache(self.oracle)
+        # True: an optimality violation's trace (the search with travel counters) is searched
+        # for only when the violation's path or message is first read (DeferredViolation); the
+        # verdict and the violated properties are decided without it (module docstring)
+        self.defer_traces = False
 
     @property
     def last_keys(self) -> list:
@@ -633,14 +638,22 @@ class FastChecker(Checker):
                     break
             if not exceeded:
                 return None
-        found = self._optimality_trace(initial, anchors, k)
-        if found is None and cyclic:
-            found = self._optimality_laps(keys, edges, comp, succ_lists, k)
-        if found is None:
-            raise RuntimeError(f"optimality is violated but no trace within {self.max_states} states with counters")
-        return found
 
-    def _optimality_laps(self, keys, edges, comp, succ_lists, k) -> Violation:
+        parent = self._parent  # this run's (the checker may run again before a deferred trace is read)
+
+        def make() -> Violation:
+            found = self._optimality_trace(initial, anchors, k)
+            if found is None and cyclic:
+                found = self._optimality_laps(keys, edges, comp, succ_lists, k, parent)
+            if found is None:
+                raise RuntimeError(f"optimality is violated but no trace within {self.max_states} states with counters")
+            return found
+
+        if self.defer_traces:
+            return DeferredViolation("optimality", "state", make)
+        return make()
+
+    def _optimality_laps(self, keys, edges, comp, succ_lists, k, parent) -> Violation:
         """When the search with counters stops at the state bound on a cyclic graph: a trace
         that goes round a cycle n (k + 1) times.  Every lap moves some robot (module
         docstring), so some robot has travelled more than k edges at the end (not shortest)."""
@@ -671,7 +684,7 @@ class FastChecker(Checker):
                 break
         lap.reverse()
         n = len(keys[0][0])
-        path = self._path(v, _RefKeys(keys), self._parent) + lap * (n * (k + 1))
+        path = self._path(v, _RefKeys(keys), parent) + lap * (n * (k + 1))
         return Violation("optimality", "state", f"a robot has travelled more than k = {k} edges (round a cycle)",
                          path, final_key=ref_key(keys[v]), counters=False)
 
