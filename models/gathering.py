@@ -40,6 +40,7 @@ from verifier.paper.definitions import (
     weber_nodes,
 )
 from verifier.paper.grid import SYMMETRIES, Node, manhattan, neighbours
+from verifier.paper.memo import trim_oldest
 
 from .base import MOVES, STAY, Decision, LazyDecision, Snapshot
 from .gathering_core import (
@@ -897,7 +898,7 @@ class GatheringModel:
         plan = self._plans.get(key)
         if plan is None:
             if len(self._plans) > 200_000:
-                self._plans.clear()
+                trim_oldest(self._plans, 100_000)
                 self._cleared = True
             plan = plan_configuration(Configuration({(x, y): lam for x, y, lam in key}), self.options,
                                       self.OVERRIDES, key)
@@ -908,7 +909,7 @@ class GatheringModel:
         dec = self._decisions.get(snapshot.cells)
         if dec is None:
             if len(self._decisions) > 400_000:
-                self._decisions.clear()
+                trim_oldest(self._decisions, 200_000)
             dec = self._compute(snapshot)
             self._decisions[snapshot.cells] = dec
         return dec
@@ -925,7 +926,7 @@ class GatheringModel:
         hit = self._canon_all.get(shifted)
         if hit is None:
             if len(self._canon_all) > 400_000:
-                self._canon_all.clear()
+                trim_oldest(self._canon_all, 200_000)
             hit = self._canon_all[shifted] = canonical_cells_all(shifted)
         return (mx, my), hit[0], hit[1]
 

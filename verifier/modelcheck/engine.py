@@ -71,6 +71,7 @@ from typing import Callable, Iterable
 from models.base import Snapshot
 from ..paper.configuration import Configuration
 from ..paper.grid import SYMMETRIES, Node
+from ..paper.memo import trim_oldest
 from ..paper.symmetry import weak_canonical  # the canonical weak form from counts (fast)
 
 SCHEDULERS = ("async", "ssync", "fsync")
@@ -201,7 +202,7 @@ class Oracle:
         dec = self.snap_memo.get(cells)
         if dec is None:
             if len(self.snap_memo) > self.max_memo:
-                self.snap_memo.clear()
+                trim_oldest(self.snap_memo, self.max_memo // 2)
             self.calls += 1
             dec = self.model.compute(Snapshot(cells))
             self.snap_memo[cells] = dec
@@ -239,7 +240,7 @@ class Oracle:
                 options.append((mv, f))
         ni = NodeInfo(tuple(decisions), tuple(moves), tuple(targets), tuple(options))
         if len(self.rel_memo) > self.max_memo:
-            self.rel_memo.clear()
+            trim_oldest(self.rel_memo, self.max_memo // 2)
         self.rel_memo[rel] = ni
         return ni
 

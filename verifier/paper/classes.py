@@ -7,6 +7,7 @@ U is defined by Corollaries 2-4.  :func:`in_U_literal` implements them as litera
 from __future__ import annotations
 
 from .configuration import Configuration
+from .memo import trim_oldest
 from .definitions import (
     centers_box,
     gm_class,
@@ -192,7 +193,7 @@ def in_U_of_key(key: tuple, reading: str = "literal", R: Configuration | None = 
     val = memo.get(key)
     if val is None:
         if len(memo) > _U_BY_KEY_MAX:
-            memo.clear()
+            trim_oldest(memo, _U_BY_KEY_MAX // 2)
         if R is None:
             R = Configuration({(x, y): lam for x, y, lam in key})
         val = memo[key] = in_U(R, reading)

@@ -64,6 +64,7 @@ from itertools import combinations_with_replacement, product
 from typing import Iterable
 
 from ...paper.configuration import Configuration
+from ...paper.memo import trim_oldest
 from ..engine import (
     MATS,
     PROPERTY_NAMES,
@@ -140,7 +141,7 @@ def canon_entry(pk: tuple) -> tuple:
         elif img == best:
             cands.append((mi, a, b, c, d, ox, oy))
     if len(_CANON) > _CANON_MAX:
-        _CANON.clear()
+        trim_oldest(_CANON, _CANON_MAX // 2)
     ent = (tuple(best), tuple(cands))
     _CANON[pk] = ent
     return ent
@@ -253,7 +254,7 @@ class FastCache:
         ci = self.configs.get(pk)
         if ci is None:
             if len(self.configs) >= self.max_configs:
-                self.configs.clear()
+                trim_oldest(self.configs, self.max_configs // 2)
             ci = ConfigInfo(pk, self.oracle)
             self.configs[pk] = ci
         return ci
@@ -446,6 +447,7 @@ class FastChecker(Checker):
                                 img = list(rest)
                                 img.append(nr)
                                 nk = (tuple(sorted(img)), anc)
+                                img = None  # the edge maps every other record onto itself
                             else:
                                 items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rest]
                                 items.append((pos // W, pos % W, dc, r & 1))
@@ -463,7 +465,7 @@ class FastChecker(Checker):
                                 depth.append(depth[sid] + 1)
                             succ.append(nid)
                             if keep_edges:
-                                out_edges.append((nid, img, i, 0, ("look", i, f)))
+                                out_edges.append((nid, img, i, 0 if img is not None else nr, ("look", i, f)))
                         continue
                     transitions += 1
                     nid = ids.get(nk)
@@ -610,7 +612,25 @@ class FastChecker(Checker):
                     Mt = M[t]
                     if Mt is None:
                         Mt = M[t] = {}
-                    if i is not None:
+                    if img is None:
+                        # a Look in a configuration without symmetry (inc: the new record of
+                        # recs[i], the first occurrence of its record): every other record is
+                        # its own image, nobody travels, so no value exceeds k here
+                        r = recs[i]
+                        if Mt:
+                            get = Mt.get
+                            for a in recs[:i] + recs[i + 1:]:
+                                val = Ms[a]
+                                if val > get(a, -1):
+                                    Mt[a] = val
+                        else:
+                            Mt.update(Ms)
+                            if i + 1 == len(recs) or recs[i + 1] != r:
+                                del Mt[r]  # no other robot keeps that record
+                        val = Ms[r]
+                        if val > Mt.get(inc, -1):
+                            Mt[inc] = val
+                    elif i is not None:
                         # img[j] is the image of the j-th record of rest = recs without recs[i]
                         # (their values, already at most k, are carried over), img[-1] that of
                         # the robot that acted, whose value grows by inc
