@@ -112,6 +112,13 @@ class LocalPool(Executor):
         self.workers = max(1, int(workers))
         self.label = "this process" if self.workers == 1 else f"{self.workers} local processes"
 
+    def batch_size(self, items: int) -> int:
+        """One item per task in this process; with a pool, up to 8 (a task's round trip
+        through the pool costs the parent, which shares the cores with the workers, about as
+        much as writing its lines; at most 8 keeps the last tasks short, so that no worker
+        waits long for the other at the end)."""
+        return 1 if self.workers == 1 else max(1, min(8, items // (64 * self.workers)))
+
     def map(self, fn, init, batch_list, ordered=False):
         work = [(i, fn, init, b) for i, b in enumerate(batch_list)]
         if self.workers == 1:

@@ -176,6 +176,32 @@ def canonicalise(items: list, anchor: tuple) -> tuple:
     return best
 
 
+def image_min(entries: tuple, rest, last: int, anc: tuple) -> tuple:
+    """:func:`canonicalise` of the encoded records ``rest`` and one more, on positions whose
+    symmetries to the canonical positions are known (``entries``: :meth:`ConfigInfo.fixed_entry`
+    or :meth:`ConfigInfo.move_entry`): the key and the image list (``rest``'s images, then the
+    last record's).  ``last``: the last record's position code times 18 plus its direction
+    code times 2 plus its bit, the position and direction taken through each symmetry; with
+    move entries, -1 stands for the moved robot (its destination, idle, bit 0) and -2 for the
+    same with bit 1; None: no last record.  The same candidates in the same order, so the
+    same key and image."""
+    best = None
+    img = None
+    for ent in entries:
+        posmap, dm = ent[0], ent[1]
+        im = [posmap[q // 18] * 18 + dm[(q >> 1) % 9] * 2 + (q & 1) for q in rest]
+        if last is None:
+            pass
+        elif last < 0:
+            im.append(ent[2] * 18 + IDLE * 2 + (1 if last == -2 else 0))
+        else:
+            im.append(posmap[last // 18] * 18 + dm[(last >> 1) % 9] * 2 + (last & 1))
+        cand = (tuple(sorted(im)), _anchor_image(anc, ent[-1]) if anc else anc)
+        if best is None or cand < best:
+            best, img = cand, im
+    return best, img
+
+
 def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
     a, b, c, d, ox, oy, mx, my = tf
     return tuple(tuple(sorted((a * (x - mx) + b * (y - my) - ox, c * (x - mx) + d * (y - my) - oy) for x, y in g))
@@ -185,7 +211,8 @@ def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
 class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
-    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves")
+    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves",
+                 "fixed")
 
     def __init__(self, pk: tuple, oracle: Oracle):
         self.pk = pk
@@ -202,6 +229,7 @@ class ConfigInfo:
         self.mult_msg = False  # not computed yet
         self.rules = {}
         self.moves = {}
+        self.fixed = None
 
     def node(self, pos: int) -> tuple:
         """(non-null Look options, can stay, NodeInfo, rules, every option) of one node."""
@@ -213,6 +241,23 @@ class ConfigInfo:
             allopts = tuple((DIR_CODE[mv], f) for mv, f in ni.options)
             nd = self.nodes[pos] = (looks, ni.can_stay, ni, rules, allopts)
         return nd
+
+    def fixed_entry(self) -> tuple:
+        """For the states on these positions (canonical, so a state whose robots only changed
+        their pending moves or bits): for each symmetry giving the canonical positions (in
+        :func:`canon_entry`'s order, which :func:`canonicalise` tries), the image of every node,
+        the direction table and the transform (for anchors), as in :meth:`move_entry`."""
+        ent = self.fixed
+        if ent is None:
+            out = []
+            for mi, a, b, c, d, ox, oy in self.stab:
+                posmap = {}
+                for p in set(self.pk):
+                    x, y = divmod(p, W)
+                    posmap[p] = (a * x + b * y - ox) * W + c * x + d * y - oy
+                out.append((posmap, DIRMAP[mi], (a, b, c, d, ox, oy, 0, 0)))
+            ent = self.fixed = tuple(out)
+        return ent
 
     def move_entry(self, pos: int, dr: int) -> tuple:
         """For one robot on ``pos`` moving in direction ``dr``: for each symmetry giving the
@@ -362,6 +407,7 @@ class FastChecker(Checker):
         idle_loop: set = set()
         found: dict = {}
         rule_counts: Counter = Counter()
+        rule_sets: dict = {}  # frozenset of rules -> states where it fired (first-seen order)
         transitions = 0
         complete = True
         max_states = self.max_states
@@ -384,7 +430,7 @@ class FastChecker(Checker):
             if rules is None:
                 rules = frozenset().union(*[node(p)[3] for p in idle_pos])
                 ci.rules[idle_pos] = rules
-            rule_counts.update(rules)
+            rule_sets[rules] = rule_sets.get(rules, 0) + 1  # counted per set, summed below
             # state properties
             if check_u and "never-U" not in found:
                 if not ((scope == "distinct" and len(ci.counts) < len(recs)) or (scope == "quiescent" and pending)):
@@ -427,14 +473,7 @@ class FastChecker(Checker):
                     pos = r // 18
                     if dr != IDLE:
                         rest = recs[:i] + recs[i + 1:]
-                        best = None
-                        for posmap, dm, dest, tf in ci.move_entry(pos, dr):
-                            im = [posmap[q // 18] * 18 + dm[(q >> 1) % 9] * 2 + (q & 1) for q in rest]
-                            im.append(dest * 18 + IDLE * 2)
-                            cand = (tuple(sorted(im)), _anchor_image(anc, tf) if anc else anc)
-                            if best is None or cand < best:
-                                best, img = cand, im
-                        nk = best
+                        nk, img = image_min(ci.move_entry(pos, dr), rest, -1, anc)
                         event = ("move", i)
                     else:
                         looks = node(pos)[0]
@@ -449,9 +488,7 @@ class FastChecker(Checker):
                                 nk = (tuple(sorted(img)), anc)
                                 img = None  # the edge maps every other record onto itself
                             else:
-                                items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rest]
-                                items.append((pos // W, pos % W, dc, r & 1))
-                                nk, img = canonicalise(items, anc)
+                                nk, img = image_min(ci.fixed_entry(), rest, nr, anc)
                             transitions += 1
                             nid = ids.get(nk)
                             if nid is None:
@@ -509,6 +546,9 @@ class FastChecker(Checker):
                     stuck.append(sid)
             sid += 1
 
+        for rules, count in rule_sets.items():  # the same counts, keys in the same first-seen order
+            for rule in rules:
+                rule_counts[rule] += count
         self._keys = keys
         self._ids = ids
         self._parent = parent
@@ -783,38 +823,32 @@ class FastChecker(Checker):
             dr = (r >> 1) % 9
             pos = r // 18
             rest = recs[:i] + recs[i + 1:]
-            if dr != IDLE:
-                x, y = divmod(pos, W)
-                dx, dy = DIRS[dr]
-                new = [(x + dx, y + dy, IDLE, 1)]
-                change = [(i, None)]
-                options = ((None, None),)
-            else:
-                options = node(pos)[4]
+            options = ((None, None),) if dr != IDLE else node(pos)[4]
+            all_set = None
             for dc, f in options:
-                if dc is None:
-                    items_last = new[0]
-                    event = ("move", i)
-                elif dc == IDLE:
-                    items_last = (pos // W, pos % W, IDLE, 1)
-                    event = ("look", i, f)
-                else:
-                    items_last = (pos // W, pos % W, dc, r & 1)
-                    event = ("look", i, f)
-                reset = items_last[3] == 1 and all(q & 1 for q in rest)
+                # the acting robot's new record: its bit is set when it completes a cycle (a
+                # Move, or a Look whose move is null); all bits clear when every bit is set
+                bit = 1 if dc is None or dc == IDLE else r & 1
+                if bit and all_set is None:
+                    all_set = all(q & 1 for q in rest)
+                reset = bit == 1 and all_set
                 if reset:
                     rr = tuple(q & ~1 for q in rest)
-                    items_last = items_last[:3] + (0,)
+                    bit = 0
                 else:
                     rr = rest
-                if trivial and items_last[0] == pos // W and items_last[1] == pos % W:
-                    img = list(rr)
-                    img.append(((items_last[0] * W + items_last[1]) * 9 + items_last[2]) * 2 + items_last[3])
-                    nk = (tuple(sorted(img)), anc)
+                if dc is None:
+                    event = ("move", i)
+                    nk, _ = image_min(ci.move_entry(pos, dr), rr, -2 if bit else -1, anc)
                 else:
-                    items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rr]
-                    items.append(items_last)
-                    nk, _ = canonicalise(items, anc)
+                    event = ("look", i, f)
+                    last = pos * 18 + dc * 2 + bit
+                    if trivial:
+                        img = list(rr)
+                        img.append(last)
+                        nk = (tuple(sorted(img)), anc)
+                    else:
+                        nk, _ = image_min(ci.fixed_entry(), rr, last, anc)
                 yield event, nk, reset
 
     def _project(self, key):
@@ -825,14 +859,25 @@ class FastChecker(Checker):
         ci = self.cache.config(tuple(r // 18 for r in recs))
         if len(ci.stab) == 1:
             return (tuple(r & ~1 for r in recs), anc)
-        items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, 0) for q in recs]
-        return canonicalise(items, anc)[0]
+        return image_min(ci.fixed_entry(), [r & ~1 for r in recs], None, anc)[0]
 
     def _lasso_async(self, keys, rkeys, scc: set, s0: int, parent):
         """The reference's ``_product_lasso`` (same product, same choices) on fast keys."""
         ids = self._ids
-        product = explore_product(keys[s0], self._bit_successors, lambda nk: ids.get(self._project(nk)) in scc,
-                                  self.max_states)
+        project = self._project
+        seen: dict = {}
+
+        def inside(nk) -> bool:
+            # the bit-free projection depends only on the records with their bits cleared (and
+            # the anchors); the product has up to 2^n bit patterns per state, so remember it
+            recs, anc = nk
+            bare = (tuple([r & ~1 for r in recs]), anc)
+            v = seen.get(bare)
+            if v is None:
+                v = seen[bare] = ids.get(project(nk)) in scc
+            return v
+
+        product = explore_product(keys[s0], self._bit_successors, inside, self.max_states)
         if product == "unknown":
             return product
         pkeys, psucc, ppar, resets = product
