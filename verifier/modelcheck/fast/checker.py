@@ -290,10 +290,21 @@ class ConfigInfo:
 class FastCache:
     """The caches of one model instance (see the module docstring), bounded."""
 
-    def __init__(self, oracle: Oracle, max_configs: int = 60_000):
+    def __init__(self, oracle: Oracle, max_configs: int = 60_000, max_states: int = 250_000):
         self.oracle = oracle
         self.configs: dict = {}
         self.max_configs = max_configs
+        self.succ: dict = {}  # ASYNC state -> (ConfigInfo, rules, pending, idle loop, successors)
+        self.max_states = max_states
+
+    def remember(self, key: tuple, entry: tuple) -> None:
+        """Keep a state's ASYNC successors (``FastChecker._async_out``) for the next initial
+        configurations: consecutive initial configurations of a sweep reach mostly the same
+        states (measured: 81-87 % of the states of 2,000 consecutive nine-robot 5x5
+        configurations had been explored from an earlier one)."""
+        if len(self.succ) >= self.max_states:
+            trim_oldest(self.succ, self.max_states // 2)
+        self.succ[key] = entry
 
     def config(self, pk: tuple) -> ConfigInfo:
         ci = self.configs.get(pk)
@@ -413,23 +424,32 @@ class FastChecker(Checker):
         max_states = self.max_states
         keep_edges = check_opt
         sid = 0
+        succ_memo = cache.succ if async_ else None
         while sid < len(keys):
             key = keys[sid]
             recs, anc = key
-            pk = tuple([r // 18 for r in recs])
-            ci = cache.config(pk)
-            node = ci.node
-            # rules fired by the robots that may Look here
-            idle_recs = [r for r in recs if (r >> 1) % 9 == IDLE]
-            pending = len(idle_recs) < len(recs)
-            if async_:
-                idle_pos = tuple(sorted({r // 18 for r in idle_recs}))
+            ent = succ_memo.get(key) if async_ else None
+            if ent is None:
+                pk = tuple([r // 18 for r in recs])
+                ci = cache.config(pk)
+                node = ci.node
+                # rules fired by the robots that may Look here
+                idle_recs = [r for r in recs if (r >> 1) % 9 == IDLE]
+                pending = len(idle_recs) < len(recs)
+                if async_:
+                    idle_pos = tuple(sorted({r // 18 for r in idle_recs}))
+                else:
+                    idle_pos = pk
+                rules = ci.rules.get(idle_pos)
+                if rules is None:
+                    rules = frozenset().union(*[node(p)[3] for p in idle_pos])
+                    ci.rules[idle_pos] = rules
+                if async_:
+                    loops = not pending and all(node(p)[1] for p in idle_pos)
+                    ent = (ci, rules, pending, loops, self._async_out(recs, anc, ci))
+                    cache.remember(key, ent)
             else:
-                idle_pos = pk
-            rules = ci.rules.get(idle_pos)
-            if rules is None:
-                rules = frozenset().union(*[node(p)[3] for p in idle_pos])
-                ci.rules[idle_pos] = rules
+                ci, rules, pending, loops, _ = ent
             rule_sets[rules] = rule_sets.get(rules, 0) + 1  # counted per set, summed below
             # state properties
             if check_u and "never-U" not in found:
@@ -461,49 +481,7 @@ class FastChecker(Checker):
             succ = []
             out_edges = [] if keep_edges else None
             if async_:
-                trivial = len(ci.stab) == 1
-                prev = None
-                n = len(recs)
-                for i in range(n):
-                    r = recs[i]
-                    if r == prev:
-                        continue  # identical records are interchangeable
-                    prev = r
-                    dr = (r >> 1) % 9
-                    pos = r // 18
-                    if dr != IDLE:
-                        rest = recs[:i] + recs[i + 1:]
-                        nk, img = image_min(ci.move_entry(pos, dr), rest, -1, anc)
-                        event = ("move", i)
-                    else:
-                        looks = node(pos)[0]
-                        if not looks:
-                            continue
-                        rest = recs[:i] + recs[i + 1:]
-                        for dc, f in looks:
-                            nr = r + (dc - IDLE) * 2
-                            if trivial:
-                                img = list(rest)
-                                img.append(nr)
-                                nk = (tuple(sorted(img)), anc)
-                                img = None  # the edge maps every other record onto itself
-                            else:
-                                nk, img = image_min(ci.fixed_entry(), rest, nr, anc)
-                            transitions += 1
-                            nid = ids.get(nk)
-                            if nid is None:
-                                if len(keys) >= max_states:
-                                    complete = False
-                                    continue
-                                nid = len(keys)
-                                ids[nk] = nid
-                                keys.append(nk)
-                                parent.append((sid, ("look", i, f)))
-                                depth.append(depth[sid] + 1)
-                            succ.append(nid)
-                            if keep_edges:
-                                out_edges.append((nid, img, i, 0 if img is not None else nr, ("look", i, f)))
-                        continue
+                for nk, img, i, inc, event in ent[4]:
                     transitions += 1
                     nid = ids.get(nk)
                     if nid is None:
@@ -517,7 +495,7 @@ class FastChecker(Checker):
                         depth.append(depth[sid] + 1)
                     succ.append(nid)
                     if keep_edges:
-                        out_edges.append((nid, img, i, 1, event))
+                        out_edges.append((nid, img, i, inc, event))
             else:
                 for event, nk, img, moved in self._rounds(recs, anc, ci, ssync):
                     transitions += 1
@@ -537,7 +515,7 @@ class FastChecker(Checker):
             succ_lists.append(succ)
             if keep_edges:
                 edges.append(out_edges)
-            if not pending and all(node(p)[1] for p in idle_pos):
+            if (loops if async_ else not pending and all(node(p)[1] for p in idle_pos)):
                 idle_loop.add(sid)
             if not succ and complete:
                 if ci.gathered:
@@ -576,6 +554,45 @@ class FastChecker(Checker):
         return Result(verdict, self.scheduler, len(keys), transitions, time.perf_counter() - t0, complete,
                       violations, dict(rule_counts), never, len(final), len(stuck), self.oracle.calls - calls0,
                       notes, anchors)
+
+    # -- ASYNC successors -------------------------------------------------------------------
+    def _async_out(self, recs: tuple, anc: tuple, ci: ConfigInfo) -> tuple:
+        """The ASYNC successors of a state, in the order the search takes them: ``(key, image,
+        i, inc, event)`` with ``i`` the index of the robot that acts (its first occurrence
+        among equal records), ``image`` the images of the other records then of that robot's
+        (None for a Look in a configuration without symmetry: every other record is its own
+        image) and ``inc`` 1 for a Move, 0 for a Look (with ``image`` None: the robot's new
+        record).  A function of the state alone (:meth:`FastCache.remember` keeps it for the
+        next initial configurations that reach the state)."""
+        out = []
+        trivial = len(ci.stab) == 1
+        node = ci.node
+        prev = None
+        for i in range(len(recs)):
+            r = recs[i]
+            if r == prev:
+                continue  # identical records are interchangeable
+            prev = r
+            dr = (r >> 1) % 9
+            pos = r // 18
+            if dr != IDLE:
+                nk, img = image_min(ci.move_entry(pos, dr), recs[:i] + recs[i + 1:], -1, anc)
+                out.append((nk, tuple(img), i, 1, ("move", i)))
+                continue
+            looks = node(pos)[0]
+            if not looks:
+                continue
+            rest = recs[:i] + recs[i + 1:]
+            for dc, f in looks:
+                nr = r + (dc - IDLE) * 2
+                if trivial:
+                    img = list(rest)
+                    img.append(nr)
+                    out.append(((tuple(sorted(img)), anc), None, i, nr, ("look", i, f)))
+                else:
+                    nk, img = image_min(ci.fixed_entry(), rest, nr, anc)
+                    out.append((nk, tuple(img), i, 0, ("look", i, f)))
+        return tuple(out)
 
     # -- SSYNC / FSYNC ------------------------------------------------------------------
     def _rounds(self, recs: tuple, anc: tuple, ci: ConfigInfo, ssync: bool):
