@@ -53,3 +53,25 @@ def test_the_successor_memo_is_kept_for_async_only():
     for sched in ("ssync", "fsync"):
         FastChecker(model, sched, max_states=300, oracle=oracle).run(CONFIGS[0])
     assert oracle.fast_cache.succ == {}
+
+
+def test_tarjan_over_lists_numbers_components_as_the_reference_does():
+    import random
+
+    from verifier.modelcheck.engine import tarjan_scc
+    from verifier.modelcheck.fast.checker import tarjan_lists
+
+    rng = random.Random(7)
+    for _ in range(300):
+        n = rng.randint(1, 30)
+        succ = [[rng.randrange(n) for _ in range(rng.randint(0, 3))] for _ in range(n)]
+        absorbing = {v for v in range(n) if rng.random() < 0.15}
+        assert tarjan_lists(succ, absorbing) == tarjan_scc(n, lambda v: succ[v], lambda v: v not in absorbing)
+
+
+def test_the_class_of_a_configuration_is_remembered_exactly():
+    from verifier.paper.classes import algorithm_class, configuration_class, in_U
+
+    for R in CONFIGS:
+        want = "U" if in_U(R.weak(), "literal") else algorithm_class(R)
+        assert configuration_class(R) == want == configuration_class(R)

@@ -200,11 +200,22 @@ def in_U_of_key(key: tuple, reading: str = "literal", R: Configuration | None = 
     return val
 
 
+_CLASS_OF: dict = {}
+"""The last few (configuration, reading) -> class answers: a sweep asks twice per initial
+configuration (its line, and the checker's context)."""
+
+
 def configuration_class(R: Configuration, u_reading: str = "literal") -> str:
     """"U" if R is in U (under ``u_reading``), otherwise its class I1-I4.  U is decided
     through the per-orbit memo of :func:`in_U_of_key`."""
     from .symmetry import weak_canonical
 
-    W = R.weak()
-    return "U" if in_U_of_key(weak_canonical(dict(W.items())), u_reading, W) else algorithm_class(R)
+    cls = _CLASS_OF.get((R, u_reading))
+    if cls is None:
+        W = R.weak()
+        cls = "U" if in_U_of_key(weak_canonical(dict(W.items())), u_reading, W) else algorithm_class(R)
+        if len(_CLASS_OF) >= 64:
+            trim_oldest(_CLASS_OF, 32)
+        _CLASS_OF[(R, u_reading)] = cls
+    return cls
 

@@ -176,6 +176,63 @@ def canonicalise(items: list, anchor: tuple) -> tuple:
     return best
 
 
+def tarjan_lists(succ_lists: list, absorbing: set) -> list:
+    """:func:`verifier.modelcheck.engine.tarjan_scc` over successor lists, the ``absorbing``
+    states left out: the same iterative algorithm step for step (so the same component
+    numbers), without a function call per state and edge."""
+    n = len(succ_lists)
+    index = [-1] * n
+    low = [0] * n
+    onstack = [False] * n
+    comp = [-1] * n
+    allowed = [True] * n
+    for v in absorbing:
+        allowed[v] = False
+    stack: list = []
+    counter = 0
+    ncomp = 0
+    for root in range(n):
+        if index[root] != -1 or not allowed[root]:
+            continue
+        work = [(root, iter(succ_lists[root]))]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        onstack[root] = True
+        while work:
+            v, it = work[-1]
+            advanced = False
+            for w in it:
+                if not allowed[w]:
+                    continue
+                if index[w] == -1:
+                    index[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    onstack[w] = True
+                    work.append((w, iter(succ_lists[w])))
+                    advanced = True
+                    break
+                if onstack[w] and index[w] < low[v]:
+                    low[v] = index[w]
+            if advanced:
+                continue
+            work.pop()
+            if work:
+                u = work[-1][0]
+                if low[v] < low[u]:
+                    low[u] = low[v]
+            if low[v] == index[v]:
+                while True:
+                    w = stack.pop()
+                    onstack[w] = False
+                    comp[w] = ncomp
+                    if w == v:
+                        break
+                ncomp += 1
+    return comp
+
+
 def image_min(entries: tuple, rest, last: int, anc: tuple) -> tuple:
     """:func:`canonicalise` of the encoded records ``rest`` and one more, on positions whose
     symmetries to the canonical positions are known (``entries``: :meth:`ConfigInfo.fixed_entry`
@@ -535,7 +592,7 @@ class FastChecker(Checker):
         absorbing = set(final) | set(stuck)
         comp = None
         if check_opt or "gathering" in self.props:
-            comp = tarjan_scc(len(keys), lambda v: succ_lists[v], lambda v: v not in absorbing)
+            comp = tarjan_lists(succ_lists, absorbing)
         if check_opt:
             v = self._optimality(initial, anchors, keys, succ_lists, edges, comp, k)
             if v is not None:
