@@ -52,7 +52,24 @@ which belongs to one model instance, so two option sets never share an entry; al
 * per configuration up to symmetry: each node's Look outcomes over the 8 frames (from the
   memoised Compute of the oracle), the rules fired, targets, ``in U`` and the multiplicity
   property.  A Look leaves the positions unchanged: when the configuration has no symmetry the
-  successor's canonical form is the parent's with one record replaced.
+  successor's canonical form is the parent's with one record replaced; when it has, the
+  symmetries to its canonical positions are precomputed (:meth:`ConfigInfo.fixed_entry`), as
+  they are for each Move (:meth:`ConfigInfo.move_entry`);
+* per ASYNC state: its successors in search order (key, image list, event), its rules and
+  whether it is an idle loop (:meth:`FastChecker._async_out`, :meth:`FastCache.remember`).
+  They are a function of the state alone, and consecutive initial configurations of a sweep
+  reach mostly the same states, so the search from the next initial configuration only
+  numbers what it reaches.  The state properties, the optimality pass and the fair-cycle
+  search still run per initial configuration (they depend on the paths from C(0)).
+
+Memos that are full forget their oldest half (:func:`verifier.paper.memo.trim_oldest`).
+
+Traces on demand
+----------------
+With ``defer_traces`` (set by a sweep's worker that keeps no trace of this configuration),
+an optimality violation is a :class:`~verifier.modelcheck.engine.DeferredViolation`: the
+verdict is decided on the counter-free graph as above, and the search with counters that only
+rebuilds the shortest trace runs if the trace is read.
 """
 
 from __future__ import annotations
