@@ -280,7 +280,10 @@ def sweep(robots, box: int, scheduler: str = "async", model: str = "gathering", 
     The results file holds one summary line per configuration (no traces).  With
     ``export``, traces are written there as JSON and ASCII: the first one (in enumeration
     order of completion) for each class, property and kind, or all of them with
-    ``export_all``.  ``executor`` (:mod:`.executors`; default: a local pool of ``workers``)
+    ``export_all``; a worker builds only the traces that may be exported (the first of each
+    it meets, all with ``export_all``, none without ``export``: :func:`_init_worker`), so
+    with one worker the files are those every trace would give, and with several, as before,
+    they depend on the order of completion.  ``executor`` (:mod:`.executors`; default: a local pool of ``workers``)
     runs the batches, e.g. on a cluster (:mod:`.cluster`); this process alone writes the file.
     ``engine``: ``fast`` or ``reference`` (:mod:`verifier.modelcheck.select`).
     ``sample``: only that many initial configurations, drawn with ``random.Random(seed)``
