@@ -7,6 +7,7 @@ U is defined by Corollaries 2-4.  :func:`in_U_literal` implements them as litera
 from __future__ import annotations
 
 from .configuration import Configuration
+from .memo import trim_oldest
 from .definitions import (
     centers_box,
     gm_class,
@@ -192,11 +193,16 @@ def in_U_of_key(key: tuple, reading: str = "literal", R: Configuration | None = 
     val = memo.get(key)
     if val is None:
         if len(memo) > _U_BY_KEY_MAX:
-            memo.clear()
+            trim_oldest(memo, _U_BY_KEY_MAX // 2)
         if R is None:
             R = Configuration({(x, y): lam for x, y, lam in key})
         val = memo[key] = in_U(R, reading)
     return val
+
+
+_CLASS_OF: dict = {}
+"""The last few (configuration, reading) -> class answers: a sweep asks twice per initial
+configuration (its line, and the checker's context)."""
 
 
 def configuration_class(R: Configuration, u_reading: str = "literal") -> str:
@@ -204,6 +210,12 @@ def configuration_class(R: Configuration, u_reading: str = "literal") -> str:
     through the per-orbit memo of :func:`in_U_of_key`."""
     from .symmetry import weak_canonical
 
-    W = R.weak()
-    return "U" if in_U_of_key(weak_canonical(dict(W.items())), u_reading, W) else algorithm_class(R)
+    cls = _CLASS_OF.get((R, u_reading))
+    if cls is None:
+        W = R.weak()
+        cls = "U" if in_U_of_key(weak_canonical(dict(W.items())), u_reading, W) else algorithm_class(R)
+        if len(_CLASS_OF) >= 64:
+            trim_oldest(_CLASS_OF, 32)
+        _CLASS_OF[(R, u_reading)] = cls
+    return cls
 

@@ -52,7 +52,24 @@ which belongs to one model instance, so two option sets never share an entry; al
 * per configuration up to symmetry: each node's Look outcomes over the 8 frames (from the
   memoised Compute of the oracle), the rules fired, targets, ``in U`` and the multiplicity
   property.  A Look leaves the positions unchanged: when the configuration has no symmetry the
-  successor's canonical form is the parent's with one record replaced.
+  successor's canonical form is the parent's with one record replaced; when it has, the
+  symmetries to its canonical positions are precomputed (:meth:`ConfigInfo.fixed_entry`), as
+  they are for each Move (:meth:`ConfigInfo.move_entry`);
+* per ASYNC state: its successors in search order (key, image list, event), its rules and
+  whether it is an idle loop (:meth:`FastChecker._async_out`, :meth:`FastCache.remember`).
+  They are a function of the state alone, and consecutive initial configurations of a sweep
+  reach mostly the same states, so the search from the next initial configuration only
+  numbers what it reaches.  The state properties, the optimality pass and the fair-cycle
+  search still run per initial configuration (they depend on the paths from C(0)).
+
+Memos that are full forget their oldest half (:func:`verifier.paper.memo.trim_oldest`).
+
+Traces on demand
+----------------
+With ``defer_traces`` (set by a sweep's worker that keeps no trace of this configuration),
+an optimality violation is a :class:`~verifier.modelcheck.engine.DeferredViolation`: the
+verdict is decided on the counter-free graph as above, and the search with counters that only
+rebuilds the shortest trace runs if the trace is read.
 """
 
 from __future__ import annotations
@@ -64,10 +81,12 @@ from itertools import combinations_with_replacement, product
 from typing import Iterable
 
 from ...paper.configuration import Configuration
+from ...paper.memo import trim_oldest
 from ..engine import (
     MATS,
     PROPERTY_NAMES,
     Checker,
+    DeferredViolation,
     LazyInfos,
     Oracle,
     Result,
@@ -139,7 +158,7 @@ def canon_entry(pk: tuple) -> tuple:
         elif img == best:
             cands.append((mi, a, b, c, d, ox, oy))
     if len(_CANON) > _CANON_MAX:
-        _CANON.clear()
+        trim_oldest(_CANON, _CANON_MAX // 2)
     ent = (tuple(best), tuple(cands))
     _CANON[pk] = ent
     return ent
@@ -174,6 +193,89 @@ def canonicalise(items: list, anchor: tuple) -> tuple:
     return best
 
 
+def tarjan_lists(succ_lists: list, absorbing: set) -> list:
+    """:func:`verifier.modelcheck.engine.tarjan_scc` over successor lists, the ``absorbing``
+    states left out: the same iterative algorithm step for step (so the same component
+    numbers), without a function call per state and edge."""
+    n = len(succ_lists)
+    index = [-1] * n
+    low = [0] * n
+    onstack = [False] * n
+    comp = [-1] * n
+    allowed = [True] * n
+    for v in absorbing:
+        allowed[v] = False
+    stack: list = []
+    counter = 0
+    ncomp = 0
+    for root in range(n):
+        if index[root] != -1 or not allowed[root]:
+            continue
+        work = [(root, iter(succ_lists[root]))]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        onstack[root] = True
+        while work:
+            v, it = work[-1]
+            advanced = False
+            for w in it:
+                if not allowed[w]:
+                    continue
+                if index[w] == -1:
+                    index[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    onstack[w] = True
+                    work.append((w, iter(succ_lists[w])))
+                    advanced = True
+                    break
+                if onstack[w] and index[w] < low[v]:
+                    low[v] = index[w]
+            if advanced:
+                continue
+            work.pop()
+            if work:
+                u = work[-1][0]
+                if low[v] < low[u]:
+                    low[u] = low[v]
+            if low[v] == index[v]:
+                while True:
+                    w = stack.pop()
+                    onstack[w] = False
+                    comp[w] = ncomp
+                    if w == v:
+                        break
+                ncomp += 1
+    return comp
+
+
+def image_min(entries: tuple, rest, last: int, anc: tuple) -> tuple:
+    """:func:`canonicalise` of the encoded records ``rest`` and one more, on positions whose
+    symmetries to the canonical positions are known (``entries``: :meth:`ConfigInfo.fixed_entry`
+    or :meth:`ConfigInfo.move_entry`): the key and the image list (``rest``'s images, then the
+    last record's).  ``last``: the last record's position code times 18 plus its direction
+    code times 2 plus its bit, the position and direction taken through each symmetry; with
+    move entries, -1 stands for the moved robot (its destination, idle, bit 0) and -2 for the
+    same with bit 1; None: no last record.  The same candidates in the same order, so the
+    same key and image."""
+    best = None
+    img = None
+    for ent in entries:
+        posmap, dm = ent[0], ent[1]
+        im = [posmap[q // 18] * 18 + dm[(q >> 1) % 9] * 2 + (q & 1) for q in rest]
+        if last is None:
+            pass
+        elif last < 0:
+            im.append(ent[2] * 18 + IDLE * 2 + (1 if last == -2 else 0))
+        else:
+            im.append(posmap[last // 18] * 18 + dm[(last >> 1) % 9] * 2 + (last & 1))
+        cand = (tuple(sorted(im)), _anchor_image(anc, ent[-1]) if anc else anc)
+        if best is None or cand < best:
+            best, img = cand, im
+    return best, img
+
+
 def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
     a, b, c, d, ox, oy, mx, my = tf
     return tuple(tuple(sorted((a * (x - mx) + b * (y - my) - ox, c * (x - mx) + d * (y - my) - oy) for x, y in g))
@@ -183,7 +285,8 @@ def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
 class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
-    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves")
+    __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves",
+                 "fixed")
 
     def __init__(self, pk: tuple, oracle: Oracle):
         self.pk = pk
@@ -200,6 +303,7 @@ class ConfigInfo:
         self.mult_msg = False  # not computed yet
         self.rules = {}
         self.moves = {}
+        self.fixed = None
 
     def node(self, pos: int) -> tuple:
         """(non-null Look options, can stay, NodeInfo, rules, every option) of one node."""
@@ -211,6 +315,23 @@ class ConfigInfo:
             allopts = tuple((DIR_CODE[mv], f) for mv, f in ni.options)
             nd = self.nodes[pos] = (looks, ni.can_stay, ni, rules, allopts)
         return nd
+
+    def fixed_entry(self) -> tuple:
+        """For the states on these positions (canonical, so a state whose robots only changed
+        their pending moves or bits): for each symmetry giving the canonical positions (in
+        :func:`canon_entry`'s order, which :func:`canonicalise` tries), the image of every node,
+        the direction table and the transform (for anchors), as in :meth:`move_entry`."""
+        ent = self.fixed
+        if ent is None:
+            out = []
+            for mi, a, b, c, d, ox, oy in self.stab:
+                posmap = {}
+                for p in set(self.pk):
+                    x, y = divmod(p, W)
+                    posmap[p] = (a * x + b * y - ox) * W + c * x + d * y - oy
+                out.append((posmap, DIRMAP[mi], (a, b, c, d, ox, oy, 0, 0)))
+            ent = self.fixed = tuple(out)
+        return ent
 
     def move_entry(self, pos: int, dr: int) -> tuple:
         """For one robot on ``pos`` moving in direction ``dr``: for each symmetry giving the
@@ -243,16 +364,27 @@ class ConfigInfo:
 class FastCache:
     """The caches of one model instance (see the module docstring), bounded."""
 
-    def __init__(self, oracle: Oracle, max_configs: int = 60_000):
+    def __init__(self, oracle: Oracle, max_configs: int = 60_000, max_states: int = 250_000):
         self.oracle = oracle
         self.configs: dict = {}
         self.max_configs = max_configs
+        self.succ: dict = {}  # ASYNC state -> (ConfigInfo, rules, pending, idle loop, successors)
+        self.max_states = max_states
+
+    def remember(self, key: tuple, entry: tuple) -> None:
+        """Keep a state's ASYNC successors (``FastChecker._async_out``) for the next initial
+        configurations: consecutive initial configurations of a sweep reach mostly the same
+        states (measured: 81-87 % of the states of 2,000 consecutive nine-robot 5x5
+        configurations had been explored from an earlier one)."""
+        if len(self.succ) >= self.max_states:
+            trim_oldest(self.succ, self.max_states // 2)
+        self.succ[key] = entry
 
     def config(self, pk: tuple) -> ConfigInfo:
         ci = self.configs.get(pk)
         if ci is None:
             if len(self.configs) >= self.max_configs:
-                self.configs.clear()
+                trim_oldest(self.configs, self.max_configs // 2)
             ci = ConfigInfo(pk, self.oracle)
             self.configs[pk] = ci
         return ci
@@ -299,6 +431,10 @@ class FastChecker(Checker):
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self.cache = fast_cache(self.oracle)
+        # True: an optimality violation's trace (the search with travel counters) is searched
+        # for only when the violation's path or message is first read (DeferredViolation); the
+        # verdict and the violated properties are decided without it (module docstring)
+        self.defer_traces = False
 
     @property
     def last_keys(self) -> list:
@@ -356,29 +492,39 @@ class FastChecker(Checker):
         idle_loop: set = set()
         found: dict = {}
         rule_counts: Counter = Counter()
+        rule_sets: dict = {}  # frozenset of rules -> states where it fired (first-seen order)
         transitions = 0
         complete = True
         max_states = self.max_states
         keep_edges = check_opt
         sid = 0
+        succ_memo = cache.succ if async_ else None
         while sid < len(keys):
             key = keys[sid]
             recs, anc = key
-            pk = tuple([r // 18 for r in recs])
-            ci = cache.config(pk)
-            node = ci.node
-            # rules fired by the robots that may Look here
-            idle_recs = [r for r in recs if (r >> 1) % 9 == IDLE]
-            pending = len(idle_recs) < len(recs)
-            if async_:
-                idle_pos = tuple(sorted({r // 18 for r in idle_recs}))
+            ent = succ_memo.get(key) if async_ else None
+            if ent is None:
+                pk = tuple([r // 18 for r in recs])
+                ci = cache.config(pk)
+                node = ci.node
+                # rules fired by the robots that may Look here
+                idle_recs = [r for r in recs if (r >> 1) % 9 == IDLE]
+                pending = len(idle_recs) < len(recs)
+                if async_:
+                    idle_pos = tuple(sorted({r // 18 for r in idle_recs}))
+                else:
+                    idle_pos = pk
+                rules = ci.rules.get(idle_pos)
+                if rules is None:
+                    rules = frozenset().union(*[node(p)[3] for p in idle_pos])
+                    ci.rules[idle_pos] = rules
+                if async_:
+                    loops = not pending and all(node(p)[1] for p in idle_pos)
+                    ent = (ci, rules, pending, loops, self._async_out(recs, anc, ci))
+                    cache.remember(key, ent)
             else:
-                idle_pos = pk
-            rules = ci.rules.get(idle_pos)
-            if rules is None:
-                rules = frozenset().union(*[node(p)[3] for p in idle_pos])
-                ci.rules[idle_pos] = rules
-            rule_counts.update(rules)
+                ci, rules, pending, loops, _ = ent
+            rule_sets[rules] = rule_sets.get(rules, 0) + 1  # counted per set, summed below
             # state properties
             if check_u and "never-U" not in found:
                 if not ((scope == "distinct" and len(ci.counts) < len(recs)) or (scope == "quiescent" and pending)):
@@ -409,57 +555,7 @@ class FastChecker(Checker):
             succ = []
             out_edges = [] if keep_edges else None
             if async_:
-                trivial = len(ci.stab) == 1
-                prev = None
-                n = len(recs)
-                for i in range(n):
-                    r = recs[i]
-                    if r == prev:
-                        continue  # identical records are interchangeable
-                    prev = r
-                    dr = (r >> 1) % 9
-                    pos = r // 18
-                    if dr != IDLE:
-                        rest = recs[:i] + recs[i + 1:]
-                        best = None
-                        for posmap, dm, dest, tf in ci.move_entry(pos, dr):
-                            im = [posmap[q // 18] * 18 + dm[(q >> 1) % 9] * 2 + (q & 1) for q in rest]
-                            im.append(dest * 18 + IDLE * 2)
-                            cand = (tuple(sorted(im)), _anchor_image(anc, tf) if anc else anc)
-                            if best is None or cand < best:
-                                best, img = cand, im
-                        nk = best
-                        event = ("move", i)
-                    else:
-                        looks = node(pos)[0]
-                        if not looks:
-                            continue
-                        rest = recs[:i] + recs[i + 1:]
-                        for dc, f in looks:
-                            nr = r + (dc - IDLE) * 2
-                            if trivial:
-                                img = list(rest)
-                                img.append(nr)
-                                nk = (tuple(sorted(img)), anc)
-                            else:
-                                items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rest]
-                                items.append((pos // W, pos % W, dc, r & 1))
-                                nk, img = canonicalise(items, anc)
-                            transitions += 1
-                            nid = ids.get(nk)
-                            if nid is None:
-                                if len(keys) >= max_states:
-                                    complete = False
-                                    continue
-                                nid = len(keys)
-                                ids[nk] = nid
-                                keys.append(nk)
-                                parent.append((sid, ("look", i, f)))
-                                depth.append(depth[sid] + 1)
-                            succ.append(nid)
-                            if keep_edges:
-                                out_edges.append((nid, img, i, 0, ("look", i, f)))
-                        continue
+                for nk, img, i, inc, event in ent[4]:
                     transitions += 1
                     nid = ids.get(nk)
                     if nid is None:
@@ -473,7 +569,7 @@ class FastChecker(Checker):
                         depth.append(depth[sid] + 1)
                     succ.append(nid)
                     if keep_edges:
-                        out_edges.append((nid, img, i, 1, event))
+                        out_edges.append((nid, img, i, inc, event))
             else:
                 for event, nk, img, moved in self._rounds(recs, anc, ci, ssync):
                     transitions += 1
@@ -493,7 +589,7 @@ class FastChecker(Checker):
             succ_lists.append(succ)
             if keep_edges:
                 edges.append(out_edges)
-            if not pending and all(node(p)[1] for p in idle_pos):
+            if (loops if async_ else not pending and all(node(p)[1] for p in idle_pos)):
                 idle_loop.add(sid)
             if not succ and complete:
                 if ci.gathered:
@@ -502,6 +598,9 @@ class FastChecker(Checker):
                     stuck.append(sid)
             sid += 1
 
+        for rules, count in rule_sets.items():  # the same counts, keys in the same first-seen order
+            for rule in rules:
+                rule_counts[rule] += count
         self._keys = keys
         self._ids = ids
         self._parent = parent
@@ -510,7 +609,7 @@ class FastChecker(Checker):
         absorbing = set(final) | set(stuck)
         comp = None
         if check_opt or "gathering" in self.props:
-            comp = tarjan_scc(len(keys), lambda v: succ_lists[v], lambda v: v not in absorbing)
+            comp = tarjan_lists(succ_lists, absorbing)
         if check_opt:
             v = self._optimality(initial, anchors, keys, succ_lists, edges, comp, k)
             if v is not None:
@@ -529,6 +628,45 @@ class FastChecker(Checker):
         return Result(verdict, self.scheduler, len(keys), transitions, time.perf_counter() - t0, complete,
                       violations, dict(rule_counts), never, len(final), len(stuck), self.oracle.calls - calls0,
                       notes, anchors)
+
+    # -- ASYNC successors -------------------------------------------------------------------
+    def _async_out(self, recs: tuple, anc: tuple, ci: ConfigInfo) -> tuple:
+        """The ASYNC successors of a state, in the order the search takes them: ``(key, image,
+        i, inc, event)`` with ``i`` the index of the robot that acts (its first occurrence
+        among equal records), ``image`` the images of the other records then of that robot's
+        (None for a Look in a configuration without symmetry: every other record is its own
+        image) and ``inc`` 1 for a Move, 0 for a Look (with ``image`` None: the robot's new
+        record).  A function of the state alone (:meth:`FastCache.remember` keeps it for the
+        next initial configurations that reach the state)."""
+        out = []
+        trivial = len(ci.stab) == 1
+        node = ci.node
+        prev = None
+        for i in range(len(recs)):
+            r = recs[i]
+            if r == prev:
+                continue  # identical records are interchangeable
+            prev = r
+            dr = (r >> 1) % 9
+            pos = r // 18
+            if dr != IDLE:
+                nk, img = image_min(ci.move_entry(pos, dr), recs[:i] + recs[i + 1:], -1, anc)
+                out.append((nk, tuple(img), i, 1, ("move", i)))
+                continue
+            looks = node(pos)[0]
+            if not looks:
+                continue
+            rest = recs[:i] + recs[i + 1:]
+            for dc, f in looks:
+                nr = r + (dc - IDLE) * 2
+                if trivial:
+                    img = list(rest)
+                    img.append(nr)
+                    out.append(((tuple(sorted(img)), anc), None, i, nr, ("look", i, f)))
+                else:
+                    nk, img = image_min(ci.fixed_entry(), rest, nr, anc)
+                    out.append((nk, tuple(img), i, 0, ("look", i, f)))
+        return tuple(out)
 
     # -- SSYNC / FSYNC ------------------------------------------------------------------
     def _rounds(self, recs: tuple, anc: tuple, ci: ConfigInfo, ssync: bool):
@@ -605,7 +743,25 @@ class FastChecker(Checker):
                     Mt = M[t]
                     if Mt is None:
                         Mt = M[t] = {}
-                    if i is not None:
+                    if img is None:
+                        # a Look in a configuration without symmetry (inc: the new record of
+                        # recs[i], the first occurrence of its record): every other record is
+                        # its own image, nobody travels, so no value exceeds k here
+                        r = recs[i]
+                        if Mt:
+                            get = Mt.get
+                            for a in recs[:i] + recs[i + 1:]:
+                                val = Ms[a]
+                                if val > get(a, -1):
+                                    Mt[a] = val
+                        else:
+                            Mt.update(Ms)
+                            if i + 1 == len(recs) or recs[i + 1] != r:
+                                del Mt[r]  # no other robot keeps that record
+                        val = Ms[r]
+                        if val > Mt.get(inc, -1):
+                            Mt[inc] = val
+                    elif i is not None:
                         # img[j] is the image of the j-th record of rest = recs without recs[i]
                         # (their values, already at most k, are carried over), img[-1] that of
                         # the robot that acted, whose value grows by inc
@@ -633,14 +789,22 @@ class FastChecker(Checker):
                     break
             if not exceeded:
                 return None
-        found = self._optimality_trace(initial, anchors, k)
-        if found is None and cyclic:
-            found = self._optimality_laps(keys, edges, comp, succ_lists, k)
-        if found is None:
-            raise RuntimeError(f"optimality is violated but no trace within {self.max_states} states with counters")
-        return found
 
-    def _optimality_laps(self, keys, edges, comp, succ_lists, k) -> Violation:
+        parent = self._parent  # this run's (the checker may run again before a deferred trace is read)
+
+        def make() -> Violation:
+            found = self._optimality_trace(initial, anchors, k)
+            if found is None and cyclic:
+                found = self._optimality_laps(keys, edges, comp, succ_lists, k, parent)
+            if found is None:
+                raise RuntimeError(f"optimality is violated but no trace within {self.max_states} states with counters")
+            return found
+
+        if self.defer_traces:
+            return DeferredViolation("optimality", "state", make)
+        return make()
+
+    def _optimality_laps(self, keys, edges, comp, succ_lists, k, parent) -> Violation:
         """When the search with counters stops at the state bound on a cyclic graph: a trace
         that goes round a cycle n (k + 1) times.  Every lap moves some robot (module
         docstring), so some robot has travelled more than k edges at the end (not shortest)."""
@@ -671,7 +835,7 @@ class FastChecker(Checker):
                 break
         lap.reverse()
         n = len(keys[0][0])
-        path = self._path(v, _RefKeys(keys), self._parent) + lap * (n * (k + 1))
+        path = self._path(v, _RefKeys(keys), parent) + lap * (n * (k + 1))
         return Violation("optimality", "state", f"a robot has travelled more than k = {k} edges (round a cycle)",
                          path, final_key=ref_key(keys[v]), counters=False)
 
@@ -750,38 +914,32 @@ class FastChecker(Checker):
             dr = (r >> 1) % 9
             pos = r // 18
             rest = recs[:i] + recs[i + 1:]
-            if dr != IDLE:
-                x, y = divmod(pos, W)
-                dx, dy = DIRS[dr]
-                new = [(x + dx, y + dy, IDLE, 1)]
-                change = [(i, None)]
-                options = ((None, None),)
-            else:
-                options = node(pos)[4]
+            options = ((None, None),) if dr != IDLE else node(pos)[4]
+            all_set = None
             for dc, f in options:
-                if dc is None:
-                    items_last = new[0]
-                    event = ("move", i)
-                elif dc == IDLE:
-                    items_last = (pos // W, pos % W, IDLE, 1)
-                    event = ("look", i, f)
-                else:
-                    items_last = (pos // W, pos % W, dc, r & 1)
-                    event = ("look", i, f)
-                reset = items_last[3] == 1 and all(q & 1 for q in rest)
+                # the acting robot's new record: its bit is set when it completes a cycle (a
+                # Move, or a Look whose move is null); all bits clear when every bit is set
+                bit = 1 if dc is None or dc == IDLE else r & 1
+                if bit and all_set is None:
+                    all_set = all(q & 1 for q in rest)
+                reset = bit == 1 and all_set
                 if reset:
                     rr = tuple(q & ~1 for q in rest)
-                    items_last = items_last[:3] + (0,)
+                    bit = 0
                 else:
                     rr = rest
-                if trivial and items_last[0] == pos // W and items_last[1] == pos % W:
-                    img = list(rr)
-                    img.append(((items_last[0] * W + items_last[1]) * 9 + items_last[2]) * 2 + items_last[3])
-                    nk = (tuple(sorted(img)), anc)
+                if dc is None:
+                    event = ("move", i)
+                    nk, _ = image_min(ci.move_entry(pos, dr), rr, -2 if bit else -1, anc)
                 else:
-                    items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, q & 1) for q in rr]
-                    items.append(items_last)
-                    nk, _ = canonicalise(items, anc)
+                    event = ("look", i, f)
+                    last = pos * 18 + dc * 2 + bit
+                    if trivial:
+                        img = list(rr)
+                        img.append(last)
+                        nk = (tuple(sorted(img)), anc)
+                    else:
+                        nk, _ = image_min(ci.fixed_entry(), rr, last, anc)
                 yield event, nk, reset
 
     def _project(self, key):
@@ -792,14 +950,25 @@ class FastChecker(Checker):
         ci = self.cache.config(tuple(r // 18 for r in recs))
         if len(ci.stab) == 1:
             return (tuple(r & ~1 for r in recs), anc)
-        items = [(q // 18 // W, q // 18 % W, (q >> 1) % 9, 0) for q in recs]
-        return canonicalise(items, anc)[0]
+        return image_min(ci.fixed_entry(), [r & ~1 for r in recs], None, anc)[0]
 
     def _lasso_async(self, keys, rkeys, scc: set, s0: int, parent):
         """The reference's ``_product_lasso`` (same product, same choices) on fast keys."""
         ids = self._ids
-        product = explore_product(keys[s0], self._bit_successors, lambda nk: ids.get(self._project(nk)) in scc,
-                                  self.max_states)
+        project = self._project
+        seen: dict = {}
+
+        def inside(nk) -> bool:
+            # the bit-free projection depends only on the records with their bits cleared (and
+            # the anchors); the product has up to 2^n bit patterns per state, so remember it
+            recs, anc = nk
+            bare = (tuple([r & ~1 for r in recs]), anc)
+            v = seen.get(bare)
+            if v is None:
+                v = seen[bare] = ids.get(project(nk)) in scc
+            return v
+
+        product = explore_product(keys[s0], self._bit_successors, inside, self.max_states)
         if product == "unknown":
             return product
         pkeys, psucc, ppar, resets = product
