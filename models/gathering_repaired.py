@@ -22,6 +22,7 @@ one is ungatherable by any algorithm and is excluded from the claims about this 
 
 from __future__ import annotations
 
+from verifier.paper.classes import algorithm_class
 from verifier.paper.definitions import central_nodes, minmax_graph
 from verifier.paper.grid import Node, manhattan, neighbours
 
@@ -150,6 +151,33 @@ def onto_candidate(ctx: Ctx, shape: str, how: str) -> Plan:
     return i3_no_target(ctx, shape, how)
 
 
+def pending_partners(ctx: Ctx, t: Node, near: list[Node]) -> list[Node]:
+    """Change R12 (amends R8, the I2 and I3 finalisation): of the robots next to the
+    multiplicity t, only those that may be the pending partner of a mirror pair stepping onto
+    t (R3's pair, one of which has arrived) go first: the configuration is of class I2 or I3
+    (R8's paragraph; in the I1 and I4 finalisations R8 no longer applies), and v is the only
+    robot breaking a mirror symmetry through t (:func:`lone_mirror_breaker`).  Otherwise
+    nobody is ahead of the paragraph's own order."""
+    if algorithm_class(ctx.R) not in ("I2", "I3"):
+        return []
+    return [v for v in near if lone_mirror_breaker(ctx, v, t)]
+
+
+def lone_mirror_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Whether a reflection in the vertical, horizontal or a diagonal line through t maps the
+    robots' nodes other than v onto themselves and v onto a free node: v is then the one robot
+    that breaks that symmetry, as the pending partner of a mirror pair is once the other robot
+    of the pair has joined t."""
+    rest = set(ctx.nodes) - {v}
+    tx, ty = t
+    for f in (lambda x, y: (2 * tx - x, y), lambda x, y: (x, 2 * ty - y),
+              lambda x, y: (tx + y - ty, ty + x - tx), lambda x, y: (tx - y + ty, ty - x + tx)):
+        image = f(*v)
+        if image != v and image not in rest and all(f(*u) in rest for u in rest):
+            return True
+    return False
+
+
 def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
     """Whether every step of v towards t lands on a robot other than on t."""
     return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
@@ -166,6 +194,8 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     if ctx.opts["repairs"] >= 8:
         # change R8: the robots next to the multiplicity step onto it before the paragraph's pool
         near = [v for v in ctx.nodes if manhattan(v, t) == 1]
+        if ctx.opts["repairs"] >= 12:
+            near = pending_partners(ctx, t, near)
         if near:
             pool = near
     if all(blocked(ctx, v, t) for v in pool):
@@ -216,6 +246,12 @@ REPAIRS: list[dict] = [
      # the only rules whose plans the change can alter (R11_RULES; the incremental re-check of a
      # committed sweep re-runs only the configurations whose exploration fired one of them)
      "rules": ["I1-sym-HV", "I1-sym-diagonal", "final-I1-sym-line"]},
+    {"id": "R12", "hook": ("final_select", free_step_final),
+     "paragraph": "I2 and I3, finalisation: a robot next to the multiplicity steps onto it first (amends R8)",
+     "change": "R8 applies only in the I2 and I3 finalisations, and only to a robot next to the multiplicity "
+               "that alone breaks a mirror symmetry through it (the pending partner of a pair)",
+     # the rules whose plans go through final_select (every finalisation that selects robots)
+     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
 ]
 
 
