@@ -294,6 +294,66 @@ def test_r11_alters_only_the_plans_of_its_rules():
     assert differ > 0
 
 
+def test_r12_r8_only_for_a_lone_mirror_breaker_in_i2_i3():
+    """R12 (amends R8).  (a) I1, horizontal axis y = 1, multiplicity on m = (2,1):
+        o...o
+        .o2..       R8 (R1-R11): (1,1), next to m, steps onto it first, although R11 ranks the
+        o...o       robots on l after the pairs, and leaves the four corners, one orbit;
+                    R12: R8 is for the I2 and I3 finalisations only, so R11's pair moves.
+    (b) I2, multiplicity on (1,1), (0,1) next to it:
+        .o...
+        .o...       R8: (0,1) first.  Without (0,1) the rest is not symmetric in y = x
+        ..o..       through (1,1) ((2,0) has no image on (0,2)), so (0,1) is not a pending
+        o3.oo       partner: R12 keeps the paragraph's order, the interior robot (1,3) moves.
+        ..o..
+    (c) R8's own state (test_r8_...): without (1,0) the rest is symmetric in y = x and (0,1)
+        is free, so (1,0) still goes first."""
+    a = Configuration({(2, 1): 4, (1, 1): 1, (0, 0): 1, (0, 2): 1, (4, 0): 1, (4, 2): 1})
+    eleven, twelve = (GatheringRepairedModel({"repairs": k}).plan(a) for k in (11, 12))
+    assert eleven.rule == twelve.rule == "final-I1-sym-line"
+    assert eleven.movers == {(1, 1): [[(2, 1)]]} and set(twelve.movers) == {(0, 0), (0, 2)}
+    b = Configuration({(1, 1): 3, (0, 1): 1, (1, 3): 1, (1, 4): 1, (2, 0): 1, (2, 2): 1, (3, 1): 1, (4, 1): 1})
+    eleven, twelve = (GatheringRepairedModel({"repairs": k}).plan(b) for k in (11, 12))
+    assert eleven.rule == twelve.rule == "final-I2"
+    assert eleven.movers == {(0, 1): [[(1, 1)]]} and twelve.movers == {(1, 3): [[(1, 2)]]}
+    c = Configuration({(1, 1): 2, (1, 0): 1, (0, 2): 1, (1, 3): 1, (1, 4): 1, (2, 0): 1, (3, 1): 1, (4, 1): 1})
+    assert GatheringRepairedModel({"repairs": 12}).plan(c).movers == {(1, 0): [[(1, 1)]]}
+
+
+def test_r12_alters_only_the_plans_of_its_rules():
+    """What the incremental re-check relies on: R12's plan differs from R1-R11's only where the
+    R1-R11 plan fires one of R12's rules (the finalisations that select robots)."""
+    from models.gathering_repaired import REPAIRS
+
+    rules = next(r["rules"] for r in REPAIRS if r["id"] == "R12")
+    rng = random.Random(12)
+    eleven, twelve = GatheringRepairedModel({"repairs": 11}), GatheringRepairedModel({"repairs": 12})
+    cases = _symmetric_cases(rng, 100)
+    for _ in range(60):
+        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
+        cases.append(Configuration(cells))
+    for text in (MOTIVATING[12], R12_I1):
+        Checker(eleven, "async", options=dict(eleven.options)).run(C(text))
+    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in eleven.planned()]
+    differ = 0
+    for R in cases:
+        a, b = eleven.plan(R), twelve.plan(R)
+        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
+            differ += 1
+            assert a.rule in rules and b.rule == a.rule
+    assert differ > 0
+
+
+# R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
+R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
+
+
+def test_r12_repairs_its_i1_configuration():
+    R = C(R12_I1)
+    assert verdict(GatheringRepairedModel({"repairs": 11}), R) == "violation"
+    assert verdict(GatheringRepairedModel({"repairs": 12}), R) == "verified"
+
+
 # The motivating configuration of each change from R7 on (specs/repairs.md; the seeded 5x5 sample)
 MOTIVATING = {
     7: "0,0 1,0 1,2 1,3 2,0 2,4 3,2 3,3 4,0",
@@ -301,7 +361,14 @@ MOTIVATING = {
     9: "0,0 1,0 1,1 2,0 2,2 3,1 3,3 4,3 4,4",
     10: "0,1 0,3 1,0 1,3 2,0 3,0 3,2 3,4 4,3",
     11: "0,0 0,1 0,2 1,1 2,0 2,1 3,1 4,0 4,2",
+    12: "0,1 0,2 1,0 1,3 1,4 2,0 2,2 3,1 4,1",
 }
+
+
+@pytest.mark.parametrize("k", sorted(MOTIVATING))
+def test_every_motivating_configuration_verifies_with_every_change(k):
+    """A later change (R12 amends R8) keeps what the earlier ones repair."""
+    assert verdict(GatheringRepairedModel(), C(MOTIVATING[k])) == "verified"
 
 
 @pytest.mark.parametrize("k", sorted(MOTIVATING))
