@@ -304,7 +304,7 @@ def test_r12_r8_only_for_a_lone_mirror_breaker_in_i2_i3():
         .o...
         .o...       R8: (0,1) first.  Without (0,1) the rest is not symmetric in y = x
         ..o..       through (1,1) ((2,0) has no image on (0,2)), so (0,1) is not a pending
-        o3.oo       partner: R12 keeps the paragraph's order, the interior robot (1,3) moves.
+        o2.oo       partner: R12 keeps the paragraph's order, the interior robot (1,3) moves.
         ..o..
     (c) R8's own state (test_r8_...): without (1,0) the rest is symmetric in y = x and (0,1)
         is free, so (1,0) still goes first."""
@@ -312,7 +312,7 @@ def test_r12_r8_only_for_a_lone_mirror_breaker_in_i2_i3():
     eleven, twelve = (GatheringRepairedModel({"repairs": k}).plan(a) for k in (11, 12))
     assert eleven.rule == twelve.rule == "final-I1-sym-line"
     assert eleven.movers == {(1, 1): [[(2, 1)]]} and set(twelve.movers) == {(0, 0), (0, 2)}
-    b = Configuration({(1, 1): 3, (0, 1): 1, (1, 3): 1, (1, 4): 1, (2, 0): 1, (2, 2): 1, (3, 1): 1, (4, 1): 1})
+    b = Configuration({(1, 1): 2, (0, 1): 1, (1, 3): 1, (1, 4): 1, (2, 0): 1, (2, 2): 1, (3, 1): 1, (4, 1): 1})
     eleven, twelve = (GatheringRepairedModel({"repairs": k}).plan(b) for k in (11, 12))
     assert eleven.rule == twelve.rule == "final-I2"
     assert eleven.movers == {(0, 1): [[(1, 1)]]} and twelve.movers == {(1, 3): [[(1, 2)]]}
