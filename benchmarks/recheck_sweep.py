@@ -4,9 +4,10 @@ only the configurations whose recorded exploration fired one of those rules are 
 line; the new file has the old order.
 
     python benchmarks/recheck_sweep.py OLD.jsonl[.gz] --out NEW.jsonl[.gz] --model gathering-repaired \\
-        --change R11 [--workers 1] [--rerun FILE] [--report NEW.md --robots 9 --box 5]
+        --change R11 [--workers 1] [--rerun FILE] [--report NEW.md --robots 9 --box 5] [--took-note TEXT]
 
-``--change Rk``: the rules are those the change lists (``models.gathering_repaired.REPAIRS``).
+``--change Rk[,Rj...]``: the rules are those the changes list (``models.gathering_repaired.REPAIRS``;
+``"all"``: every rule of the model).
 Interrupted, it resumes from ``--rerun`` (default NEW + ``.rerun.jsonl.gz``); NEW and the
 report are written only once every line is re-run."""
 
@@ -31,13 +32,20 @@ def main(argv=None) -> int:
     ap.add_argument("--report")
     ap.add_argument("--robots", default="9")
     ap.add_argument("--box", type=int, default=5)
+    ap.add_argument("--took-note", default="", help="what the report adds about earlier (resumed) runs")
     a = ap.parse_args(argv)
     from models.gathering_repaired import REPAIRS
 
-    change = next((r for r in REPAIRS if r["id"] == a.change and "rules" in r), None)
-    if change is None:
-        print(f"Error: change {a.change} lists no rules", file=sys.stderr)
-        return 2
+    rules: list[str] = []
+    for cid in a.change.split(","):
+        change = next((r for r in REPAIRS if r["id"] == cid and "rules" in r), None)
+        if change is None:
+            print(f"Error: change {cid} lists no rules", file=sys.stderr)
+            return 2
+        # "all": the change can alter the plan of every rule (every exploration is re-run)
+        more = model_rules(a.model, {}) if change["rules"] == "all" else change["rules"]
+        rules += [r for r in more if r not in rules]
+    change = {"rules": rules}
     rerun = a.rerun or a.out + ".rerun.jsonl.gz"
     t0 = time.perf_counter()
     info = recheck(a.old, a.out, change["rules"], model=a.model, workers=a.workers, rerun=rerun)
@@ -50,10 +58,14 @@ def main(argv=None) -> int:
                        configurations=len(lines), wall_seconds=None)
         text = render_report(summary)
         head, _, rest = text.partition("\n\n")
-        note = (f"Incremental re-check after change {a.change} (`python benchmarks/recheck_sweep.py`): of the "
+        shown = ", ".join("`%s`" % r for r in change["rules"]) if len(change["rules"]) <= 8 else \
+            f"the {len(change['rules'])} rules the change(s) list"
+        took = f" This run took {info['wall_seconds']} s with {a.workers} worker(s)" + \
+            (f"; {a.took_note}" if a.took_note else "") + "."
+        note = (f"Incremental re-check after change(s) {a.change} (`python benchmarks/recheck_sweep.py`): of the "
                 f"{info['lines']} configurations, the {info['rerun']} whose committed exploration fired one of "
-                f"{', '.join('`%s`' % r for r in change['rules'])} were re-run with the current model; the others "
-                f"keep their line, since their explorations are unchanged. Verdicts changed: "
+                f"{shown} were re-run with the current model; the others "
+                f"keep their line, since their explorations are unchanged.{took} Verdicts changed: "
                 f"{info['changed'] or 'none'}.")
         with open(a.report, "w") as fh:
             fh.write(head + "\n\n" + note + "\n\n" + rest)

@@ -90,11 +90,18 @@ def contested_step(ctx: Ctx, v: Node, w: Node, t: Node) -> int:
     """Change R10 (the step rule, "moves towards the target"): 1 if the free node w lies on a
     shortest path from another robot u (not on t) to t, so that u, on this look or on an
     earlier one, may be moving through w; such a step comes after an uncontested one.  The
-    target itself is never contested."""
+    target itself is never contested.  Change R13: between two contested steps, the one whose
+    nearest rival is farther comes first (the key is a pair: contested, minus that distance)."""
     if ctx.opts["repairs"] < 10 or w == t or w in ctx.occupied:
-        return 0
+        return (0, 0)
     dw = manhattan(w, t)
-    return int(any(u != v and u != t and manhattan(u, w) + dw == manhattan(u, t) for u in ctx.nodes))
+    rivals = [u for u in ctx.nodes if u != v and u != t and manhattan(u, w) + dw == manhattan(u, t)]
+    if not rivals:
+        return (0, 0)
+    if ctx.opts["repairs"] < 13:
+        return (1, 0)
+    # change R13: between two contested steps, the one whose nearest rival is farther
+    return (1, -min(manhattan(u, w) for u in rivals))
 
 
 def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
@@ -105,9 +112,23 @@ def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
     (``i1_sym_rank=target``); otherwise the ranking of the option in force.  Only the rules
     :data:`R11_RULES` call it."""
     rank = i1_line_rank(ctx, m, final)
-    if ctx.opts["repairs"] < 11 or ctx.opts["i1_sym_rank"] != "target" or not square_orbit_left(ctx, m):
+    if ctx.opts["repairs"] < 11 or ctx.opts["i1_sym_rank"] != "target":
         return rank
-    return lambda v: (ctx.on_axis(v), manhattan(v, m), ctx.view(v))
+    if square_orbit_left(ctx, m):
+        return lambda v: (ctx.on_axis(v), manhattan(v, m), ctx.view(v))
+    if ctx.opts["repairs"] >= 13 and final:
+        # change R13: among the robots closest to m, the paper's order (pairs off l by distance
+        # to l, robots on l last), and no pair whose departure leaves a square orbit first
+        return lambda v: (manhattan(v, m), leaves_square_orbit(ctx, v, m), ctx.on_axis(v),
+                          ctx.dist_to_axis(v), ctx.view(v))
+    return rank
+
+
+def leaves_square_orbit(ctx: Ctx, v: Node, m: Node) -> bool:
+    """Whether, once v and its mirror image have left, exactly four robots are left off m and
+    the half-turn about m maps them onto themselves (the state of :func:`square_orbit_left`)."""
+    left = {u for u in ctx.nodes if u != m} - {v, ctx.axis(v)}
+    return len(left) == 4 and {(2 * m[0] - x, 2 * m[1] - y) for x, y in left} == left
 
 
 def square_orbit_left(ctx: Ctx, m: Node) -> bool:
@@ -200,7 +221,23 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
             pool = near
     if all(blocked(ctx, v, t) for v in pool):
         pool = [v for v in ctx.nodes if v != t]
+    if ctx.opts["repairs"] >= 13 and ctx.symmetry == "asymmetric" and algorithm_class(ctx.R) == "I1":
+        # change R13: among the closest, a robot that may be the pending partner of a pair first
+        base = rank
+        rank = lambda v: (manhattan(v, t), not lone_pending_robot(ctx, v, t)) + tuple(base(v))  # noqa: E731
     return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+
+
+def lone_pending_robot(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R13 (the asymmetric I1 finalisation): whether v may be the pending robot of a
+    mirror pair whose other robot has joined t: v alone breaks a mirror symmetry through t
+    (:func:`lone_mirror_breaker`), and none of its steps towards t lies on a shortest path of
+    another robot as far from t as v (a robot that may be moving too)."""
+    if not lone_mirror_breaker(ctx, v, t):
+        return False
+    d = manhattan(v, t)
+    return not any(u != v and u != t and manhattan(u, t) == d and manhattan(u, w) + manhattan(w, t) == d
+                   for w in steps_towards(v, t) if w != t for u in ctx.nodes)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -252,6 +289,14 @@ REPAIRS: list[dict] = [
                "that alone breaks a mirror symmetry through it (the pending partner of a pair)",
      # the rules whose plans go through final_select (every finalisation that selects robots)
      "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+    {"id": "R13", "hook": ("step_contest", contested_step),
+     "also": [("i1_sym_rank", line_robots_last), ("final_select", free_step_final)],
+     "paragraph": "moving towards the target (amends R10), and the I1 finalisation (amends R1/R11)",
+     "change": "between two contested steps, the one whose nearest rival is farther; in the symmetric I1 "
+               "finalisation, ties at one distance from m in the paper's order, no pair that leaves a square "
+               "orbit first; in the asymmetric one, among the closest, the robot that may be a pair's pending partner",
+     # the step rule serves every rule that moves a robot: every exploration is re-run
+     "rules": "all"},
 ]
 
 
