@@ -344,6 +344,35 @@ def test_r12_alters_only_the_plans_of_its_rules():
     assert differ > 0
 
 
+def test_r13_three_rules_on_states_of_its_motivating_configuration():
+    """States met while exploring R13's motivating configuration (multiplicity drawn 2):
+    (a) asymmetric I1 finalisation, (0,1) moves towards (1,2); both its steps are contested:
+        o....
+        ...o.       (1,1) lies on the shortest paths of (2,1) and (0,0), the nearest one step
+        .2...       away; (0,2) on those of (0,0) and (0,4), both two steps away.
+        o.o..       R1-R12 (view): (1,1); R13: (0,2) first.
+        o....
+    (b) symmetric in y = 2, every robot at distance 3 from m = (1,2): R1-R12 take the pair
+        (0,0), (0,4) by view; R13 the pair closer to l, (3,1), (3,3) (the paper's order).
+    (c) asymmetric, m = (2,1): (1,2) and (4,1) at distance 2; without (4,1) the rest is
+        symmetric in x + y = 3 through m and (4,1)'s image (2,-1) is free, and no robot as far as
+        (4,1) has (3,1) on a shortest path: (4,1) may be a pair's pending partner, so R13 takes
+        it, R1-R12 take (1,2) by view."""
+    twelve, thirteen = GatheringRepairedModel({"repairs": 12}), GatheringRepairedModel({"repairs": 13})
+    a = Configuration({(1, 2): 2, (0, 0): 1, (0, 1): 1, (0, 4): 1, (2, 1): 1, (3, 3): 1})
+    p, q = twelve.plan(a), thirteen.plan(a)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(0, 1): [[(1, 1)], [(0, 2)]]} and q.movers == {(0, 1): [[(0, 2)], [(1, 1)]]}
+    b = Configuration({(1, 2): 2, (0, 0): 1, (0, 4): 1, (3, 1): 1, (3, 3): 1})
+    p, q = twelve.plan(b), thirteen.plan(b)
+    assert p.rule == q.rule == "final-I1-sym-line"
+    assert set(p.movers) == {(0, 0), (0, 4)} and set(q.movers) == {(3, 1), (3, 3)}
+    c = Configuration({(2, 1): 2, (0, 0): 1, (1, 2): 1, (3, 3): 1, (4, 1): 1})
+    p, q = twelve.plan(c), thirteen.plan(c)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert set(p.movers) == {(1, 2)} and q.movers == {(4, 1): [[(3, 1)]]}
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -362,6 +391,7 @@ MOTIVATING = {
     10: "0,1 0,3 1,0 1,3 2,0 3,0 3,2 3,4 4,3",
     11: "0,0 0,1 0,2 1,1 2,0 2,1 3,1 4,0 4,2",
     12: "0,1 0,2 1,0 1,3 1,4 2,0 2,2 3,1 4,1",
+    13: "0,1 1,0 1,2 1,4 2,1 2,2 3,0 3,4 4,1",
 }
 
 
