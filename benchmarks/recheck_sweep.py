@@ -55,7 +55,7 @@ def main(argv=None) -> int:
         lines = list(read_done(a.out).values())
         summary = summarise(lines, model_rules(a.model, {}))
         summary.update(robots=a.robots, box=a.box, cls=None, scheduler="async", model=a.model, options={},
-                       configurations=len(lines), wall_seconds=None)
+                       configurations=len(lines), wall_seconds=info["wall_seconds"])
         text = render_report(summary)
         head, _, rest = text.partition("\n\n")
         shown = ", ".join("`%s`" % r for r in change["rules"]) if len(change["rules"]) <= 8 else \
