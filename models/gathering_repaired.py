@@ -22,6 +22,7 @@ one is ungatherable by any algorithm and is excluded from the claims about this 
 
 from __future__ import annotations
 
+from verifier.paper.classes import algorithm_class
 from verifier.paper.definitions import central_nodes, minmax_graph
 from verifier.paper.grid import Node, manhattan, neighbours
 
@@ -89,11 +90,18 @@ def contested_step(ctx: Ctx, v: Node, w: Node, t: Node) -> int:
     """Change R10 (the step rule, "moves towards the target"): 1 if the free node w lies on a
     shortest path from another robot u (not on t) to t, so that u, on this look or on an
     earlier one, may be moving through w; such a step comes after an uncontested one.  The
-    target itself is never contested."""
+    target itself is never contested.  Change R13: between two contested steps, the one whose
+    nearest rival is farther comes first (the key is a pair: contested, minus that distance)."""
     if ctx.opts["repairs"] < 10 or w == t or w in ctx.occupied:
-        return 0
+        return (0, 0)
     dw = manhattan(w, t)
-    return int(any(u != v and u != t and manhattan(u, w) + dw == manhattan(u, t) for u in ctx.nodes))
+    rivals = [u for u in ctx.nodes if u != v and u != t and manhattan(u, w) + dw == manhattan(u, t)]
+    if not rivals:
+        return (0, 0)
+    if ctx.opts["repairs"] < 13:
+        return (1, 0)
+    # change R13: between two contested steps, the one whose nearest rival is farther
+    return (1, -min(manhattan(u, w) for u in rivals))
 
 
 def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
@@ -104,9 +112,23 @@ def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
     (``i1_sym_rank=target``); otherwise the ranking of the option in force.  Only the rules
     :data:`R11_RULES` call it."""
     rank = i1_line_rank(ctx, m, final)
-    if ctx.opts["repairs"] < 11 or ctx.opts["i1_sym_rank"] != "target" or not square_orbit_left(ctx, m):
+    if ctx.opts["repairs"] < 11 or ctx.opts["i1_sym_rank"] != "target":
         return rank
-    return lambda v: (ctx.on_axis(v), manhattan(v, m), ctx.view(v))
+    if square_orbit_left(ctx, m):
+        return lambda v: (ctx.on_axis(v), manhattan(v, m), ctx.view(v))
+    if ctx.opts["repairs"] >= 13 and final:
+        # change R13: among the robots closest to m, the paper's order (pairs off l by distance
+        # to l, robots on l last), and no pair whose departure leaves a square orbit first
+        return lambda v: (manhattan(v, m), leaves_square_orbit(ctx, v, m), ctx.on_axis(v),
+                          ctx.dist_to_axis(v), ctx.view(v))
+    return rank
+
+
+def leaves_square_orbit(ctx: Ctx, v: Node, m: Node) -> bool:
+    """Whether, once v and its mirror image have left, exactly four robots are left off m and
+    the half-turn about m maps them onto themselves (the state of :func:`square_orbit_left`)."""
+    left = {u for u in ctx.nodes if u != m} - {v, ctx.axis(v)}
+    return len(left) == 4 and {(2 * m[0] - x, 2 * m[1] - y) for x, y in left} == left
 
 
 def square_orbit_left(ctx: Ctx, m: Node) -> bool:
@@ -150,6 +172,33 @@ def onto_candidate(ctx: Ctx, shape: str, how: str) -> Plan:
     return i3_no_target(ctx, shape, how)
 
 
+def pending_partners(ctx: Ctx, t: Node, near: list[Node]) -> list[Node]:
+    """Change R12 (amends R8, the I2 and I3 finalisation): of the robots next to the
+    multiplicity t, only those that may be the pending partner of a mirror pair stepping onto
+    t (R3's pair, one of which has arrived) go first: the configuration is of class I2 or I3
+    (R8's paragraph; in the I1 and I4 finalisations R8 no longer applies), and v is the only
+    robot breaking a mirror symmetry through t (:func:`lone_mirror_breaker`).  Otherwise
+    nobody is ahead of the paragraph's own order."""
+    if algorithm_class(ctx.R) not in ("I2", "I3"):
+        return []
+    return [v for v in near if lone_mirror_breaker(ctx, v, t)]
+
+
+def lone_mirror_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Whether a reflection in the vertical, horizontal or a diagonal line through t maps the
+    robots' nodes other than v onto themselves and v onto a free node: v is then the one robot
+    that breaks that symmetry, as the pending partner of a mirror pair is once the other robot
+    of the pair has joined t."""
+    rest = set(ctx.nodes) - {v}
+    tx, ty = t
+    for f in (lambda x, y: (2 * tx - x, y), lambda x, y: (x, 2 * ty - y),
+              lambda x, y: (tx + y - ty, ty + x - tx), lambda x, y: (tx - y + ty, ty - x + tx)):
+        image = f(*v)
+        if image != v and image not in rest and all(f(*u) in rest for u in rest):
+            return True
+    return False
+
+
 def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
     """Whether every step of v towards t lands on a robot other than on t."""
     return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
@@ -166,11 +215,29 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     if ctx.opts["repairs"] >= 8:
         # change R8: the robots next to the multiplicity step onto it before the paragraph's pool
         near = [v for v in ctx.nodes if manhattan(v, t) == 1]
+        if ctx.opts["repairs"] >= 12:
+            near = pending_partners(ctx, t, near)
         if near:
             pool = near
     if all(blocked(ctx, v, t) for v in pool):
         pool = [v for v in ctx.nodes if v != t]
+    if ctx.opts["repairs"] >= 13 and ctx.symmetry == "asymmetric" and algorithm_class(ctx.R) == "I1":
+        # change R13: among the closest, a robot that may be the pending partner of a pair first
+        base = rank
+        rank = lambda v: (manhattan(v, t), not lone_pending_robot(ctx, v, t)) + tuple(base(v))  # noqa: E731
     return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+
+
+def lone_pending_robot(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R13 (the asymmetric I1 finalisation): whether v may be the pending robot of a
+    mirror pair whose other robot has joined t: v alone breaks a mirror symmetry through t
+    (:func:`lone_mirror_breaker`), and none of its steps towards t lies on a shortest path of
+    another robot as far from t as v (a robot that may be moving too)."""
+    if not lone_mirror_breaker(ctx, v, t):
+        return False
+    d = manhattan(v, t)
+    return not any(u != v and u != t and manhattan(u, t) == d and manhattan(u, w) + manhattan(w, t) == d
+                   for w in steps_towards(v, t) if w != t for u in ctx.nodes)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -216,6 +283,20 @@ REPAIRS: list[dict] = [
      # the only rules whose plans the change can alter (R11_RULES; the incremental re-check of a
      # committed sweep re-runs only the configurations whose exploration fired one of them)
      "rules": ["I1-sym-HV", "I1-sym-diagonal", "final-I1-sym-line"]},
+    {"id": "R12", "hook": ("final_select", free_step_final),
+     "paragraph": "I2 and I3, finalisation: a robot next to the multiplicity steps onto it first (amends R8)",
+     "change": "R8 applies only in the I2 and I3 finalisations, and only to a robot next to the multiplicity "
+               "that alone breaks a mirror symmetry through it (the pending partner of a pair)",
+     # the rules whose plans go through final_select (every finalisation that selects robots)
+     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+    {"id": "R13", "hook": ("step_contest", contested_step),
+     "also": [("i1_sym_rank", line_robots_last), ("final_select", free_step_final)],
+     "paragraph": "moving towards the target (amends R10), and the I1 finalisation (amends R1/R11)",
+     "change": "between two contested steps, the one whose nearest rival is farther; in the symmetric I1 "
+               "finalisation, ties at one distance from m in the paper's order, no pair that leaves a square "
+               "orbit first; in the asymmetric one, among the closest, the robot that may be a pair's pending partner",
+     # the step rule serves every rule that moves a robot: every exploration is re-run
+     "rules": "all"},
 ]
 
 
