@@ -33,8 +33,8 @@ import time
 from typing import Iterable
 
 from .select import DEFAULT_ENGINE, make_checker
-from .sweep import (_FORKED_CLAIMS, _WORKER, _by_property, _init_worker, config_key, enumerated_text,
-                    initial_configurations, open_text, robots_text, worker_init)
+from .sweep import (_FORKED_CLAIMS, _WORKER, _by_property, _init_worker, claim_counterexample, config_key,
+                    enumerated_text, initial_configurations, open_text, robots_text, worker_init)
 from ..paper.classes import configuration_class
 from ..paper.configuration import Configuration, parse_config
 
@@ -223,7 +223,6 @@ def claims_sweep_summary(claims: list, lines: list[dict], model: str, scheduler:
     from models.registry import load_model
 
     from .engine import Oracle
-    from .trace import build_trace, replay
 
     mobj = load_model(model, options)
     oracle = Oracle(mobj)
@@ -255,14 +254,7 @@ def claims_sweep_summary(claims: list, lines: list[dict], model: str, scheduler:
             bad = [v for v in res.violations if c.violated_by(v.property)]
             if not bad:
                 raise AssertionError(f"{c.id}: {refuting[0]['config']} refutes it in the pass but not alone")
-            props = {c.id: c.as_property()}
-            tr = build_trace(bad[0], R, mobj, scheduler, options, model, anchors=res.anchors, claim=c.id,
-                             oracle=oracle, claim_properties=props)
-            rr = replay(tr, mobj, props)
-            if not rr.confirmed:
-                raise AssertionError(f"{c.id}: the counterexample trace does not replay: {rr.reason}")
-            cx = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0].message, "trace": tr,
-                  "replay": rr.reason}
+            cx = claim_counterexample(c, R, bad[0], res.anchors, mobj, scheduler, options, model, oracle)
         if cx is not None:
             verdict = "counterexample"
         elif not mine:

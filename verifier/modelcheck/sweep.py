@@ -679,6 +679,23 @@ def check_algorithm_claim(claim, robots, box: int, scheduler: str = "async", mod
     }
 
 
+def claim_counterexample(claim, R: Configuration, violation, anchors, model, scheduler: str, options: dict,
+                         model_name: str, oracle) -> dict:
+    """The counterexample of an algorithm claim from a violation found while exploring R: its
+    shortest trace in C(0)'s coordinates, replayed (an ``AssertionError`` if the replay does not
+    confirm it: never reported unconfirmed)."""
+    from .trace import build_trace, replay
+
+    props = {claim.id: claim.as_property()}
+    tr = build_trace(violation, R, model, scheduler, options, model_name, anchors=anchors, claim=claim.id,
+                     oracle=oracle, claim_properties=props)
+    rr = replay(tr, model, props)
+    if not rr.confirmed:
+        raise AssertionError(f"{claim.id}: the counterexample trace does not replay: {rr.reason}")
+    return {"robots": [[x, y] for x, y in R.robots()], "message": violation.message, "trace": tr,
+            "replay": rr.reason}
+
+
 def check_algorithm_claims(claims: Iterable, robots, box: int, scheduler: str = "async",
                            model="gathering", options: dict | None = None, max_states: int = 200_000,
                            progress=None, engine: str = DEFAULT_ENGINE) -> dict[str, dict]:
@@ -690,8 +707,6 @@ def check_algorithm_claims(claims: Iterable, robots, box: int, scheduler: str = 
     in enumeration order, its shortest trace replayed).
     """
     from models.registry import load_model
-
-    from .trace import build_trace, replay
 
     claims = list(claims)
     options = dict(options or {})
@@ -726,14 +741,8 @@ def check_algorithm_claims(claims: Iterable, robots, box: int, scheduler: str = 
             a["seconds"] += dt
             bad = [v for v in res.violations if c.violated_by(v.property)]
             if bad:
-                props = {c.id: c.as_property()}
-                tr = build_trace(bad[0], R, mobj, scheduler, options, model_name, anchors=res.anchors, claim=c.id,
-                                 oracle=oracle, claim_properties=props)
-                rr = replay(tr, mobj, props)
-                if not rr.confirmed:
-                    raise AssertionError(f"{c.id}: the counterexample trace does not replay: {rr.reason}")
-                a["counterexample"] = {"robots": [[x, y] for x, y in R.robots()], "message": bad[0].message,
-                                       "trace": tr, "replay": rr.reason}
+                a["counterexample"] = claim_counterexample(c, R, bad[0], res.anchors, mobj, scheduler, options,
+                                                           model_name, oracle)
             elif not res.complete:
                 a["incomplete"] += 1
     out = {}

@@ -21,7 +21,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .results import ROOT, repo_path, write_trace_files
+from .results import ROOT, write_trace_files
 
 SOURCE = "committed sweep"
 
