@@ -33,8 +33,8 @@ import time
 from typing import Iterable
 
 from .select import DEFAULT_ENGINE, make_checker
-from .sweep import (_FORKED_CLAIMS, _WORKER, _by_property, _init_worker, claim_counterexample, config_key,
-                    enumerated_text, initial_configurations, open_text, robots_text, worker_init)
+from .sweep import (_FORKED_CLAIMS, _WORKER, _by_property, _init_worker, append_lines, claim_counterexample,
+                    config_key, enumerated_text, initial_configurations, open_text, robots_text, worker_init)
 from ..paper.classes import configuration_class
 from ..paper.configuration import Configuration, parse_config
 
@@ -143,20 +143,8 @@ def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = 
         _FORKED_CLAIMS.update({c.id: c for c in claims})
     t1 = time.perf_counter()
     if todo:
-        with open_text(out, "a") as fh:
-            results = ex.map(f"{__name__}:check_claims_batch", init, batches(todo, ex.batch_size(len(todo))))
-            try:
-                for _, result in results:
-                    for line in result:
-                        if line["config"] in lines:
-                            continue
-                        fh.write(json.dumps(line, sort_keys=True) + "\n")
-                        fh.flush()
-                        lines[line["config"]] = line
-                        if advance:
-                            advance(line)
-            finally:
-                results.close()
+        append_lines(out, ex.map(f"{__name__}:check_claims_batch", init, batches(todo, ex.batch_size(len(todo)))),
+                     lines, advance)
     wall = time.perf_counter() - t1
     ordered = [lines[k] for k in (config_key(R) for R in configs) if k in lines]
     whole = limit is None and len(ordered) == len(configs)

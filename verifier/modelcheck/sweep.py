@@ -772,6 +772,26 @@ def check_algorithm_claims(claims: Iterable, robots, box: int, scheduler: str = 
 # ---------------------------------------------------------------------------------------
 # Re-checking a committed sweep after a change that alters only some rules' plans
 # ---------------------------------------------------------------------------------------
+def append_lines(path: str, results, done: dict, advance=None) -> None:
+    """Append the lines an executor's ``results`` yield to the file ``path``, each flushed as it
+    comes (an interrupted run keeps them) and each configuration once (``done``, by key, is
+    updated); closing ``results`` at the end cancels what is still in flight."""
+    try:
+        with open_text(path, "a") as fh:
+            for _, result in results:
+                for line in result:
+                    line.pop("traces", None)
+                    if line["config"] in done:
+                        continue
+                    fh.write(json.dumps(line, sort_keys=True) + "\n")
+                    fh.flush()
+                    done[line["config"]] = line
+                    if advance:
+                        advance(line)
+    finally:
+        results.close()
+
+
 def needs_recheck(line: dict, changed_rules) -> bool:
     """Whether a committed sweep line must be re-run after a change of the model whose plans
     differ from the old ones only on configurations whose *old* plan has a rule in
@@ -842,20 +862,7 @@ def recheck(old: str, out: str, changed_rules, model: str = "gathering", options
         results = ex.map(f"{__name__}:check_batch",
                          worker_init(model, options, scheduler, max_states, engine=engine, traces="none"),
                          batches(keys, ex.batch_size(len(keys))))
-        try:
-            with open_text(rerun, "a") as fh:
-                for _, result in results:
-                    for line in result:
-                        line.pop("traces", None)
-                        if line["config"] in done:
-                            continue
-                        fh.write(json.dumps(line, sort_keys=True) + "\n")
-                        fh.flush()
-                        done[line["config"]] = line
-                        if advance:
-                            advance(line)
-        finally:
-            results.close()
+        append_lines(rerun, results, done, advance)
     info = {"lines": len(old_lines), "rerun": len(todo_keys), "done": sum(1 for k in todo_keys if k in done)}
     info["complete"] = info["done"] == info["rerun"]
     if info["complete"]:
