@@ -51,7 +51,9 @@ def check_suite_rows(out: str, results: Path) -> None:
     assert ESC not in out and "━" not in out
     records = json.loads((results / "claims.json").read_text())["records"]
     rows = [m.groups() for m in map(ROW.match, out.splitlines()) if m]
-    assert [(i.strip(), v, meth) for i, v, _, meth in rows] == [(r["id"], r["verdict"], r["method"]) for r in records]
+    # the method, then (after "; ") the runs at larger bounds and the liveness part, if any
+    assert [(i.strip(), v, meth.split("; ")[0]) for i, v, _, meth in rows] == \
+        [(r["id"], r["verdict"], r["method"]) for r in records]
     assert max(len(line) for line in out.splitlines()) > 80  # long rows stay whole
 
 

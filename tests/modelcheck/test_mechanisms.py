@@ -76,8 +76,10 @@ def _line(config, verdict="violation", violations=None):
 
 def test_the_square_under_the_repaired_model_passes_through_its_end_state():
     """specs/repairs.md, 'What resists: the 3x3 square': every trace ends after the four
-    corners are left around the multiplicity on the centre."""
-    with mechanisms.checker_worker("gathering-repaired"):
+    corners are left around the multiplicity on the centre.  That is the mechanism under
+    R1-R11 (``repairs=11``), where it was analysed; R13 changes the square's executions (its
+    shortest dead end under R1-R13 is another one, with a multiplicity next to the centre)."""
+    with mechanisms.checker_worker("gathering-repaired", {"repairs": 11}):
         rec = mechanisms.recheck(_line(SQUARE, violations={"gathering": ["dead-end"]}))
     assert "mismatch" not in rec
     assert rec["dead_end"]["orbit_entry"]["shape"] == shape(SQUARE_END)

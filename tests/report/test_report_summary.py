@@ -260,7 +260,8 @@ def test_the_committed_report_agrees_with_its_commands():
     checked = set()
     for rec in recs:
         for x in failures(rec):
-            if not x.get("command") or "committed run" in x["bound"] or x["command"] in checked:
+            if (not x.get("command") or "committed run" in x["bound"] or "committed sweep" in x["bound"]
+                    or x["command"] in checked):  # a run at a larger bound is re-read, not re-run here
                 continue
             checked.add(x["command"])
             got = printed_robots(x["command"], fresh_process="--method smt" in x["command"], part=x["what"])
