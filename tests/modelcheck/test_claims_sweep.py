@@ -3,16 +3,17 @@ resumable check of the algorithm claims agrees with the claims checked one pass 
 
 import gzip
 import json
+import shlex
 
 import pytest
 from click.testing import CliRunner
 
 from verifier.cli import main
 from verifier.cli.lemmas import selected_claims
-from verifier.modelcheck.claims_sweep import claim_outcome, claims_sweep
+from verifier.modelcheck.claims_sweep import claim_outcome, claims_sweep, render_claims_sweep
 from verifier.modelcheck.engine import Violation
 from verifier.modelcheck.sweep import check_algorithm_claims
-from verifier.report.lemma_sweeps import reread_sweep_run, write_lemma_sweep
+from verifier.report.lemma_sweeps import RUN_DEFAULT_MAX_STATES, reproduce_command, reread_sweep_run, write_lemma_sweep
 from verifier.report.suite import load_extra_runs, reread_extra_run
 
 # The I3 claims: 50 of the 1415 nine-robot configurations of the 4x4 box, a few seconds.
@@ -130,8 +131,14 @@ def test_verify_all_reads_the_committed_pass_back(box4, tmp_path):
     cx = _reread(_run(path))
     assert cx["verdict"] == "counterexample" and cx["source"] == "committed sweep"
     assert cx["counterexample_robots"] == summary["claims_results"]["lemma 37"]["counterexample"]["robots"]
+    # the counterexample alone: one `verify run`, which finds the same violation of the claim
+    pairs = " ".join(f"{x},{y}" for x, y in cx["counterexample_robots"])
+    assert cx["reproduce"] == f"verify run '{pairs}' --claim 'lemma 37'"
+    assert data_bound(path) == 200000
+    res = CliRunner().invoke(main, shlex.split(cx["reproduce"])[1:] + ["--no-show-trace"])
+    assert "violation of lemma 37" in res.output, res.output
     held = _reread(_run(path, claim="lemma 35"))
-    assert held["verdict"] == "holds" and "not re-run" in held["reason"]
+    assert held["verdict"] == "holds" and "not re-run" in held["reason"] and "reproduce" not in held
     assert _reread(_run(path, box=5))["verdict"] == "unknown"
     # a trace that no longer replays gives no verdict
     data = json.loads(path.read_text())
@@ -141,6 +148,24 @@ def test_verify_all_reads_the_committed_pass_back(box4, tmp_path):
     with open(trace_file, "w") as fh:
         json.dump(trace, fh)
     assert _reread(_run(path))["verdict"] == "unknown"
+
+
+def data_bound(path):
+    """The bound the summary at ``path`` records for lemma 37's counterexample."""
+    return json.loads(path.read_text())["claims"]["lemma 37"]["counterexample_max_states"]
+
+
+def test_the_reproduce_command_carries_the_model_options_scheduler_and_a_larger_bound():
+    entry = {"robots": [[0, 0], [1, 2]], "counterexample_max_states": 1000000}
+    data = {"model": "gathering-repaired", "options": {"repairs": 11}, "scheduler": "ssync", "max_states": 200000}
+    assert reproduce_command("lemma 30", entry, data) == ("verify run '0,0 1,2' --claim 'lemma 30' --model "
+                                                          "gathering-repaired --option repairs=11 --scheduler ssync "
+                                                          "--max-states 1000000")
+    assert reproduce_command("theorem 3", {"robots": [[0, 0]]}, {"max_states": 200000}) == \
+        "verify run '0,0' --claim 'theorem 3'"
+    # the bound left out is verify run's own default
+    default = next(p.default for p in main.commands["run"].params if p.name == "max_states")
+    assert default == RUN_DEFAULT_MAX_STATES
 
 
 def test_bounds_entries_of_a_sweep_need_no_trace_file(tmp_path):
@@ -243,5 +268,11 @@ def test_summarise_only_reads_the_file_and_checks_nothing(box4, tmp_path):
     assert again["resumed"] == 1415
     assert {c: r["verdict"] for c, r in again["claims_results"].items()} == \
         {c: r["verdict"] for c, r in full["claims_results"].items()}
+    # its report tells the lines' exploration time (the sum of their seconds), not its own 0 s
+    spent = sum(json.loads(ln).get("seconds", 0.0) for ln in before.decode().splitlines()[1:])
+    assert again["exploration_seconds"] == pytest.approx(spent, abs=0.1) and spent > 0
+    text = render_claims_sweep(again, "verify lemmas ...")
+    assert "Summarised from the 1415 lines of the file" in text and "Wall time of this run" not in text
+    assert "Wall time of this run" in render_claims_sweep(full, "verify lemmas ...")
     with pytest.raises(ValueError, match="no such file"):
         claims_sweep(_claims(), 9, 4, str(tmp_path / "none.jsonl"), summarise_only=True)

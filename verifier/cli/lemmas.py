@@ -126,5 +126,6 @@ def lemmas_cmd(robots, box, names, scheduler, model_name, workers, cluster, max_
     bad = [row["claim"] for row in (rec.get("agreement") or {}).get("rows", []) if not row["agree"]]
     if bad:
         raise CheckerBug(f"the pass and {compare_sweep} disagree on {', '.join(bad)}")
-    click.echo(f"{summary['checked']} of {summary['configurations']} configurations, wall {summary['wall_seconds']} s; "
+    click.echo(f"{summary['checked']} of {summary['configurations']} configurations, wall {summary['wall_seconds']} s "
+               f"(explorations {summary['exploration_seconds']} s); "
                f"lines in {out}, summary in {summary_path}")

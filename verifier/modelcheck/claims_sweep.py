@@ -152,6 +152,8 @@ def claims_sweep(claims: Iterable, robots, box: int, out: str, scheduler: str = 
                                    retry_states=retry_states)
     summary.update(header, out=out, configurations=len(configs), resumed=len(done),
                    enumeration_seconds=round(t1 - t0, 3), wall_seconds=round(wall, 3),
+                   exploration_seconds=round(sum(ln.get("seconds", 0.0) for ln in ordered), 1),
+                   summarise_only=summarise_only,
                    executor=ex.label, partial=limit is not None, enumerated=enumerated_text(None))
     return summary
 
@@ -243,6 +245,7 @@ def claims_sweep_summary(claims: list, lines: list[dict], model: str, scheduler:
             if not bad:
                 raise AssertionError(f"{c.id}: {refuting[0]['config']} refutes it in the pass but not alone")
             cx = claim_counterexample(c, R, bad[0], res.anchors, mobj, scheduler, options, model, oracle)
+            cx["max_states"] = bound_of.get(refuting[0]["config"], max_states)  # the bound it was found with
         if cx is not None:
             verdict = "counterexample"
         elif not mine:
@@ -268,8 +271,7 @@ def render_claims_sweep(summary: dict, command: str, traces: dict | None = None)
              f"Model `{s['model']}` ({opts}), {s['scheduler']}, {s['robots']} robots, box {s['box']}: "
              f"{s['checked']} of {s['configurations']} initial configurations checked"
              + (" (partial)" if s.get("partial") or s["checked"] < s["configurations"] else "")
-             + f", at most {s['max_states']} states each, engine {s['engine']}. Wall time of this run "
-             f"{s['wall_seconds']:.0f} s ({s['resumed']} lines resumed from the file).", "",
+             + f", at most {s['max_states']} states each, engine {s['engine']}. " + _time_sentence(s), "",
              "Each initial configuration is explored once with the properties of every claim whose hypothesis it "
              "meets; a counterexample is the first refuting configuration in enumeration order, explored again "
              "with its claim alone, its shortest trace replayed.", "",
@@ -292,13 +294,27 @@ def render_claims_sweep(summary: dict, command: str, traces: dict | None = None)
     return "\n".join(lines).rstrip() + "\n"
 
 
+def _time_sentence(s: dict) -> str:
+    """How long the pass took, as the lines and this run can tell: a ``--summarise-only`` run
+    explores nothing, so its own wall time says nothing of the pass; the lines' seconds (each
+    configuration's exploration, on whichever worker ran it) add up to the pass's CPU."""
+    spent = s.get("exploration_seconds")
+    lines_part = (f"The lines' explorations took {spent:.0f} s in all (the sum of their seconds: CPU on the "
+                  f"workers, not wall time)." if spent is not None else "")
+    if s.get("summarise_only"):
+        return f"Summarised from the {s['resumed']} lines of the file (`--summarise-only`). " + lines_part
+    return (f"Wall time of this run {s['wall_seconds']:.0f} s ({s['resumed']} lines resumed from the file). "
+            + lines_part).rstrip()
+
+
 def summary_record(summary: dict, traces: dict, command: str) -> dict:
     """The JSON summary committed beside the lines (what ``verify all`` re-reads): per claim its
     verdict and counts, and the file of its counterexample's trace."""
     keep = ("model", "options", "scheduler", "max_states", "robots", "box", "engine", "configurations", "checked",
-            "partial", "wall_seconds", "resumed", "out")
+            "partial", "wall_seconds", "exploration_seconds", "summarise_only", "resumed", "out")
     return {"command": command, **{k: summary.get(k) for k in keep},
             "claims": {cid: {k: v for k, v in r.items() if k != "counterexample"}
                        | ({"trace": traces[cid], "robots": r["counterexample"]["robots"],
-                           "message": r["counterexample"]["message"]} if cid in traces else {})
+                           "message": r["counterexample"]["message"],
+                           "counterexample_max_states": r["counterexample"].get("max_states")} if cid in traces else {})
                        for cid, r in summary["claims_results"].items()}}

@@ -24,6 +24,7 @@ from pathlib import Path
 from .results import ROOT, write_trace_files
 
 SOURCE = "committed sweep"
+RUN_DEFAULT_MAX_STATES = 200_000  # the default of `verify run --max-states` (verifier/cli/run.py; a test checks it)
 
 
 def write_lemma_sweep(summary: dict, command: str, json_path: str, md_path: str | None = None,
@@ -56,6 +57,24 @@ def write_lemma_sweep(summary: dict, command: str, json_path: str, md_path: str 
     return rec
 
 
+def reproduce_command(cid: str, entry: dict, data: dict) -> str:
+    """The command that checks one counterexample of a pass on its own: ``verify run`` of the
+    initial configuration with the claim, under the pass's model, options and scheduler and the
+    state bound its counterexample was found with (``counterexample_max_states`` of the claim's
+    entry, else the pass's).  Seconds to a minute, where re-running the pass takes an hour."""
+    pairs = " ".join(f"{x},{y}" for x, y in entry["robots"])
+    parts = [f"verify run '{pairs}' --claim '{cid}'"]
+    if data.get("model", "gathering") != "gathering":
+        parts.append(f"--model {data['model']}")
+    parts += [f"--option {k}={v}" for k, v in sorted((data.get("options") or {}).items())]
+    if data.get("scheduler", "async") != "async":
+        parts.append(f"--scheduler {data['scheduler']}")
+    bound = entry.get("counterexample_max_states") or data.get("max_states")
+    if bound and bound != RUN_DEFAULT_MAX_STATES:
+        parts.append(f"--max-states {bound}")
+    return " ".join(parts)
+
+
 def reread_sweep_run(run: dict, reread_trace) -> dict:
     """The verdict at the bound of an extra run ``sweep = FILE`` (see the module docstring);
     ``reread_trace(run)`` re-checks a committed trace (``verify all`` passes
@@ -76,7 +95,10 @@ def reread_sweep_run(run: dict, reread_trace) -> dict:
                           f"{data.get('model')} under {data.get('scheduler')}, not the run's bound"}
     if entry["verdict"] == "counterexample":
         rec = reread_trace({k: v for k, v in run.items() if k != "sweep"} | {"file": entry["trace"]})
-        return {**rec, "source": SOURCE, "sweep": run["sweep"]}
+        out = {**rec, "source": SOURCE, "sweep": run["sweep"]}
+        if rec.get("verdict") == "counterexample":
+            out["reproduce"] = reproduce_command(cid, entry, data)
+        return out
     counts = (f"read from {run['sweep']}, not re-run: {entry['matching']} initial configurations meet the "
               f"hypothesis, {entry['states']} states, at most {data.get('max_states')} each"
               + (f", {entry['incomplete']} past it" if entry.get("incomplete") else "")

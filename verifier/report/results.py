@@ -282,7 +282,7 @@ def failures(rec: dict) -> list[dict]:
             out.append({"what": rec["id"], "bound": f"{_bound_text(x)} ({x.get('method')}, {x.get('source') or 'committed run'}; "
                                                     f"{rec['verdict']} at the profile's {_bound_text(rec)})",
                         "robots": x.get("counterexample_robots"), "fails": x.get("fails") or [],
-                        "command": x["command"], "trace": x.get("file") if algo else None})
+                        "command": x.get("reproduce") or x["command"], "trace": x.get("file") if algo else None})
     b = rec.get("beside") or {}
     if b.get("verdict") == "counterexample":
         out.append({"what": f"{rec['id']}, its liveness part ({b['property']})",
@@ -363,6 +363,8 @@ def _block(r: dict, findings: dict[str, str], report_dir: Path | None = None) ->
         if x["verdict"] == "counterexample" and x.get("file"):
             text += (f", from `{_pairs(x['counterexample_robots'])}`: {x.get('message')}; the trace "
                      f"[{_rel(x['file'])}]({_rel(x['file'])}) replays ({x.get('replay')})")
+            if x.get("reproduce"):
+                text += f"; this configuration alone: `{x['reproduce']}`"
         elif x["verdict"] == "counterexample":
             text += f", from `{_pairs(x['counterexample_robots'])}`: {x.get('message')} ({x.get('reason')})"
         else:
