@@ -83,6 +83,12 @@ class AlgorithmClaim:
     liveness: tuple = ()  # checker properties checked beside the claim on its configurations (see the docstring)
     cls: str | None = None  # the class of C(0) the hypothesis asks for (I1-I4), None for several; the sweep enumerates only it
 
+    @property
+    def only_builtin(self) -> bool:
+        """Is the claim made of checker properties alone (``builtin``), with no state property of
+        its own (its ``check`` never fires)?  Theorem 3 and the liveness parts are."""
+        return bool(self.builtin) and self.check is _never
+
     def violated_by(self, prop: str) -> bool:
         """Does a violation of checker property ``prop`` refute this claim?"""
         return prop == self.id or prop in self.builtin

@@ -116,7 +116,7 @@ def sweep_properties(claim) -> tuple:
     (``specs.claims_algorithm.never_in_U`` calls it).  Empty for the other claims."""
     if claim.id == "lemma 41":
         return ("never-U",)
-    if claim.builtin and claim.check.__name__ == "_never":
+    if claim.only_builtin:
         return tuple(claim.builtin)
     return ()
 
