@@ -282,6 +282,32 @@ def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
                  for g in anchor)
 
 
+def _counter_ref_key(key: tuple, C2: int) -> tuple:
+    """The reference key (with travel counters) of a key of :meth:`FastChecker._counter_search`."""
+    out = []
+    for q in key[0]:
+        pos, rest = divmod(q, 9 * C2)
+        x, y = divmod(pos, W)
+        dr, low = divmod(rest, C2)
+        dx, dy = DIRS[dr]
+        out.append((x, y, dx, dy, low >> 1, low & 1))
+    return (tuple(out), key[1])
+
+
+class _CounterKeys:
+    """The keys of :meth:`FastChecker._counter_search` seen as the reference's (decoded on access)."""
+
+    def __init__(self, keys: list, C2: int):
+        self.keys = keys
+        self.C2 = C2
+
+    def __getitem__(self, i):
+        return _counter_ref_key(self.keys[i], self.C2)
+
+    def __len__(self):
+        return len(self.keys)
+
+
 class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
@@ -841,7 +867,16 @@ class FastChecker(Checker):
 
     def _optimality_trace(self, initial, anchors, k) -> Violation | None:
         """The reference's search (states with travel counters), stopped at the first state
-        in which a robot has travelled more than k edges: a shortest violating trace."""
+        in which a robot has travelled more than k edges: a shortest violating trace.
+
+        Under ASYNC it runs on integer records with the counter inside
+        (:func:`_counter_search`); the other schedulers use the reference's own search."""
+        if self.scheduler == "async":
+            return self._counter_search(initial, anchors, k)
+        return self._reference_counter_search(initial, anchors, k)
+
+    def _reference_counter_search(self, initial, anchors, k) -> Violation | None:
+        """:meth:`_optimality_trace` through the reference's own transitions and canonical form."""
         tr = Transitions(self.oracle, self.scheduler, k + 1)
         start = canonical(initial_records(initial), anchors)
         ids = {start: 0}
@@ -863,6 +898,88 @@ class FastChecker(Checker):
                     ids[nk] = len(keys)
                     keys.append(nk)
                     parent.append((sid, event))
+            sid += 1
+        return None
+
+    def _counter_search(self, initial, anchors, k) -> Violation | None:
+        """The reference's ASYNC search with travel counters, step for step, on records coded
+        ``(pos * 9 + dir) * C2 + counter * 2`` (``C2 = 2 (k + 2)``, bit 0): the order of the
+        codes is the order of the reference's record tuples ``(x, y, dx, dy, moves, 0)`` (the
+        counter lies in 0..k+1), so a sorted tuple of codes decodes to the reference's
+        canonical key, successors come in the reference's order (records in key order, equal
+        ones once, a Move, or the non-null Look options in frame order) and the canonical form
+        takes the least image among the same candidate symmetries (those giving the least
+        positions, :meth:`ConfigInfo.fixed_entry` / :meth:`ConfigInfo.move_entry`).  The same
+        states are numbered in the same order, so the first state with a counter above k and
+        its breadth-first path are the reference's."""
+        C2 = 2 * (k + 2)
+        M9 = 9 * C2
+        cap = k + 1
+        cache = self.cache
+        max_states = self.max_states
+        start18, _ = canonicalise([(x, y, IDLE, 0) for x, y, *_ in initial_records(initial)], anchors)
+        start = (tuple((r // 18) * M9 + ((r >> 1) % 9) * C2 for r in start18[0]), start18[1])
+        ids = {start: 0}
+        keys = [start]
+        parent: list = [None]
+        sid = 0
+        while sid < len(keys):
+            recs, anc = keys[sid]
+            for q in recs:
+                if (q % C2) >> 1 > k:
+                    key = _counter_ref_key(keys[sid], C2)
+                    r = next(r for r in key[0] if r[4] > k)
+                    return Violation("optimality", "state",
+                                     f"a robot on {(r[0], r[1])} has travelled more than k = {k} edges",
+                                     Checker._path(sid, _CounterKeys(keys, C2), parent), final_key=key,
+                                     counters=True)
+            ci = cache.config(tuple([q // M9 for q in recs]))
+            trivial = len(ci.stab) == 1
+            prev = None
+            for i in range(len(recs)):
+                q = recs[i]
+                if q == prev:
+                    continue  # identical records are interchangeable
+                prev = q
+                dr = (q // C2) % 9
+                pos = q // M9
+                rest = recs[:i] + recs[i + 1:]
+                if dr != IDLE:
+                    low = min((q % C2 >> 1) + 1, cap) * 2 + IDLE * C2  # idle, counter + 1, bit 0
+                    best = None
+                    for ent in ci.move_entry(pos, dr):
+                        posmap, dm = ent[0], ent[1]
+                        im = [posmap[p // M9] * M9 + dm[(p // C2) % 9] * C2 + p % C2 for p in rest]
+                        im.append(ent[2] * M9 + low)
+                        cand = (tuple(sorted(im)), _anchor_image(anc, ent[-1]) if anc else anc)
+                        if best is None or cand < best:
+                            best = cand
+                    succ = ((best, ("move", i)),)
+                else:
+                    succ = []
+                    for dc, f in ci.node(pos)[0]:
+                        nq = q + (dc - IDLE) * C2
+                        if trivial:
+                            im = list(rest)
+                            im.append(nq)
+                            best = (tuple(sorted(im)), anc)
+                        else:
+                            best = None
+                            for ent in ci.fixed_entry():
+                                posmap, dm = ent[0], ent[1]
+                                im = [posmap[p // M9] * M9 + dm[(p // C2) % 9] * C2 + p % C2 for p in rest]
+                                im.append(posmap[pos] * M9 + dm[dc] * C2 + nq % C2)
+                                cand = (tuple(sorted(im)), _anchor_image(anc, ent[-1]) if anc else anc)
+                                if best is None or cand < best:
+                                    best = cand
+                        succ.append((best, ("look", i, f)))
+                for nk, event in succ:
+                    if nk not in ids:
+                        if len(keys) >= max_states:
+                            continue
+                        ids[nk] = len(keys)
+                        keys.append(nk)
+                        parent.append((sid, event))
             sid += 1
         return None
 

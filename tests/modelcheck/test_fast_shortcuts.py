@@ -1,0 +1,57 @@
+"""The fast engine's shortcuts give what the searches they replace give (issue 10).
+
+* the ASYNC search with travel counters that rebuilds an optimality trace runs on integer
+  records (``FastChecker._counter_search``); it must number the same states in the same order
+  as the reference's search (``FastChecker._reference_counter_search``, the reference's
+  ``Transitions`` and ``canonical``), so the message, the path and the final state are equal.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from models.registry import load_model
+from verifier.modelcheck.engine import Oracle, initial_context
+from verifier.modelcheck.fast.checker import FastChecker
+from verifier.paper.configuration import parse_config
+
+MODEL = load_model("gathering", {})
+ORACLE = Oracle(MODEL)
+
+# nine-robot configurations that violate optimality (4x4 and 5x5 sweeps), one symmetric
+OPTIMALITY = [
+    "0,0 0,1 1,0 1,2 2,0 2,3 3,0 3,2 3,3",
+    "0,0 0,2 1,0 1,2 1,3 2,0 2,1 2,2 3,1",
+    "0,0 0,2 1,0 1,2 1,3 2,1 3,0 3,2 3,3",
+    "0,0 0,1 0,4 1,0 2,3 2,4 3,1 4,0 4,2",
+    "0,0 0,2 1,0 1,1 1,2 2,1 4,0 4,1 4,2",
+]
+
+
+def _anchor_sets(R):
+    robots = sorted(R.robots())
+    return [(), (tuple(robots[:2]),), (tuple(robots[:1]), tuple(robots[-3:]))]
+
+
+@pytest.mark.parametrize("config", OPTIMALITY)
+def test_counter_search_is_the_reference_search(config):
+    R = parse_config(config)
+    k = initial_context(R, "async", {}).k
+    for anchors in _anchor_sets(R):
+        ch = FastChecker(MODEL, "async", oracle=ORACLE, max_states=60_000)
+        a = ch._counter_search(R, anchors, k)
+        b = ch._reference_counter_search(R, anchors, k)
+        assert b is not None
+        assert (a.message, a.path, a.final_key, a.counters) == (b.message, b.path, b.final_key, b.counters)
+
+
+def test_counter_search_stops_at_the_state_bound_as_the_reference_does():
+    R = parse_config(OPTIMALITY[3])
+    k = initial_context(R, "async", {}).k
+    for bound in (40, 400, 4000):
+        ch = FastChecker(MODEL, "async", oracle=ORACLE, max_states=bound)
+        a = ch._counter_search(R, (), k)
+        b = ch._reference_counter_search(R, (), k)
+        assert (a is None) == (b is None)
+        if a is not None:
+            assert (a.message, a.path, a.final_key) == (b.message, b.path, b.final_key)
