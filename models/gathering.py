@@ -863,6 +863,21 @@ class GatheringModel:
         self._canon_all: dict = {}
         self._cleared = False
 
+    def frame_equivariant(self) -> bool:
+        """Whether Compute commutes with the 8 grid symmetries on every snapshot without
+        symmetry: Compute(g S) is g applied to Compute(S) (move and target mapped by g; class,
+        phase, rule and note equal), so the checker may ask one frame instead of eight there.
+
+        Why: the plan is computed on the canonical configuration from frame-independent
+        quantities, and a snapshot without symmetry has one canonical transform, so the robot
+        finds itself on the same canonical node in every frame.  The frame enters only where
+        tied steps are broken in the robot's own frame: equivalent destinations (images of each
+        other under a symmetry of the configuration, so not in a configuration without one),
+        and every step under ``step=frame``.  tests/models/test_equivariance.py checks the
+        declaration on random configurations.  (Reads the option without recording it: this
+        is not a decision.)"""
+        return dict.get(self.options, "step") != "frame"
+
     def consulted_options(self) -> set[str]:
         """The names of the options that the Compute step (or :meth:`plan`) has read since
         this model was created: an option never read cannot have changed any decision

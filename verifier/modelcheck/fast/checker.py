@@ -308,22 +308,112 @@ class _CounterKeys:
         return len(self.keys)
 
 
+def lambda_symmetric(counts: dict) -> bool:
+    """Whether the lambda-labelled configuration with these node counts is its own image under
+    some non-trivial grid symmetry (up to translation)."""
+    cells = [(x, y, 1 if c == 1 else 2) for (x, y), c in counts.items()]
+    base = None
+    for a, b, c, d in MATS:
+        xs = [a * x + b * y for x, y, _ in cells]
+        ys = [c * x + d * y for x, y, _ in cells]
+        mx, my = min(xs), min(ys)
+        img = sorted([(X - mx, Y - my, lam) for X, Y, (_, _, lam) in zip(xs, ys, cells)])
+        if base is None:
+            base = img
+        elif img == base:
+            return True
+    return False
+
+
+def model_is_equivariant(model) -> bool:
+    """Whether ``model`` declares (``frame_equivariant()``) that its Compute commutes with the
+    grid symmetries on every snapshot without symmetry: for such a snapshot S and each of the
+    8 symmetries g, Compute(g S) is g applied to Compute(S) (move and target mapped by g;
+    class, phase, rule and note equal).  tests/models/test_equivariance.py checks the
+    declaration of every registered model that makes it."""
+    decl = getattr(model, "frame_equivariant", None)
+    return bool(decl()) if callable(decl) else False
+
+
+class EquivariantInfo:
+    """The :class:`~verifier.modelcheck.engine.NodeInfo` of a node whose view has no symmetry,
+    for a model that declares equivariance (:func:`model_is_equivariant`), from one Compute
+    call instead of eight.  In frame F the robot sees F(rel); equivariance gives Compute(F(rel))
+    = F(Compute(rel)), which maps back (F^-1) to the same global move and target in every frame:
+    so every frame gives the move of frame 0 (the identity), the option list is that move with
+    frame 0 (the first frame giving it), and every frame fires the same rule.  ``decisions``
+    (the eight local decisions, which the engine does not read for these fields) are asked of
+    the model when first read, frame by frame, as :meth:`Oracle.info` does."""
+
+    __slots__ = ("rel", "oracle", "first", "moves_rel", "targets_rel", "options", "rules", "_decisions")
+
+    def __init__(self, oracle: Oracle, rel: tuple):
+        self.rel = rel
+        self.oracle = oracle
+        dec = self.first = oracle.decide(frozenset(rel))  # frame 0: MATS[0] is the identity
+        self.moves_rel = (dec.move,) * len(MATS)
+        self.targets_rel = (dec.target,) * len(MATS)
+        self.options = ((dec.move, 0),)
+        self.rules = frozenset((dec.rule,))
+        self._decisions = None
+
+    @property
+    def decisions(self) -> tuple:
+        if self._decisions is None:
+            self._decisions = tuple(self.oracle.decide(frozenset((a * x + b * y, c * x + d * y, lam) for x, y, lam in self.rel))
+                                    for a, b, c, d in MATS)
+        return self._decisions
+
+    @property
+    def stays_always(self) -> bool:
+        return self.options[0][0] == (0, 0)
+
+    @property
+    def can_stay(self) -> bool:
+        return self.options[0][0] == (0, 0)
+
+
+class FastInfos(LazyInfos):
+    """node -> NodeInfo of one configuration, computed on first access; an
+    :class:`EquivariantInfo` when ``equivariant`` (the model declares it and the
+    lambda-labelled configuration has no symmetry, so no view of it has one)."""
+
+    def __init__(self, counts: dict, oracle: Oracle, equivariant: bool):
+        super().__init__(counts, oracle)
+        self.equivariant = equivariant
+
+    def __missing__(self, v):
+        if v not in self.counts:
+            raise KeyError(v)
+        rel = relative_view(self.counts, v)
+        ni = EquivariantInfo(self.oracle, rel) if self.equivariant else self.oracle.info(rel)
+        self[v] = ni
+        return ni
+
+
 class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
     __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves",
                  "fixed")
 
-    def __init__(self, pk: tuple, oracle: Oracle):
+    def __init__(self, pk: tuple, oracle: Oracle, equivariant: bool = False):
         self.pk = pk
         counts: dict = {}
         for p in pk:
             v = divmod(p, W)
             counts[v] = counts.get(v, 0) + 1
         self.counts = counts
-        self.infos = LazyInfos(counts, oracle)  # Compute runs only for the nodes asked about
-        self.nodes = {}
         self.stab = canon_entry(pk)[1]
+        if equivariant:
+            # a symmetry of the positions with their counts is one of the lambda-labelled
+            # configuration; without a multiplicity the two are the same configuration
+            if len(self.stab) > 1:
+                equivariant = False
+            elif len(counts) < len(pk):
+                equivariant = not lambda_symmetric(counts)
+        self.infos = FastInfos(counts, oracle, equivariant)  # Compute runs only for the nodes asked about
+        self.nodes = {}
         self.gathered = len(counts) == 1
         self.in_u = None
         self.mult_msg = False  # not computed yet
@@ -337,7 +427,7 @@ class ConfigInfo:
         if nd is None:
             ni = self.infos[divmod(pos, W)]
             looks = tuple((DIR_CODE[mv], f) for mv, f in ni.options if mv != (0, 0))
-            rules = frozenset(dec.rule for dec in ni.decisions)
+            rules = ni.rules if type(ni) is EquivariantInfo else frozenset(dec.rule for dec in ni.decisions)
             allopts = tuple((DIR_CODE[mv], f) for mv, f in ni.options)
             nd = self.nodes[pos] = (looks, ni.can_stay, ni, rules, allopts)
         return nd
@@ -387,6 +477,22 @@ class ConfigInfo:
         return ent
 
 
+class FastStateView(StateView):
+    """:class:`~verifier.modelcheck.engine.StateView` whose ``targets()`` reads the decisions
+    only for a phase filter (the targets themselves are in ``targets_rel``): the same set."""
+
+    def targets(self, idle_only: bool = False, phase=None) -> set:
+        if phase is not None:
+            return super().targets(idle_only, phase)
+        out = set()
+        for v in (self.idle_nodes if idle_only else self.counts):
+            vx, vy = v
+            for tg in self.infos[v].targets_rel:
+                if tg is not None:
+                    out.add((vx + tg[0], vy + tg[1]))
+        return out
+
+
 class FastCache:
     """The caches of one model instance (see the module docstring), bounded."""
 
@@ -396,6 +502,8 @@ class FastCache:
         self.max_configs = max_configs
         self.succ: dict = {}  # ASYNC state -> (ConfigInfo, rules, pending, idle loop, successors)
         self.max_states = max_states
+        # one Compute call per node of a configuration without symmetry (EquivariantInfo)
+        self.equivariant = model_is_equivariant(oracle.model)
 
     def remember(self, key: tuple, entry: tuple) -> None:
         """Keep a state's ASYNC successors (``FastChecker._async_out``) for the next initial
@@ -411,7 +519,7 @@ class FastCache:
         if ci is None:
             if len(self.configs) >= self.max_configs:
                 trim_oldest(self.configs, self.max_configs // 2)
-            ci = ConfigInfo(pk, self.oracle)
+            ci = ConfigInfo(pk, self.oracle, self.equivariant)
             self.configs[pk] = ci
         return ci
 
@@ -476,7 +584,7 @@ class FastChecker(Checker):
         records = key[0]
         idle = frozenset((r[0], r[1]) for r in records if not (r[2] or r[3])) if self.scheduler == "async" \
             else frozenset(ci.counts)
-        return StateView(key, records, key[1], ci.counts, ci.infos, idle, ctx)
+        return FastStateView(key, records, key[1], ci.counts, ci.infos, idle, ctx)
 
     def run(self, initial: Configuration) -> Result:
         enabled = gc.isenabled()
