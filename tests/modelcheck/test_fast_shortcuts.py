@@ -3,16 +3,23 @@
 * the ASYNC search with travel counters that rebuilds an optimality trace runs on integer
   records (``FastChecker._counter_search``); it must number the same states in the same order
   as the reference's search (``FastChecker._reference_counter_search``, the reference's
-  ``Transitions`` and ``canonical``), so the message, the path and the final state are equal.
+  ``Transitions`` and ``canonical``), so the message, the path and the final state are equal;
+* a configuration's weak canonical form (for never-U) and whether it has a symmetry (for the
+  one-frame Looks of an equivariant model) come from one pass over its 8 images.
 """
 
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+
+from strategies import configurations
 
 from models.registry import load_model
 from verifier.modelcheck.engine import Oracle, initial_context
-from verifier.modelcheck.fast.checker import FastChecker
+from verifier.modelcheck.fast.checker import FastChecker, weak_form
+from verifier.paper.grid import SYMMETRIES
+from verifier.paper.symmetry import weak_canonical
 from verifier.paper.configuration import parse_config
 
 MODEL = load_model("gathering", {})
@@ -55,3 +62,16 @@ def test_counter_search_stops_at_the_state_bound_as_the_reference_does():
         assert (a is None) == (b is None)
         if a is not None:
             assert (a.message, a.path, a.final_key) == (b.message, b.path, b.final_key)
+
+
+@settings(max_examples=200, deadline=None)
+@given(config=configurations(min_nodes=1, max_nodes=10, span=5, max_mult=3))
+def test_weak_form_is_the_weak_canonical_form_and_its_symmetry(config):
+    counts = {v: config.lam(v) for v in config.nodes}
+    key, symmetric = weak_form(counts)
+    assert key == weak_canonical(counts)
+    images = set()
+    for g in SYMMETRIES:  # brute force: the number of distinct images is 8 / |automorphisms|
+        img = config.weak().map(g).normalized()
+        images.add(tuple(sorted(img.items())))
+    assert symmetric == (len(images) < 8)

@@ -81,6 +81,7 @@ from itertools import combinations_with_replacement, product
 from typing import Iterable
 
 from ...paper.configuration import Configuration
+from ...paper.classes import in_U_of_key
 from ...paper.memo import trim_oldest
 from ..engine import (
     MATS,
@@ -101,7 +102,6 @@ from ..engine import (
     lasso_in_product,
     builtin_properties,
     canonical,
-    in_U_cached,
     initial_context,
     initial_records,
     multiplicity_check,
@@ -308,21 +308,31 @@ class _CounterKeys:
         return len(self.keys)
 
 
+def weak_form(counts: dict) -> tuple:
+    """``(key, symmetric)``: :func:`verifier.paper.symmetry.weak_canonical` of the configuration
+    with these node counts (the least of the 8 images of its sorted ``(x, y, lambda)``,
+    translated to the origin) and whether the lambda-labelled configuration is its own image
+    under a non-trivial symmetry (the symmetries giving the least image are its automorphisms
+    composed with one of them, so there is more than one exactly when it has a symmetry)."""
+    items = [(x, y, 1 if k == 1 else 2) for (x, y), k in counts.items()]
+    best = None
+    ties = 0
+    for a, b, c, d in MATS:
+        xs = [a * x + b * y for x, y, _ in items]
+        ys = [c * x + d * y for x, y, _ in items]
+        mx, my = min(xs), min(ys)
+        key = sorted([(X - mx, Y - my, lam) for X, Y, (_, _, lam) in zip(xs, ys, items)])
+        if best is None or key < best:
+            best, ties = key, 1
+        elif key == best:
+            ties += 1
+    return tuple(best), ties > 1
+
+
 def lambda_symmetric(counts: dict) -> bool:
     """Whether the lambda-labelled configuration with these node counts is its own image under
     some non-trivial grid symmetry (up to translation)."""
-    cells = [(x, y, 1 if c == 1 else 2) for (x, y), c in counts.items()]
-    base = None
-    for a, b, c, d in MATS:
-        xs = [a * x + b * y for x, y, _ in cells]
-        ys = [c * x + d * y for x, y, _ in cells]
-        mx, my = min(xs), min(ys)
-        img = sorted([(X - mx, Y - my, lam) for X, Y, (_, _, lam) in zip(xs, ys, cells)])
-        if base is None:
-            base = img
-        elif img == base:
-            return True
-    return False
+    return weak_form(counts)[1]
 
 
 def model_is_equivariant(model) -> bool:
@@ -395,10 +405,11 @@ class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
     __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves",
-                 "fixed")
+                 "fixed", "_weak")
 
     def __init__(self, pk: tuple, oracle: Oracle, equivariant: bool = False):
         self.pk = pk
+        self._weak = None
         counts: dict = {}
         for p in pk:
             v = divmod(p, W)
@@ -411,7 +422,7 @@ class ConfigInfo:
             if len(self.stab) > 1:
                 equivariant = False
             elif len(counts) < len(pk):
-                equivariant = not lambda_symmetric(counts)
+                equivariant = not self.weak()[1]
         self.infos = FastInfos(counts, oracle, equivariant)  # Compute runs only for the nodes asked about
         self.nodes = {}
         self.gathered = len(counts) == 1
@@ -420,6 +431,12 @@ class ConfigInfo:
         self.rules = {}
         self.moves = {}
         self.fixed = None
+
+    def weak(self) -> tuple:
+        """:func:`weak_form` of the configuration (computed once)."""
+        if self._weak is None:
+            self._weak = weak_form(self.counts)
+        return self._weak
 
     def node(self, pos: int) -> tuple:
         """(non-null Look options, can stay, NodeInfo, rules, every option) of one node."""
@@ -663,7 +680,7 @@ class FastChecker(Checker):
             if check_u and "never-U" not in found:
                 if not ((scope == "distinct" and len(ci.counts) < len(recs)) or (scope == "quiescent" and pending)):
                     if ci.in_u is None:
-                        ci.in_u = in_U_cached(None, ci.counts)
+                        ci.in_u = in_U_of_key(ci.weak()[0], "literal")  # = in_U_cached(None, ci.counts)
                     if ci.in_u:
                         found["never-U"] = Violation("never-U", "state",
                                                      "the configuration is in U (Corollaries 2-4, literal reading)",
