@@ -75,3 +75,16 @@ def test_weak_form_is_the_weak_canonical_form_and_its_symmetry(config):
         img = config.weak().map(g).normalized()
         images.add(tuple(sorted(img.items())))
     assert symmetric == (len(images) < 8)
+
+
+@settings(max_examples=300, deadline=None)
+@given(config=configurations(min_nodes=1, max_nodes=12, span=7, max_mult=3))
+def test_canon_entry_is_the_image_by_image_computation(config):
+    from verifier.modelcheck.fast import checker as fc
+
+    pts = config.robots()  # with repetitions
+    mx = min(x for x, _ in pts)
+    my = min(y for _, y in pts)
+    pk = tuple(sorted((x - mx) * fc.W + y - my for x, y in pts))
+    fc._CANON.pop(pk, None)
+    assert fc.canon_entry(pk) == fc.canon_entry_plain(pk)

@@ -139,12 +139,51 @@ def ref_key(key: tuple) -> tuple:
 
 
 def canon_entry(pk: tuple) -> tuple:
-    """For sorted translated position codes ``pk``: the least image (over the 8 symmetries, as
-    sorted translated positions, the reference's first criterion) and every symmetry reaching
-    it, as ``(m, a, b, c, d, ox, oy)``: the image of (X, Y) is (aX + bY - ox, cX + dY - oy)."""
+    """For sorted translated position codes ``pk`` (least X and least Y both 0): the least image
+    (over the 8 symmetries, as sorted translated positions, the reference's first criterion)
+    and every symmetry reaching it, as ``(m, a, b, c, d, ox, oy)``: the image of (X, Y) is
+    (aX + bY - ox, cX + dY - oy)."""
     ent = _CANON.get(pk)
     if ent is not None:
         return ent
+    xs = [p // W for p in pk]
+    ys = [p % W for p in pk]
+    mx, my = max(xs), max(ys)
+    best = None
+    cands = []
+    for mi, (a, b, c, d) in enumerate(MATS):
+        # translated to the origin: aX + bY - ox with ox = min(aX + bY) = (a or b) * extent if negative
+        ox = (a * mx if a < 0 else 0) + (b * my if b < 0 else 0)
+        oy = (c * mx if c < 0 else 0) + (d * my if d < 0 else 0)
+        if mi == 0:
+            img = list(pk)
+        else:
+            u = xs if a else ys  # the image's first coordinate is +-X or +-Y
+            v = xs if c else ys
+            sa = a or b
+            sc = c or d
+            if sa > 0:
+                if sc > 0:
+                    img = sorted([p * W + q for p, q in zip(u, v)])
+                else:
+                    img = sorted([p * W - q - oy for p, q in zip(u, v)])
+            elif sc > 0:
+                img = sorted([(-p - ox) * W + q for p, q in zip(u, v)])
+            else:
+                img = sorted([(-p - ox) * W - q - oy for p, q in zip(u, v)])
+        if best is None or img < best:
+            best, cands = img, [(mi, a, b, c, d, ox, oy)]
+        elif img == best:
+            cands.append((mi, a, b, c, d, ox, oy))
+    if len(_CANON) > _CANON_MAX:
+        trim_oldest(_CANON, _CANON_MAX // 2)
+    ent = (tuple(best), tuple(cands))
+    _CANON[pk] = ent
+    return ent
+
+
+def canon_entry_plain(pk: tuple) -> tuple:
+    """:func:`canon_entry` computed image by image (kept to test it against)."""
     pts = [divmod(p, W) for p in pk]
     best = None
     cands = []
@@ -157,11 +196,7 @@ def canon_entry(pk: tuple) -> tuple:
             best, cands = img, [(mi, a, b, c, d, ox, oy)]
         elif img == best:
             cands.append((mi, a, b, c, d, ox, oy))
-    if len(_CANON) > _CANON_MAX:
-        trim_oldest(_CANON, _CANON_MAX // 2)
-    ent = (tuple(best), tuple(cands))
-    _CANON[pk] = ent
-    return ent
+    return (tuple(best), tuple(cands))
 
 
 def canonicalise(items: list, anchor: tuple) -> tuple:
