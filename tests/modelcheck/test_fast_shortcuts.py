@@ -88,3 +88,24 @@ def test_canon_entry_is_the_image_by_image_computation(config):
     pk = tuple(sorted((x - mx) * fc.W + y - my for x, y in pts))
     fc._CANON.pop(pk, None)
     assert fc.canon_entry(pk) == fc.canon_entry_plain(pk)
+
+
+def test_image_min_fixed_is_image_min():
+    """Symmetric configurations (several symmetries give the canonical positions), records with
+    pending moves and bits, with and without anchors."""
+    import random
+
+    from verifier.modelcheck.fast import checker as fc
+
+    rng = random.Random(3)
+    for cfg in ("0,0 0,2 1,0 1,1 1,2 2,1 4,0 4,1 4,2", "0,0 0,2 2,0 2,2 1,1", "0,0 1,0 2,0 3,0 4,0 5,0"):
+        R = parse_config(cfg)
+        key, _ = fc.canonicalise([(x, y, fc.IDLE, 0) for x, y in R.robots()], ())
+        ci = fc.ConfigInfo(tuple(r // 18 for r in key[0]), ORACLE)
+        assert len(ci.stab) > 1
+        ents = ci.fixed_entry()
+        for _ in range(50):
+            recs = [r // 18 * 18 + rng.randrange(9) * 2 + rng.randrange(2) for r in key[0]]
+            anc = ((tuple(sorted(R.robots()[:2])),) if rng.random() < 0.5 else ())
+            last = recs.pop() if rng.random() < 0.7 else None
+            assert fc.image_min_fixed(ents, recs, last, anc) == fc.image_min(ents, recs, last, anc)

@@ -311,6 +311,22 @@ def image_min(entries: tuple, rest, last: int, anc: tuple) -> tuple:
     return best, img
 
 
+def image_min_fixed(entries: tuple, rest, last, anc: tuple) -> tuple:
+    """:func:`image_min` with :meth:`ConfigInfo.fixed_entry` (``last`` a record code or None),
+    each record mapped by one look-up in the entry's table of record images."""
+    best = None
+    img = None
+    for ent in entries:
+        rm = ent[2]
+        im = [rm[q] for q in rest]
+        if last is not None:
+            im.append(rm[last])
+        cand = (tuple(sorted(im)), _anchor_image(anc, ent[-1]) if anc else anc)
+        if best is None or cand < best:
+            best, img = cand, im
+    return best, img
+
+
 def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
     a, b, c, d, ox, oy, mx, my = tf
     return tuple(tuple(sorted((a * (x - mx) + b * (y - my) - ox, c * (x - mx) + d * (y - my) - oy) for x, y in g))
@@ -488,7 +504,8 @@ class ConfigInfo:
         """For the states on these positions (canonical, so a state whose robots only changed
         their pending moves or bits): for each symmetry giving the canonical positions (in
         :func:`canon_entry`'s order, which :func:`canonicalise` tries), the image of every node,
-        the direction table and the transform (for anchors), as in :meth:`move_entry`."""
+        the direction table, the image of every record code (:func:`image_min_fixed`) and the
+        transform (for anchors), as in :meth:`move_entry`."""
         ent = self.fixed
         if ent is None:
             out = []
@@ -497,7 +514,10 @@ class ConfigInfo:
                 for p in set(self.pk):
                     x, y = divmod(p, W)
                     posmap[p] = (a * x + b * y - ox) * W + c * x + d * y - oy
-                out.append((posmap, DIRMAP[mi], (a, b, c, d, ox, oy, 0, 0)))
+                dm = DIRMAP[mi]
+                recmap = {p * 18 + dr * 2 + bt: q * 18 + dm[dr] * 2 + bt
+                          for p, q in posmap.items() for dr in range(9) for bt in (0, 1)}
+                out.append((posmap, dm, recmap, (a, b, c, d, ox, oy, 0, 0)))
             ent = self.fixed = tuple(out)
         return ent
 
@@ -850,7 +870,7 @@ class FastChecker(Checker):
                     img.append(nr)
                     out.append(((tuple(sorted(img)), anc), None, i, nr, ("look", i, f)))
                 else:
-                    nk, img = image_min(ci.fixed_entry(), rest, nr, anc)
+                    nk, img = image_min_fixed(ci.fixed_entry(), rest, nr, anc)
                     out.append((nk, tuple(img), i, 0, ("look", i, f)))
         return tuple(out)
 
@@ -1216,7 +1236,7 @@ class FastChecker(Checker):
                         img.append(last)
                         nk = (tuple(sorted(img)), anc)
                     else:
-                        nk, _ = image_min(ci.fixed_entry(), rr, last, anc)
+                        nk, _ = image_min_fixed(ci.fixed_entry(), rr, last, anc)
                 yield event, nk, reset
 
     def _project(self, key):
@@ -1227,7 +1247,7 @@ class FastChecker(Checker):
         ci = self.cache.config(tuple(r // 18 for r in recs))
         if len(ci.stab) == 1:
             return (tuple(r & ~1 for r in recs), anc)
-        return image_min(ci.fixed_entry(), [r & ~1 for r in recs], None, anc)[0]
+        return image_min_fixed(ci.fixed_entry(), [r & ~1 for r in recs], None, anc)[0]
 
     def _lasso_async(self, keys, rkeys, scc: set, s0: int, parent):
         """The reference's ``_product_lasso`` (same product, same choices) on fast keys."""
