@@ -327,6 +327,19 @@ def image_min_fixed(entries: tuple, rest, last, anc: tuple) -> tuple:
     return best, img
 
 
+def image_min_move(table: tuple, rest, bit: int, anc: tuple) -> tuple:
+    """The key of :func:`image_min` with move entries and ``last`` = -1 - ``bit`` (the moved
+    robot on its destination, idle, with that fairness bit), from :meth:`ConfigInfo.move_table`."""
+    best = None
+    for rm, dest, tf in table:
+        im = [rm[q] for q in rest]
+        im.append(dest + bit)
+        cand = (tuple(sorted(im)), _anchor_image(anc, tf) if anc else anc)
+        if best is None or cand < best:
+            best = cand
+    return best
+
+
 def _anchor_image(anchor: tuple, tf: tuple) -> tuple:
     a, b, c, d, ox, oy, mx, my = tf
     return tuple(tuple(sorted((a * (x - mx) + b * (y - my) - ox, c * (x - mx) + d * (y - my) - oy) for x, y in g))
@@ -456,7 +469,7 @@ class ConfigInfo:
     """What the engine needs of one configuration (canonical positions ``pk``)."""
 
     __slots__ = ("pk", "counts", "nodes", "stab", "gathered", "in_u", "mult_msg", "rules", "infos", "moves",
-                 "fixed", "_weak")
+                 "fixed", "_weak", "move_tables")
 
     def __init__(self, pk: tuple, oracle: Oracle, equivariant: bool = False):
         self.pk = pk
@@ -481,6 +494,7 @@ class ConfigInfo:
         self.mult_msg = False  # not computed yet
         self.rules = {}
         self.moves = {}
+        self.move_tables = {}
         self.fixed = None
 
     def weak(self) -> tuple:
@@ -519,6 +533,21 @@ class ConfigInfo:
                           for p, q in posmap.items() for dr in range(9) for bt in (0, 1)}
                 out.append((posmap, dm, recmap, (a, b, c, d, ox, oy, 0, 0)))
             ent = self.fixed = tuple(out)
+        return ent
+
+    def move_table(self, pos: int, dr: int) -> tuple:
+        """:meth:`move_entry` with each symmetry's table of record images (every record code
+        on a node of this configuration, the robot's own included) and the image of the
+        destination, for :func:`image_min_move` (kept for the fairness product, which moves the
+        same robot under many bit patterns)."""
+        ent = self.move_tables.get((pos, dr))
+        if ent is None:
+            out = []
+            for posmap, dm, dest, tf in self.move_entry(pos, dr):
+                recmap = {p * 18 + d * 2 + bt: q * 18 + dm[d] * 2 + bt
+                          for p, q in posmap.items() for d in range(9) for bt in (0, 1)}
+                out.append((recmap, dest * 18 + IDLE * 2, tf))
+            ent = self.move_tables[(pos, dr)] = tuple(out)
         return ent
 
     def move_entry(self, pos: int, dr: int) -> tuple:
@@ -1195,13 +1224,15 @@ class FastChecker(Checker):
                 return res
         return None
 
-    def _bit_successors(self, key):
+    def _bit_successors(self, key) -> list:
         """ASYNC successors with fairness bits, as the reference's ``successors(key, bits=True)``:
-        (event, key, reset)."""
+        (event, key, reset), in its order."""
         recs, anc = key
-        ci = self.cache.config(tuple(r // 18 for r in recs))
+        ci = self.cache.config(tuple([r // 18 for r in recs]))
         trivial = len(ci.stab) == 1
         node = ci.node
+        zeros = len(recs) - sum([r & 1 for r in recs])  # robots whose bit is clear
+        out = []
         prev = None
         for i in range(len(recs)):
             r = recs[i]
@@ -1211,33 +1242,31 @@ class FastChecker(Checker):
             dr = (r >> 1) % 9
             pos = r // 18
             rest = recs[:i] + recs[i + 1:]
-            options = ((None, None),) if dr != IDLE else node(pos)[4]
-            all_set = None
-            for dc, f in options:
-                # the acting robot's new record: its bit is set when it completes a cycle (a
-                # Move, or a Look whose move is null); all bits clear when every bit is set
-                bit = 1 if dc is None or dc == IDLE else r & 1
-                if bit and all_set is None:
-                    all_set = all(q & 1 for q in rest)
+            # the acting robot's new record: its bit is set when it completes a cycle (a Move,
+            # or a Look whose move is null); all bits clear when every bit is then set
+            all_set = zeros == 1 - (r & 1)  # every other robot's bit is set
+            if dr != IDLE:
+                if all_set:
+                    nk = image_min_move(ci.move_table(pos, dr), tuple([q & ~1 for q in rest]), 0, anc)
+                else:
+                    nk = image_min_move(ci.move_table(pos, dr), rest, 1, anc)
+                out.append((("move", i), nk, all_set))
+                continue
+            for dc, f in node(pos)[4]:
+                bit = 1 if dc == IDLE else r & 1
                 reset = bit == 1 and all_set
                 if reset:
-                    rr = tuple(q & ~1 for q in rest)
+                    rr = tuple([q & ~1 for q in rest])
                     bit = 0
                 else:
                     rr = rest
-                if dc is None:
-                    event = ("move", i)
-                    nk, _ = image_min(ci.move_entry(pos, dr), rr, -2 if bit else -1, anc)
+                last = pos * 18 + dc * 2 + bit
+                if trivial:
+                    nk = (tuple(sorted(rr + (last,))), anc)
                 else:
-                    event = ("look", i, f)
-                    last = pos * 18 + dc * 2 + bit
-                    if trivial:
-                        img = list(rr)
-                        img.append(last)
-                        nk = (tuple(sorted(img)), anc)
-                    else:
-                        nk, _ = image_min_fixed(ci.fixed_entry(), rr, last, anc)
-                yield event, nk, reset
+                    nk = image_min_fixed(ci.fixed_entry(), rr, last, anc)[0]
+                out.append((("look", i, f), nk, reset))
+        return out
 
     def _project(self, key):
         """The bit-free state of a state with bits (the reference's ``_project``)."""
@@ -1255,14 +1284,20 @@ class FastChecker(Checker):
         project = self._project
         seen: dict = {}
 
+        seen_key: dict = {}
+
         def inside(nk) -> bool:
             # the bit-free projection depends only on the records with their bits cleared (and
-            # the anchors); the product has up to 2^n bit patterns per state, so remember it
-            recs, anc = nk
-            bare = (tuple([r & ~1 for r in recs]), anc)
-            v = seen.get(bare)
+            # the anchors); the product has up to 2^n bit patterns per state, so remember it,
+            # and each product state is reached from several others, so remember it per state
+            v = seen_key.get(nk)
             if v is None:
-                v = seen[bare] = ids.get(project(nk)) in scc
+                recs, anc = nk
+                bare = (tuple([r & ~1 for r in recs]), anc)
+                v = seen.get(bare)
+                if v is None:
+                    v = seen[bare] = ids.get(project(nk)) in scc
+                seen_key[nk] = v
             return v
 
         product = explore_product(keys[s0], self._bit_successors, inside, self.max_states)
