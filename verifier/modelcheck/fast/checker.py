@@ -377,20 +377,38 @@ def weak_form(counts: dict) -> tuple:
     with these node counts (the least of the 8 images of its sorted ``(x, y, lambda)``,
     translated to the origin) and whether the lambda-labelled configuration is its own image
     under a non-trivial symmetry (the symmetries giving the least image are its automorphisms
-    composed with one of them, so there is more than one exactly when it has a symmetry)."""
-    items = [(x, y, 1 if k == 1 else 2) for (x, y), k in counts.items()]
+    composed with one of them, so there is more than one exactly when it has a symmetry).
+
+    The images are compared as sorted integers ``(x * W + y) * 4 + lambda``, whose order is the
+    order of the triples, each symmetry's image built from one signed coordinate pair (as
+    :func:`canon_entry`)."""
+    x0 = min(v[0] for v in counts)
+    y0 = min(v[1] for v in counts)
+    xs = [x - x0 for x, _ in counts]
+    ys = [y - y0 for _, y in counts]
+    ls = [1 if k == 1 else 2 for k in counts.values()]
+    mx, my = max(xs), max(ys)
     best = None
     ties = 0
     for a, b, c, d in MATS:
-        xs = [a * x + b * y for x, y, _ in items]
-        ys = [c * x + d * y for x, y, _ in items]
-        mx, my = min(xs), min(ys)
-        key = sorted([(X - mx, Y - my, lam) for X, Y, (_, _, lam) in zip(xs, ys, items)])
-        if best is None or key < best:
-            best, ties = key, 1
-        elif key == best:
+        u = xs if a else ys
+        v = xs if c else ys
+        ou = mx if (a or b) < 0 and a else (my if (a or b) < 0 else 0)
+        ov = mx if (c or d) < 0 and c else (my if (c or d) < 0 else 0)
+        if (a or b) > 0:
+            if (c or d) > 0:
+                img = sorted([(p * W + q) * 4 + lam for p, q, lam in zip(u, v, ls)])
+            else:
+                img = sorted([(p * W + ov - q) * 4 + lam for p, q, lam in zip(u, v, ls)])
+        elif (c or d) > 0:
+            img = sorted([((ou - p) * W + q) * 4 + lam for p, q, lam in zip(u, v, ls)])
+        else:
+            img = sorted([((ou - p) * W + ov - q) * 4 + lam for p, q, lam in zip(u, v, ls)])
+        if best is None or img < best:
+            best, ties = img, 1
+        elif img == best:
             ties += 1
-    return tuple(best), ties > 1
+    return tuple(((k >> 2) // W, (k >> 2) % W, k & 3) for k in best), ties > 1
 
 
 def lambda_symmetric(counts: dict) -> bool:
