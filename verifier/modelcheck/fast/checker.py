@@ -579,18 +579,19 @@ class ConfigInfo:
         dx, dy = DIRS[dr]
         pts = [divmod(p, W) for p in self.pk]
         pts.remove((x, y))
-        pts.append((x + dx, y + dy))
-        mx = min(p[0] for p in pts)
-        my = min(p[1] for p in pts)
-        pk = tuple(sorted((px - mx) * W + py - my for px, py in pts))
+        nx, ny = x + dx, y + dy  # may be -1: coordinates, not codes, until translated
+        pts.append((nx, ny))
+        mx = min([p[0] for p in pts])
+        my = min([p[1] for p in pts])
+        pk = tuple(sorted([(px - mx) * W + py - my for px, py in pts]))
+        nodes = [(p, p // W - mx, p % W - my) for p in set(self.pk)]
+        nx -= mx
+        ny -= my
         out = []
         for mi, a, b, c, d, ox, oy in canon_entry(pk)[1]:
-            def img(px, py):
-                px -= mx
-                py -= my
-                return (a * px + b * py - ox) * W + c * px + d * py - oy
-            posmap = {p: img(*divmod(p, W)) for p in set(self.pk)}
-            out.append((posmap, DIRMAP[mi], img(x + dx, y + dy), (a, b, c, d, ox, oy, mx, my)))
+            posmap = {p: (a * u + b * v - ox) * W + c * u + d * v - oy for p, u, v in nodes}
+            out.append((posmap, DIRMAP[mi], (a * nx + b * ny - ox) * W + c * nx + d * ny - oy,
+                        (a, b, c, d, ox, oy, mx, my)))
         ent = tuple(out)
         self.moves[(pos, dr)] = ent
         return ent
