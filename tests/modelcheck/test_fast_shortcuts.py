@@ -109,3 +109,35 @@ def test_image_min_fixed_is_image_min():
             anc = ((tuple(sorted(R.robots()[:2])),) if rng.random() < 0.5 else ())
             last = recs.pop() if rng.random() < 0.7 else None
             assert fc.image_min_fixed(ents, recs, last, anc) == fc.image_min(ents, recs, last, anc)
+
+
+def _opt_outcomes(configs, backward: bool, shared: bool):
+    model = load_model("gathering", {})
+    oracle = Oracle(model)
+    out = []
+    for c in configs:
+        ch = FastChecker(model, "async", oracle=oracle if shared else Oracle(model), max_states=20_000)
+        ch.backward_optimality = backward
+        r = ch.run(parse_config(c))
+        out.append((r.verdict, sorted((v.property, v.kind, v.message, repr(v.path)) for v in r.violations)))
+    return out
+
+
+def test_backward_optimality_gives_the_forward_verdicts_with_warm_and_cold_memos():
+    """The optimality verdict (and every other outcome) with the backward computation, its memo
+    shared by consecutive configurations as in a sweep or fresh for each, against the forward
+    computation: a seeded sample of the 4x4 and 5x5 boxes and configurations that violate it."""
+    import random
+
+    from verifier.modelcheck.sweep import initial_configurations
+
+    rng = random.Random(11)
+    four = [" ".join(f"{x},{y}" for x, y in R.robots()) for R in rng.sample(initial_configurations(9, 4), 40)]
+    # the last two violate optimality on an acyclic graph (decided by the backward computation)
+    configs = OPTIMALITY + four + ["0,0 0,1 0,3 1,0 2,0 3,3 4,0 4,1 4,2", "0,0 0,3 1,0 2,1 3,0 3,2 3,3 4,2 4,4",
+                                   "0,0 0,1 0,2 1,0 1,2 2,0 2,2 4,0 4,2", "0,1 1,0 1,1 2,0 2,1 2,2 3,0 3,1 4,1"]
+    forward = _opt_outcomes(configs, False, True)
+    assert _opt_outcomes(configs, True, True) == forward
+    assert _opt_outcomes(configs, True, False) == forward
+    assert any(v[0] == "optimality" for _, vs in forward for v in vs)
+    assert any(not any(v[0] == "optimality" for v in vs) for _, vs in forward)

@@ -285,6 +285,14 @@ def tarjan_lists(succ_lists: list, absorbing: set) -> list:
     return comp
 
 
+def graph_is_cyclic(comp: list, succ_lists: list, members: int) -> bool:
+    """Whether the explored graph (its non-absorbing states, ``members`` of them, numbered into
+    components by :func:`tarjan_lists`) has a cycle: a component of two states or more (fewer
+    components than states) or a state among its own successors."""
+    ncomp = max(comp) + 1 if comp else 0
+    return ncomp < members or any(map(list.__contains__, succ_lists, range(len(succ_lists))))
+
+
 def image_min(entries: tuple, rest, last: int, anc: tuple) -> tuple:
     """:func:`canonicalise` of the encoded records ``rest`` and one more, on positions whose
     symmetries to the canonical positions are known (``entries``: :meth:`ConfigInfo.fixed_entry`
@@ -621,6 +629,7 @@ class FastCache:
         self.configs: dict = {}
         self.max_configs = max_configs
         self.succ: dict = {}  # ASYNC state -> (ConfigInfo, rules, pending, idle loop, successors)
+        self.further: dict = {}  # ASYNC state -> most edges each of its records travels from it on
         self.max_states = max_states
         # one Compute call per node of a configuration without symmetry (EquivariantInfo)
         self.equivariant = model_is_equivariant(oracle.model)
@@ -689,6 +698,9 @@ class FastChecker(Checker):
         # for only when the violation's path or message is first read (DeferredViolation); the
         # verdict and the violated properties are decided without it (module docstring)
         self.defer_traces = False
+        # True: on a complete acyclic ASYNC graph, optimality is decided by the backward
+        # longest-path computation, remembered per state (_further); False: the forward one
+        self.backward_optimality = True
 
     @property
     def last_keys(self) -> list:
@@ -862,10 +874,12 @@ class FastChecker(Checker):
         notes: list = []
         absorbing = set(final) | set(stuck)
         comp = None
+        cyclic = True
         if check_opt or "gathering" in self.props:
             comp = tarjan_lists(succ_lists, absorbing)
+            cyclic = graph_is_cyclic(comp, succ_lists, len(keys) - len(absorbing))
         if check_opt:
-            v = self._optimality(initial, anchors, keys, succ_lists, edges, comp, k)
+            v = self._optimality(initial, anchors, keys, succ_lists, edges, comp, k, complete, cyclic)
             if v is not None:
                 found["optimality"] = v
         for v in found.values():
@@ -875,7 +889,8 @@ class FastChecker(Checker):
         if "gathering" in self.props:
             dead = dead_end(self._path(stuck[0], rkeys, parent), rkeys[stuck[0]], counters=False) if stuck else None
             complete = add_liveness(violations, notes, dead, complete, self.max_states,
-                                    lambda: self._fair_cycle(keys, succ_lists, comp, depth, parent, idle_loop, ctx))
+                                    lambda: self._fair_cycle(keys, succ_lists, comp, depth, parent, idle_loop, ctx,
+                                                             cyclic))
         rules_all = list(getattr(self.model, "rules", []) or [])
         never = [r for r in rules_all if r not in rule_counts]
         verdict = verdict_of(violations, complete)
@@ -977,12 +992,17 @@ class FastChecker(Checker):
             yield ("round", tuple(sorted(acts))), nk, img_by_index, moved_idx
 
     # -- optimality -----------------------------------------------------------------------
-    def _optimality(self, initial, anchors, keys, succ_lists, edges, comp, k) -> Violation | None:
-        """The ``optimality`` property on the counter-free graph (module docstring)."""
+    def _optimality(self, initial, anchors, keys, succ_lists, edges, comp, k, complete=False,
+                    cyclic=None) -> Violation | None:
+        """The ``optimality`` property on the counter-free graph (module docstring); ``cyclic``:
+        :func:`graph_is_cyclic`, computed here when not given."""
         n = len(keys)
-        size = Counter(c for c in comp if c >= 0)
-        cyclic = any(size[comp[v]] > 1 or v in succ_lists[v] for v in range(n) if comp[v] >= 0)
-        if not cyclic:
+        if cyclic is None:
+            cyclic = graph_is_cyclic(comp, succ_lists, sum(1 for c in comp if c >= 0))
+        if not cyclic and complete and self.scheduler == "async" and self.backward_optimality:
+            if self._further(keys, edges, comp) <= k:
+                return None
+        elif not cyclic:
             # topological order: Tarjan numbers components sinks first (absorbing states have no edges)
             order = sorted(range(n), key=lambda v: -comp[v] if comp[v] >= 0 else 1)
             M: list = [None] * n
@@ -1057,6 +1077,62 @@ class FastChecker(Checker):
         if self.defer_traces:
             return DeferredViolation("optimality", "state", make)
         return make()
+
+    def _further(self, keys, edges, comp) -> int:
+        """On a complete acyclic ASYNC graph: the most edges a robot travels in an execution
+        from C(0), from the other end of the longest-path computation of the module docstring.
+
+        F[s][r] is the most edges that a robot whose record in s is r travels from s on, over
+        the paths from s: 0 in a state without successors, otherwise the largest, over the edges
+        s -> t, of F[t] at the robot's image (plus 1 when it is the robot that moves); robots
+        with equal records are interchangeable (as there), so a record's value is the largest
+        over its copies, the acting one and the others.  Every robot starts at 0, so the largest
+        F[C(0)][r] is the largest number of edges any robot travels in any execution: the same
+        number as the largest value of the forward computation, whose values only grow along a
+        path.  F[s] depends on the states reachable from s alone (the successors are a function
+        of the state), so it is kept for the next initial configurations (bounded, like the
+        successor memo): on a sweep, most states of a configuration were reached before, and
+        only the new ones are computed, in reverse topological order (Tarjan numbers the
+        components sinks first; the states without successors have no component)."""
+        memo = self.cache.further
+        hit = memo.get(keys[0])
+        if hit is not None:
+            return max(hit)
+        n = len(keys)
+        F: list = [None] * n  # tuple of values, aligned with the state's records
+        D: list = [None] * n  # the same as a dict, built when a predecessor reads it
+        limit = self.cache.max_states
+        for s in sorted(range(n), key=comp.__getitem__):
+            key = keys[s]
+            f = memo.get(key)
+            if f is None:
+                recs = key[0]
+                best = dict.fromkeys(recs, 0)
+                for t, img, i, inc, _ in edges[s]:
+                    dt = D[t]
+                    if dt is None:
+                        dt = D[t] = dict(zip(keys[t][0], F[t]))
+                    a = recs[i]
+                    if img is None:  # a Look without symmetry: the others keep their records
+                        for b in recs[:i] + recs[i + 1:]:
+                            v = dt[b]
+                            if v > best[b]:
+                                best[b] = v
+                        v = dt[inc]  # the robot's new record; a Look travels no edge
+                    else:  # img: the images of the other records, then the acting robot's
+                        for b, c in zip(recs[:i] + recs[i + 1:], img):
+                            v = dt[c]
+                            if v > best[b]:
+                                best[b] = v
+                        v = dt[img[-1]] + inc
+                    if v > best[a]:
+                        best[a] = v
+                f = tuple([best[r] for r in recs])
+                if len(memo) >= limit:
+                    trim_oldest(memo, limit // 2)
+                memo[key] = f
+            F[s] = f
+        return max(F[0])
 
     def _optimality_laps(self, keys, edges, comp, succ_lists, k, parent) -> Violation:
         """When the search with counters stops at the state bound on a cyclic graph: a trace
@@ -1212,17 +1288,22 @@ class FastChecker(Checker):
         return None
 
     # -- fair cycles ----------------------------------------------------------------------
-    def _fair_cycle(self, keys, succ_lists, comp, depth, parent, idle_loop, ctx):
-        """:func:`verifier.modelcheck.engine.fair_cycle_search` on the components found here."""
+    def _fair_cycle(self, keys, succ_lists, comp, depth, parent, idle_loop, ctx, cyclic=True):
+        """:func:`verifier.modelcheck.engine.fair_cycle_search` on the components found here.
+        Without a cycle (``cyclic`` False: every component is one state without a self-loop)
+        the candidates are the idle-loop states alone, each its own component."""
         n = len(keys)
-        members: dict = {}
-        for v in range(n):
-            if comp[v] >= 0:
-                members.setdefault(comp[v], []).append(v)
-        candidates = []
-        for c, vs in members.items():
-            if len(vs) > 1 or vs[0] in idle_loop or any(w == vs[0] for w in succ_lists[vs[0]]):
-                candidates.append((min(depth[v] for v in vs), c, vs))
+        if not cyclic:
+            candidates = [(depth[v], comp[v], [v]) for v in idle_loop if comp[v] >= 0]
+        else:
+            members: dict = {}
+            for v in range(n):
+                if comp[v] >= 0:
+                    members.setdefault(comp[v], []).append(v)
+            candidates = []
+            for c, vs in members.items():
+                if len(vs) > 1 or vs[0] in idle_loop or any(w == vs[0] for w in succ_lists[vs[0]]):
+                    candidates.append((min(depth[v] for v in vs), c, vs))
         if not candidates:
             return None
         candidates.sort()
