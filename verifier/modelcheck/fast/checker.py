@@ -765,6 +765,10 @@ class FastChecker(Checker):
         keep_edges = check_opt
         sid = 0
         succ_memo = cache.succ if async_ else None
+        ids_get = ids.get
+        keys_append = keys.append
+        parent_append = parent.append
+        depth_append = depth.append
         while sid < len(keys):
             key = keys[sid]
             recs, anc = key
@@ -821,18 +825,20 @@ class FastChecker(Checker):
             succ = []
             out_edges = [] if keep_edges else None
             if async_:
-                for nk, img, i, inc, event in ent[4]:
-                    transitions += 1
-                    nid = ids.get(nk)
+                out = ent[4]
+                transitions += len(out)
+                d1 = depth[sid] + 1
+                for nk, img, i, inc, event in out:
+                    nid = ids_get(nk)
                     if nid is None:
-                        if len(keys) >= max_states:
+                        nid = len(keys)
+                        if nid >= max_states:
                             complete = False
                             continue
-                        nid = len(keys)
                         ids[nk] = nid
-                        keys.append(nk)
-                        parent.append((sid, event))
-                        depth.append(depth[sid] + 1)
+                        keys_append(nk)
+                        parent_append((sid, event))
+                        depth_append(d1)
                     succ.append(nid)
                     if keep_edges:
                         out_edges.append((nid, img, i, inc, event))
