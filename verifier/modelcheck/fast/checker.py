@@ -34,10 +34,17 @@ counter-free graph G, exactly:
    the largest value per record is exact for the question "does some robot exceed k": each
    value is reached by some labelled execution.  Violated iff some value exceeds k.
 
+   On a complete ASYNC exploration the same longest paths are computed from the other end
+   (:meth:`FastChecker._further`): the most edges a robot with a given record travels from a
+   state on, a function of the state alone, so it is remembered per state for the next
+   initial configurations; the largest value at C(0), where every robot starts at 0, is the
+   largest value of the forward computation (values only grow along a path).
+
 When optimality is violated the trace is found by the reference's breadth-first search over
 states *with* counters, stopped at the first state where a counter exceeds k: it is the
 shortest such trace, as in the reference (only configurations that violate optimality pay for
-it).
+it).  Under ASYNC that search runs on integer records with the counter inside
+(:meth:`FastChecker._counter_search`), numbering the same states in the same order.
 
 States and caches
 -----------------
@@ -51,7 +58,10 @@ which belongs to one model instance, so two option sets never share an entry; al
   canonical positions), so a successor costs one pass over nine integers and a sort;
 * per configuration up to symmetry: each node's Look outcomes over the 8 frames (from the
   memoised Compute of the oracle), the rules fired, targets, ``in U`` and the multiplicity
-  property.  A Look leaves the positions unchanged: when the configuration has no symmetry the
+  property.  When the model declares ``frame_equivariant()`` (Compute commutes with the grid
+  symmetries on snapshots without symmetry; tests/models/test_equivariance.py checks every
+  declaration) and the lambda-labelled configuration has no symmetry, one Compute call gives
+  a node's outcome in all 8 frames (:class:`EquivariantInfo`); otherwise all 8 are asked.  A Look leaves the positions unchanged: when the configuration has no symmetry the
   successor's canonical form is the parent's with one record replaced; when it has, the
   symmetries to its canonical positions are precomputed (:meth:`ConfigInfo.fixed_entry`), as
   they are for each Move (:meth:`ConfigInfo.move_entry`);
@@ -59,8 +69,9 @@ which belongs to one model instance, so two option sets never share an entry; al
   whether it is an idle loop (:meth:`FastChecker._async_out`, :meth:`FastCache.remember`).
   They are a function of the state alone, and consecutive initial configurations of a sweep
   reach mostly the same states, so the search from the next initial configuration only
-  numbers what it reaches.  The state properties, the optimality pass and the fair-cycle
-  search still run per initial configuration (they depend on the paths from C(0)).
+  numbers what it reaches.  The state properties and the fair-cycle search still run per
+  initial configuration (they depend on the paths from C(0)); the backward optimality values
+  are kept per state (above).
 
 Memos that are full forget their oldest half (:func:`verifier.paper.memo.trim_oldest`).
 
