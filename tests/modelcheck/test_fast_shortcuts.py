@@ -141,3 +141,27 @@ def test_backward_optimality_gives_the_forward_verdicts_with_warm_and_cold_memos
     assert _opt_outcomes(configs, True, False) == forward
     assert any(v[0] == "optimality" for _, vs in forward for v in vs)
     assert any(not any(v[0] == "optimality" for v in vs) for _, vs in forward)
+
+
+def test_tarjan_numbers_of_acyclic_and_cyclic_graphs_are_the_reference_ones():
+    """Random acyclic graphs (edges along a random order, cross edges included) take the
+    depth-first shortcut; the same graphs with one edge back take Tarjan's search."""
+    import random
+
+    from verifier.modelcheck.engine import tarjan_scc
+    from verifier.modelcheck.fast.checker import _acyclic_numbers, tarjan_lists
+
+    rng = random.Random(8)
+    for _ in range(300):
+        n = rng.randint(1, 40)
+        rank = list(range(n))
+        rng.shuffle(rank)
+        succ = [[w for w in rng.sample(range(n), min(n, rng.randint(0, 4))) if rank[w] > rank[v]] for v in range(n)]
+        absorbing = {v for v in range(n) if rng.random() < 0.1}
+        ref = tarjan_scc(n, lambda v: succ[v], lambda v: v not in absorbing)
+        assert _acyclic_numbers(succ, absorbing) == ref
+        assert tarjan_lists(succ, absorbing) == ref
+        v = rng.randrange(n)
+        succ[v].append(v if rng.random() < 0.3 else rng.randrange(n))  # maybe a cycle now
+        ref = tarjan_scc(n, lambda v: succ[v], lambda v: v not in absorbing)
+        assert tarjan_lists(succ, absorbing) == ref

@@ -242,7 +242,11 @@ def canonicalise(items: list, anchor: tuple) -> tuple:
 def tarjan_lists(succ_lists: list, absorbing: set) -> list:
     """:func:`verifier.modelcheck.engine.tarjan_scc` over successor lists, the ``absorbing``
     states left out: the same iterative algorithm step for step (so the same component
-    numbers), without a function call per state and edge."""
+    numbers), without a function call per state and edge.  An acyclic graph (most explored
+    graphs) is numbered by :func:`_acyclic_numbers` instead."""
+    comp = _acyclic_numbers(succ_lists, absorbing)
+    if comp is not None:
+        return comp
     n = len(succ_lists)
     index = [-1] * n
     low = [0] * n
@@ -293,6 +297,43 @@ def tarjan_lists(succ_lists: list, absorbing: set) -> list:
                     if w == v:
                         break
                 ncomp += 1
+    return comp
+
+
+def _acyclic_numbers(succ_lists: list, absorbing: set) -> list | None:
+    """Tarjan's component numbers of an acyclic graph, or None when the graph has a cycle.
+
+    Tarjan's search is a depth-first search (roots in order, successors in order, absorbing
+    states skipped); without a cycle every state is a component of its own, numbered when its
+    search finishes.  So the same depth-first search, numbering states as they finish, gives
+    the same numbers, unless it meets a state still on its path (a cycle, a self-loop
+    included), where it gives up."""
+    n = len(succ_lists)
+    state = [0] * n  # 0 new, 1 on the search path, 2 finished
+    for v in absorbing:
+        state[v] = 3
+    comp = [-1] * n
+    counter = 0
+    for root in range(n):
+        if state[root]:
+            continue
+        state[root] = 1
+        work = [(root, iter(succ_lists[root]))]
+        while work:
+            v, it = work[-1]
+            for w in it:
+                st = state[w]
+                if st == 0:
+                    state[w] = 1
+                    work.append((w, iter(succ_lists[w])))
+                    break
+                if st == 1:
+                    return None
+            else:
+                work.pop()
+                state[v] = 2
+                comp[v] = counter
+                counter += 1
     return comp
 
 
