@@ -4,10 +4,13 @@ only the configurations whose recorded exploration fired one of those rules are 
 line; the new file has the old order.
 
     python benchmarks/recheck_sweep.py OLD.jsonl[.gz] --out NEW.jsonl[.gz] --model gathering-repaired \\
-        --change R11 [--workers 1] [--rerun FILE] [--report NEW.md --robots 9 --box 5] [--took-note TEXT]
+        --change R11 [--workers 1] [--option NAME=VALUE ...] [--rerun FILE] [--report NEW.md --robots 9 --box 5]
+        [--took-note TEXT]
 
 ``--change Rk[,Rj...]``: the rules are those the changes list (``models.gathering_repaired.REPAIRS``;
 ``"all"``: every rule of the model).
+``--option``: a model option for the re-run lines (e.g. ``repairs=14`` before that change is the
+model's default; the report then names it).
 Interrupted, it resumes from ``--rerun`` (default NEW + ``.rerun.jsonl.gz``); NEW and the
 report are written only once every line is re-run."""
 
@@ -28,6 +31,7 @@ def main(argv=None) -> int:
     ap.add_argument("--model", default="gathering-repaired")
     ap.add_argument("--change", required=True)
     ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--option", action="append", default=[], metavar="NAME=VALUE")
     ap.add_argument("--rerun")
     ap.add_argument("--report")
     ap.add_argument("--robots", default="9")
@@ -35,7 +39,14 @@ def main(argv=None) -> int:
     ap.add_argument("--took-note", default="", help="what the report adds about earlier (resumed) runs")
     a = ap.parse_args(argv)
     from models.gathering_repaired import REPAIRS
+    from models.registry import ModelError, load_model, parse_options
 
+    try:
+        opts = parse_options(a.option)
+        load_model(a.model, opts)
+    except ModelError as exc:
+        print(f"Error: {exc}", file=sys.stderr)
+        return 2
     rules: list[str] = []
     for cid in a.change.split(","):
         change = next((r for r in REPAIRS if r["id"] == cid and "rules" in r), None)
@@ -48,13 +59,13 @@ def main(argv=None) -> int:
     change = {"rules": rules}
     rerun = a.rerun or a.out + ".rerun.jsonl.gz"
     t0 = time.perf_counter()
-    info = recheck(a.old, a.out, change["rules"], model=a.model, workers=a.workers, rerun=rerun)
+    info = recheck(a.old, a.out, change["rules"], model=a.model, options=opts, workers=a.workers, rerun=rerun)
     info["wall_seconds"] = round(time.perf_counter() - t0, 1)
     print(json.dumps(info))
     if info["complete"] and a.report:
         lines = list(read_done(a.out).values())
         summary = summarise(lines, model_rules(a.model, {}))
-        summary.update(robots=a.robots, box=a.box, cls=None, scheduler="async", model=a.model, options={},
+        summary.update(robots=a.robots, box=a.box, cls=None, scheduler="async", model=a.model, options=opts,
                        configurations=len(lines), wall_seconds=info["wall_seconds"])
         text = render_report(summary)
         head, _, rest = text.partition("\n\n")
