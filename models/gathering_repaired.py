@@ -11,8 +11,9 @@ paragraph's lemma survives).  A change is either
   :func:`models.gathering.rule_of`, and the function defined below; ``also``: further hook
   points the same change replaces).
 
-Option ``repairs=N`` applies only the first N changes (default: all), so the sweeps can show
-what each change does; the other options are those of the paper's model, with the changed
+Option ``repairs=N`` applies only the first N changes (default: :data:`DEFAULT_REPAIRS`, the
+changes every committed sweep has been re-checked with), so the sweeps can show what each
+change does; the other options are those of the paper's model, with the changed
 defaults.  Compute stays a pure function of the snapshot and the options.
 
 Domain (issue 17): initial configurations of at least nine robots without an impossibility
@@ -37,7 +38,7 @@ from .gathering import (
     line_robot_may_step_off,
     unique_interior_approaches,
 )
-from .gathering_core import Ctx, Plan, steps_towards
+from .gathering_core import Ctx, Plan, axis_penalty, steps_towards
 
 
 # ---------------------------------------------------------------------------------------------
@@ -199,6 +200,14 @@ def lone_mirror_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
     return False
 
 
+def lone_half_turn_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Whether the half-turn about t maps the robots' nodes other than v onto themselves and v
+    onto a free node (as :func:`lone_mirror_breaker`, for the half-turn)."""
+    rest = set(ctx.nodes) - {v}
+    image = (2 * t[0] - v[0], 2 * t[1] - v[1])
+    return image != v and image not in rest and all((2 * t[0] - x, 2 * t[1] - y) in rest for x, y in rest)
+
+
 def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
     """Whether every step of v towards t lands on a robot other than on t."""
     return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
@@ -209,7 +218,8 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     towards it): a robot whose every step towards t lands on a robot (not on t) goes after
     those with a free step; if every robot of the paragraph's first group (the interior robots
     of I2, I3) is in that case, the other robots may go.  Then the paragraph's own order
-    (:func:`models.gathering.final_select`)."""
+    (:func:`models.gathering.final_select`).  Changes R8, R12 and R13 refine the pool and the
+    order (see there); change R14: the robots of :func:`box_corners` go first."""
     if ctx.opts["repairs"] < 5:
         return final_select(ctx, t, pool, rank)
     if ctx.opts["repairs"] >= 8:
@@ -225,7 +235,49 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
         # change R13: among the closest, a robot that may be the pending partner of a pair first
         base = rank
         rank = lambda v: (manhattan(v, t), not lone_pending_robot(ctx, v, t)) + tuple(base(v))  # noqa: E731
+    if ctx.opts["repairs"] >= 14:
+        # change R14: the robots at the corners of a box centred at t, while one of them can be
+        # selected without the other three, go before the others
+        box = corners_first(ctx, t, pool)
+        if box:
+            base14 = rank
+            rank = lambda v: (v not in box,) + tuple(base14(v))  # noqa: E731
     return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+
+
+def corners_first(ctx: Ctx, t: Node, pool: list[Node]) -> set:
+    """Change R14: the robots that go first in the finalisation towards t: those of
+    :func:`box_corners` that have a :func:`safe_step`; none if the configuration is
+    asymmetric and a robot of ``pool`` off the box may be the pending partner of a pair (it
+    alone breaks a mirror symmetry or the half-turn through t: :func:`lone_mirror_breaker`,
+    :func:`lone_half_turn_breaker`), since that robot may be moving already."""
+    box = {v for v in box_corners(ctx, t) if safe_step(ctx, v, t)}
+    if box and ctx.symmetry == "asymmetric" and any(
+            lone_mirror_breaker(ctx, u, t) or lone_half_turn_breaker(ctx, u, t) for u in pool if u not in box):
+        return set()
+    return box
+
+
+def safe_step(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Whether v has a step towards t that is free (or t) and on no line of symmetry."""
+    return any((w == t or w not in ctx.occupied) and axis_penalty(ctx, w, t) == 0 for w in steps_towards(v, t))
+
+
+def box_corners(ctx: Ctx, t: Node) -> set:
+    """The robots at the corners of a box centred at t, t + (+-a, +-b) with a, b >= 1, all four
+    occupied, when some other robot is off t and the configuration does not map the four onto
+    each other (so that one of them can be selected alone, or with fewer than all four)."""
+    off = [u for u in ctx.nodes if u != t]
+    out: set = set()
+    if len(off) <= 4:
+        return out
+    for (x, y) in off:
+        a, b = x - t[0], y - t[1]
+        if a > 0 and b > 0:
+            c = {(t[0] + sa * a, t[1] + sb * b) for sa in (1, -1) for sb in (1, -1)}
+            if c <= ctx.occupied and not c <= {(x, y)} | {phi((x, y)) for phi in ctx.auts}:
+                out |= c
+    return out
 
 
 def lone_pending_robot(ctx: Ctx, v: Node, t: Node) -> bool:
@@ -297,7 +349,18 @@ REPAIRS: list[dict] = [
                "orbit first; in the asymmetric one, among the closest, the robot that may be a pair's pending partner",
      # the step rule serves every rule that moves a robot: every exploration is re-run
      "rules": "all"},
+    {"id": "R14", "hook": ("final_select", free_step_final),
+     "paragraph": "the finalisation paragraphs: the robots closest to the multiplicity move first",
+     "change": "while four robots stand on the corners of a box centred at the multiplicity, some other robot "
+               "is off it and the configuration does not map the four corners onto each other, those corners "
+               "move first (before the robots closer to the multiplicity), so that they are never the last four",
+     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
 ]
+
+DEFAULT_REPAIRS = 13
+"""How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
+number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
+committed sweep yet."""
 
 
 R11_RULES = next(r["rules"] for r in REPAIRS if r["id"] == "R11")
@@ -312,9 +375,9 @@ def _options_table() -> dict:
             table[name] = (value, [value] + [a for a in allowed if a != value],
                            f"{meaning} [repaired default {value!r}, change {r['id']}; paper {default!r}]")
     n = len(REPAIRS)
-    table["repairs"] = (n, list(range(n, -1, -1)),
+    table["repairs"] = (DEFAULT_REPAIRS, [DEFAULT_REPAIRS] + [i for i in range(n, -1, -1) if i != DEFAULT_REPAIRS],
                         f"apply only the first N changes of specs/repairs.md ({', '.join(r['id'] for r in REPAIRS)}); "
-                        f"0 is the paper's model with the paper's defaults")
+                        f"0 is the paper's model with the paper's defaults; default {DEFAULT_REPAIRS}")
     return table
 
 

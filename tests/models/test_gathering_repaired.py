@@ -17,7 +17,7 @@ import pytest
 from click.testing import CliRunner
 
 from models.gathering import GatheringModel
-from models.gathering_repaired import OPTIONS, REPAIRS, GatheringRepairedModel
+from models.gathering_repaired import DEFAULT_REPAIRS, OPTIONS, REPAIRS, GatheringRepairedModel
 from models.registry import load_model
 from verifier.cli import main
 from verifier.modelcheck.engine import Checker
@@ -56,7 +56,7 @@ def verdict(model, R: Configuration) -> str:
 
 def test_registered_and_options_listed():
     m = load_model("gathering-repaired")
-    assert m.name == "gathering-repaired" and m.options["repairs"] == len(REPAIRS)
+    assert m.name == "gathering-repaired" and m.options["repairs"] == DEFAULT_REPAIRS <= len(REPAIRS)
     assert [r["id"] for r in REPAIRS] == [f"R{i}" for i in range(1, len(REPAIRS) + 1)]
     # the option table is the paper's, with the defaults of the option changes swapped in
     from models.gathering import OPTIONS as PAPER
@@ -373,6 +373,60 @@ def test_r13_three_rules_on_states_of_its_motivating_configuration():
     assert set(p.movers) == {(1, 2)} and q.movers == {(4, 1): [[(3, 1)]]}
 
 
+def test_r14_the_corners_of_a_box_centred_at_m_move_first():
+    """States of the 5x3 orbit's shape (m = (2,1), the corners (0,0), (0,2), (4,0), (4,2) of a
+    box centred at m; multiplicity drawn 2):
+    (a) asymmetric, two robots on m:
+        o...o
+        ..2o.       R1-R13: the closest, (2,0), steps onto m; R14: a corner first, (0,0)
+        ooo.o       (minimum view), to (0,1) ((1,0) holds a robot).
+    (b) the same with (3,2) instead of (3,1): without (2,0) the rest is symmetric under the
+        half-turn about m and (2,0)'s image (2,2) is free, so (2,0) may be the pending partner of
+        a pair: R14 keeps R1-R13's order ((2,0) onto m).
+    (c) a half-turn about m only, three on m, (1,0) and (3,2) left: R1-R13 move that closest
+        orbit (towards (1,1), (3,1): the next state has both axes); R14 the orbit of corners
+        (0,0), (4,2), which the half-turn maps onto each other but not onto the other two.
+    (d) both axes, (1,1) and (3,1) left: the four corners are one orbit, so no corner can
+        move without the other three; R14 changes nothing."""
+    thirteen, fourteen = GatheringRepairedModel({"repairs": 13}), GatheringRepairedModel({"repairs": 14})
+    corners = {(0, 0): 1, (0, 2): 1, (4, 0): 1, (4, 2): 1}
+    a = Configuration({(2, 1): 2, (1, 0): 1, (2, 0): 1, (3, 1): 1, **corners})
+    p, q = thirteen.plan(a), fourteen.plan(a)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(2, 0): [[(2, 1)]]} and q.movers == {(0, 0): [[(0, 1)], [(1, 0)]]}
+    b = Configuration({(2, 1): 2, (1, 0): 1, (2, 0): 1, (3, 2): 1, **corners})
+    p, q = thirteen.plan(b), fourteen.plan(b)
+    assert p.rule == q.rule == "final-I1-asym" and p.movers == q.movers == {(2, 0): [[(2, 1)]]}
+    c = Configuration({(2, 1): 3, (1, 0): 1, (3, 2): 1, **corners})
+    p, q = thirteen.plan(c), fourteen.plan(c)
+    assert p.rule == q.rule == "final-I1-rot"
+    assert set(p.movers) == {(1, 0), (3, 2)} and set(q.movers) == {(0, 0), (4, 2)}
+    d = Configuration({(2, 1): 3, (1, 1): 1, (3, 1): 1, **corners})
+    p, q = thirteen.plan(d), fourteen.plan(d)
+    assert (p.rule, p.movers) == (q.rule, q.movers) and set(p.movers) == {(1, 1), (3, 1)}
+
+
+def test_r14_alters_only_the_plans_of_its_rules():
+    """What the re-check of a committed sweep relies on: R14's plan differs from R1-R13's only
+    where the R1-R13 plan fires one of R14's rules (the finalisations that select robots)."""
+    rules = next(r["rules"] for r in REPAIRS if r["id"] == "R14")
+    rng = random.Random(14)
+    thirteen, fourteen = GatheringRepairedModel({"repairs": 13}), GatheringRepairedModel({"repairs": 14})
+    cases = _symmetric_cases(rng, 100)
+    for _ in range(60):
+        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
+        cases.append(Configuration(cells))
+    Checker(thirteen, "async", options=dict(thirteen.options)).run(C(MOTIVATING[14]))
+    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in thirteen.planned()]
+    differ = 0
+    for R in cases:
+        a, b = thirteen.plan(R), fourteen.plan(R)
+        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
+            differ += 1
+            assert a.rule in rules and b.rule == a.rule
+    assert differ > 0
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -392,13 +446,17 @@ MOTIVATING = {
     11: "0,0 0,1 0,2 1,1 2,0 2,1 3,1 4,0 4,2",
     12: "0,1 0,2 1,0 1,3 1,4 2,0 2,2 3,1 4,1",
     13: "0,1 1,0 1,2 1,4 2,1 2,2 3,0 3,4 4,1",
+    14: "0,0 0,4 1,2 2,0 2,1 2,3 2,4 4,0 4,4",
 }
 
 
 @pytest.mark.parametrize("k", sorted(MOTIVATING))
 def test_every_motivating_configuration_verifies_with_every_change(k):
-    """A later change (R12 amends R8) keeps what the earlier ones repair."""
-    assert verdict(GatheringRepairedModel(), C(MOTIVATING[k])) == "verified"
+    """A later change (R12 amends R8) keeps what the earlier ones repair: with every change,
+    and with the default number of changes when it includes change k."""
+    assert verdict(GatheringRepairedModel({"repairs": len(REPAIRS)}), C(MOTIVATING[k])) == "verified"
+    if k <= DEFAULT_REPAIRS:
+        assert verdict(GatheringRepairedModel(), C(MOTIVATING[k])) == "verified"
 
 
 @pytest.mark.parametrize("k", sorted(MOTIVATING))
