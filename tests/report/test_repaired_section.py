@@ -188,6 +188,10 @@ def test_the_endgame_table_matches_one_orbit_states_by_shape(tmp_path):
     assert "| won | `0,0 1,1*` | 0 |  | yes |" in text
     assert "So 1 of those 2 failing configurations pass" in text
     assert endgame_lines(tmp_path / "none", recs) == []
+    # records that name no quiet one-orbit state (the repaired model's 5x5 records under R1-R13)
+    text = "\n".join(endgame_lines(checker, [{"config": FREE_I2, "class": "I2"}]))
+    assert "| lost | `0,0 0,2 1,1* 2,0 2,2` | 0 | no | no (from SSYNC) |" in text
+    assert "None of those 1 failing configurations passes" in text and "So 0" not in text
 
 
 def test_mechanisms_made_under_other_options_say_so(tmp_path):

@@ -230,9 +230,15 @@ def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
         made = (records[0].get("model") or {}).get("options") or {}
         under = ("the model that file was made with (" + ", ".join(f"{k}={v}" for k, v in sorted(made.items())) + ")"
                  if made else "the repaired model")
-        out += ["", f"So {n_lost} of those {len(records)} failing configurations pass, under {under}, through "
-                "a state from which no algorithm of the class gathers under ASYNC: a change of the rules applied in "
-                "that state cannot repair them; a repair has to act before it (the order of the finalisation)."]
+        if n_lost:
+            out += ["", f"So {n_lost} of those {len(records)} failing configurations pass, under {under}, through "
+                    "a state from which no algorithm of the class gathers under ASYNC: a change of the rules applied in "
+                    "that state cannot repair them; a repair has to act before it (the order of the finalisation)."]
+        else:
+            out += ["", f"None of those {len(records)} failing configurations passes, under {under}, through one of "
+                    "these states with no move pending (the only one-orbit states the records name); a trace may still "
+                    "pass through one while a robot holds a move (`specs/repairs.md`, \"The 5x5 failures under R1-R13, "
+                    "by mechanism\")."]
     return out + [""]
 
 
