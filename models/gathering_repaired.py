@@ -357,7 +357,7 @@ REPAIRS: list[dict] = [
      "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
 ]
 
-DEFAULT_REPAIRS = 13
+DEFAULT_REPAIRS = 14
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""
