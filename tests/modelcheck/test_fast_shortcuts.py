@@ -165,3 +165,15 @@ def test_tarjan_numbers_of_acyclic_and_cyclic_graphs_are_the_reference_ones():
         succ[v].append(v if rng.random() < 0.3 else rng.randrange(n))  # maybe a cycle now
         ref = tarjan_scc(n, lambda v: succ[v], lambda v: v not in absorbing)
         assert tarjan_lists(succ, absorbing) == ref
+
+
+def test_fair_cycle_candidates_keep_cycles_self_loops_and_idle_loops_only():
+    from verifier.modelcheck.engine import fair_cycle_candidates
+
+    # 0 -> 1 <-> 2, 3 -> 3 (a self-loop), 4 an idle-loop state, 5 absorbing (component -1)
+    succ = [[1], [2], [1], [3], [], []]
+    comp = [0, 1, 1, 2, 3, -1]
+    depth = [0, 1, 2, 3, 4, 5]
+    got = sorted(fair_cycle_candidates(6, comp, depth, {4, 5}, succ))
+    assert got == [(1, 1, [1, 2]), (3, 2, [3]), (4, 3, [4])]
+    assert fair_cycle_candidates(2, [0, 1], [0, 1], set(), [[1], []]) == []

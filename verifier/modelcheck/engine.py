@@ -834,6 +834,22 @@ def tarjan_scc(n: int, succ: Callable[[int], Iterable[int]], allowed: Callable[[
     return comp
 
 
+def fair_cycle_candidates(n: int, comp: list, depth: list, idle_loop, succ_lists) -> list:
+    """The strongly connected components that may hold a fair cycle (see
+    :func:`fair_cycle_search`): those of more than one state, or of one state in ``idle_loop``
+    or with a self-loop; each as (depth of its shallowest state, component number, its states),
+    states with ``comp[v] < 0`` (absorbing) left out.  Shared by both engines."""
+    members: dict = {}
+    for v in range(n):
+        if comp[v] >= 0:
+            members.setdefault(comp[v], []).append(v)
+    candidates = []
+    for c, vs in members.items():
+        if len(vs) > 1 or vs[0] in idle_loop or any(w == vs[0] for w in succ_lists[vs[0]]):
+            candidates.append((min(depth[v] for v in vs), c, vs))
+    return candidates
+
+
 def fair_cycle_search(keys, succ_lists, absorbing: set, depth, parent, tr: Transitions, max_states: int,
                       idle_loop: set = frozenset()):
     """A reachable fair cycle that avoids final (and dead-end) states, as a lasso, or None.
@@ -866,14 +882,7 @@ def fair_cycle_search(keys, succ_lists, absorbing: set, depth, parent, tr: Trans
     n = len(keys)
     allowed = lambda v: v not in absorbing  # noqa: E731
     comp = tarjan_scc(n, lambda v: succ_lists[v], allowed)
-    members: dict = {}
-    for v in range(n):
-        if comp[v] >= 0:
-            members.setdefault(comp[v], []).append(v)
-    candidates = []
-    for c, vs in members.items():
-        if len(vs) > 1 or vs[0] in idle_loop or any(w == vs[0] for w in succ_lists[vs[0]]):
-            candidates.append((min(depth[v] for v in vs), c, vs))
+    candidates = fair_cycle_candidates(n, comp, depth, idle_loop, succ_lists)
     candidates.sort()
     id_of = {k: i for i, k in enumerate(keys)}
     for _, c, vs in candidates:

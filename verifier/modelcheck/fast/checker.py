@@ -108,6 +108,7 @@ from ..engine import (
     _product_lasso,
     add_liveness,
     dead_end,
+    fair_cycle_candidates,
     verdict_of,
     explore_product,
     lasso_in_product,
@@ -1354,14 +1355,7 @@ class FastChecker(Checker):
         if not cyclic:
             candidates = [(depth[v], comp[v], [v]) for v in idle_loop if comp[v] >= 0]
         else:
-            members: dict = {}
-            for v in range(n):
-                if comp[v] >= 0:
-                    members.setdefault(comp[v], []).append(v)
-            candidates = []
-            for c, vs in members.items():
-                if len(vs) > 1 or vs[0] in idle_loop or any(w == vs[0] for w in succ_lists[vs[0]]):
-                    candidates.append((min(depth[v] for v in vs), c, vs))
+            candidates = fair_cycle_candidates(n, comp, depth, idle_loop, succ_lists)
         if not candidates:
             return None
         candidates.sort()
