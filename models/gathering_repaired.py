@@ -242,7 +242,25 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
         if box:
             base14 = rank
             rank = lambda v: (v not in box,) + tuple(base14(v))  # noqa: E731
+    if ctx.opts["repairs"] >= 15:
+        # change R15: between robots the paragraph's order ties up to the view, one whose every
+        # free step may be a level rival's next node goes after one with a step nobody contests
+        base15 = rank
+        rank = lambda v: (lambda k: k[:-1] + (level_contested(ctx, v, t), k[-1]))(tuple(base15(v)))  # noqa: E731
     return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+
+
+def level_contested(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R15 (the finalisation's tie-break): whether every free step w of v towards t is
+    next to another robot as far from t as v (not on t), which may then be moving onto w too,
+    on this look or on an earlier one.  A robot with a step onto t, or with no free step at
+    all (:func:`blocked`, ordered by R5), is not level-contested."""
+    d = manhattan(v, t)
+    free = [w for w in steps_towards(v, t) if w == t or w not in ctx.occupied]
+    if not free or t in free:
+        return False
+    return all(any(u != v and u != t and manhattan(u, t) == d and manhattan(u, w) == 1 for u in ctx.nodes)
+               for w in free)
 
 
 def corners_first(ctx: Ctx, t: Node, pool: list[Node]) -> set:
@@ -288,8 +306,12 @@ def lone_pending_robot(ctx: Ctx, v: Node, t: Node) -> bool:
     if not lone_mirror_breaker(ctx, v, t):
         return False
     d = manhattan(v, t)
-    return not any(u != v and u != t and manhattan(u, t) == d and manhattan(u, w) + manhattan(w, t) == d
-                   for w in steps_towards(v, t) if w != t for u in ctx.nodes)
+    shared = [any(u != v and u != t and manhattan(u, t) == d and manhattan(u, w) + manhattan(w, t) == d
+                  for u in ctx.nodes) for w in steps_towards(v, t) if w != t]
+    if ctx.opts["repairs"] >= 16:
+        # change R16: v stays a candidate while one of its steps is nobody else's
+        return not shared or not all(shared)
+    return not any(shared)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -355,6 +377,16 @@ REPAIRS: list[dict] = [
                "is off it and the configuration does not map the four corners onto each other, those corners "
                "move first (before the robots closer to the multiplicity), so that they are never the last four",
      "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+    {"id": "R15", "hook": ("final_select", free_step_final),
+     "paragraph": "the finalisation paragraphs: ties between the robots closest to the multiplicity",
+     "change": "between robots the paragraph's order ties up to the view, a robot whose every free step is next "
+               "to another robot as far from the multiplicity goes after one with an uncontested step",
+     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+    {"id": "R16", "hook": ("final_select", free_step_final),
+     "paragraph": "the asymmetric I1 finalisation: the lone pending robot first (amends R13)",
+     "change": "a robot that alone breaks a mirror symmetry through the multiplicity is the pending robot unless "
+               "every one of its steps is on a shortest path of another robot as far from the multiplicity",
+     "rules": ["final-I1-asym"]},
 ]
 
 DEFAULT_REPAIRS = 14

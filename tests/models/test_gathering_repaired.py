@@ -17,7 +17,16 @@ import pytest
 from click.testing import CliRunner
 
 from models.gathering import GatheringModel
-from models.gathering_repaired import DEFAULT_REPAIRS, OPTIONS, REPAIRS, GatheringRepairedModel
+from models.gathering_core import Ctx
+from models.gathering_repaired import (
+    DEFAULT_REPAIRS,
+    OPTIONS,
+    REPAIRS,
+    GatheringRepairedModel,
+    level_contested,
+    lone_mirror_breaker,
+    lone_pending_robot,
+)
 from models.registry import load_model
 from verifier.cli import main
 from verifier.modelcheck.engine import Checker
@@ -427,6 +436,84 @@ def test_r14_alters_only_the_plans_of_its_rules():
     assert differ > 0
 
 
+def test_r15_level_contested_known_answers():
+    """m = (2,2) holds three robots (drawn 3), the others single:
+        o...o
+        .....
+        o.3..       (0,2): its one step (1,2) is next to (1,1), as far from m (2): contested.
+        .o..o       (1,1): (1,2) is next to (0,2), but (2,1) is next to no robot at distance 2.
+        ...o.       (4,1), (3,0) (distance 3): (3,1) is next to the other, (4,2) / (2,0) to
+                    none; the corners' steps are next to nobody at distance 4."""
+    R = Configuration({(2, 2): 3, (0, 2): 1, (1, 1): 1, (3, 0): 1, (4, 1): 1, (0, 4): 1, (4, 4): 1})
+    ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 15}).options))
+    answers = {v: level_contested(ctx, v, (2, 2)) for v in R.nodes if v != (2, 2)}
+    assert answers == {(0, 2): True, (1, 1): False, (3, 0): False, (4, 1): False, (0, 4): False, (4, 4): False}
+    # a step onto m is never contested; a blocked robot is left to R5's key
+    assert not level_contested(ctx, (2, 2), (2, 2))
+    S = Configuration({(1, 1): 2, (0, 1): 1, (1, 0): 1, (2, 2): 1})
+    ctx = Ctx(S, dict(GatheringRepairedModel({"repairs": 15}).options))
+    assert not level_contested(ctx, (0, 1), (1, 1)) and not level_contested(ctx, (2, 2), (1, 1))
+
+
+def test_r15_the_robot_with_an_uncontested_step_goes_first():
+    """The state of the drawing above (asymmetric, I2 finalisation): (0,2) and (1,1) tie at
+    distance 2 and R1-R14's view picks (0,2), whose step (1,2) (1,1) may take too (it may have
+    looked already).  R15 takes (1,1), and its step (2,1) first (R10/R13: (1,2)'s rival is one
+    step away, (2,1)'s nearest rival, (3,0), two)."""
+    R = Configuration({(2, 2): 3, (0, 2): 1, (1, 1): 1, (3, 0): 1, (4, 1): 1, (0, 4): 1, (4, 4): 1})
+    p = GatheringRepairedModel({"repairs": 14}).plan(R)
+    q = GatheringRepairedModel({"repairs": 15}).plan(R)
+    assert p.rule == q.rule == "final-I2"
+    assert p.movers == {(0, 2): [[(1, 2)]]} and q.movers == {(1, 1): [[(2, 1)], [(1, 2)]]}
+
+
+def test_r16_the_lone_pending_robot_with_one_step_of_its_own():
+    """m = (2,2) holds two robots; without (1,0) the rest is symmetric in the diagonal x = y and
+    (1,0)'s image (0,1) is free, so (1,0) may be the pending partner of the pair (0,1), (1,0)
+    whose other robot has joined m.  (1,0), (0,3) and (3,0) are at distance 3:
+        o...o
+        o....
+        ..2..       (1,0)'s step (2,0) is on (3,0)'s shortest path, (1,1) on nobody's.
+        .....       R13 (and R14, R15) rule it out as the pending robot; R16 keeps it, as
+        oo.oo       one of its steps is its own.
+    (0,3) too breaks one symmetry alone (x = 2, image (4,3) free) and shares no step, so it is
+    a candidate for every version: R13-R15 take it, R16 has two candidates and the view takes
+    (1,0) (the robot that is pending in R16's motivating trace; the view, not R16, decides)."""
+    R = Configuration({(2, 2): 2, (0, 0): 1, (0, 3): 1, (0, 4): 1, (1, 0): 1, (3, 0): 1, (4, 0): 1, (4, 4): 1})
+    ctx15 = Ctx(R, dict(GatheringRepairedModel({"repairs": 15}).options))
+    ctx16 = Ctx(R, dict(GatheringRepairedModel({"repairs": 16}).options))
+    assert lone_mirror_breaker(ctx15, (1, 0), (2, 2))
+    assert not lone_pending_robot(ctx15, (1, 0), (2, 2)) and lone_pending_robot(ctx16, (1, 0), (2, 2))
+    assert lone_pending_robot(ctx15, (0, 3), (2, 2)) and lone_pending_robot(ctx16, (0, 3), (2, 2))
+    assert not lone_pending_robot(ctx16, (3, 0), (2, 2))  # breaks no mirror symmetry alone
+    p = GatheringRepairedModel({"repairs": 15}).plan(R)
+    q = GatheringRepairedModel({"repairs": 16}).plan(R)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert set(p.movers) == {(0, 3)} and set(q.movers) == {(1, 0)}
+
+
+@pytest.mark.parametrize("k", [15, 16])
+def test_r15_r16_alter_only_the_plans_of_their_rules(k):
+    """As for R14: change k's plan differs from that of the first k - 1 changes only where the
+    latter fires one of change k's rules."""
+    rules = next(r["rules"] for r in REPAIRS if r["id"] == f"R{k}")
+    rng = random.Random(k)
+    before, after = GatheringRepairedModel({"repairs": k - 1}), GatheringRepairedModel({"repairs": k})
+    cases = _symmetric_cases(rng, 100)
+    for _ in range(60):
+        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
+        cases.append(Configuration(cells))
+    Checker(before, "async", options=dict(before.options)).run(C(MOTIVATING[k]))
+    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in before.planned()]
+    differ = 0
+    for R in cases:
+        a, b = before.plan(R), after.plan(R)
+        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
+            differ += 1
+            assert a.rule in rules and b.rule == a.rule
+    assert differ > 0
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -447,6 +534,8 @@ MOTIVATING = {
     12: "0,1 0,2 1,0 1,3 1,4 2,0 2,2 3,1 4,1",
     13: "0,1 1,0 1,2 1,4 2,1 2,2 3,0 3,4 4,1",
     14: "0,0 0,4 1,2 2,0 2,1 2,3 2,4 4,0 4,4",
+    15: "0,0 0,2 1,0 1,1 2,1 2,4 3,0 4,0 4,2",
+    16: "0,0 0,1 0,3 0,4 1,0 2,0 3,0 4,0 4,4",
 }
 
 
