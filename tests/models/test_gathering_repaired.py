@@ -171,14 +171,18 @@ def test_r6_i4_finalisation_moves_the_closest_orbit_only():
     """Half-turn about c = (2,2), a multiplicity on c (a state of the 5x5 sample):
         ..o.o
         .o...       paper ("every robot not on c moves"): all six robots;
-        ..2..       repaired: the closest orbit, (2,0) and (2,4) (distance 2, like
+        ..2..       R6-R14: the closest orbit, (2,0) and (2,4) (distance 2, like
         ...o.       (1,3) and (3,1); the view decides between the two orbits).
-        o.o..
+        o.o..       R15: (2,0)'s only step (2,1) is next to (3,1), as far from c, while
+                    (1,3)'s step (1,2) is next to no such robot: the orbit (1,3), (3,1).
     """
     R = Configuration({(2, 2): 2, (2, 4): 1, (2, 0): 1, (4, 4): 1, (0, 0): 1, (1, 3): 1, (3, 1): 1})
-    p, r = plans(R)
+    p = GatheringModel().plan(R)
+    r = GatheringRepairedModel({"repairs": 14}).plan(R)
     assert p.rule == "final-I4" and len(p.movers) == 6
     assert r.rule == "final-I4-closest" and set(r.movers) == {(2, 0), (2, 4)}
+    r = GatheringRepairedModel({"repairs": 15}).plan(R)
+    assert r.rule == "final-I4-closest" and set(r.movers) == {(1, 3), (3, 1)}
 
 
 def test_r7_an_interior_robot_on_l_moves_along_l():
@@ -564,11 +568,16 @@ def test_r1_motivating_configuration_still_verifies_with_r11():
     assert verdict(GatheringRepairedModel(), R) == "verified"
 
 
-def test_the_five_by_three_orbit_resists():
-    """The square mechanism with the orbit further out (specs/repairs.md): still a violation."""
+def test_the_five_by_three_orbit_resists_up_to_r14():
+    """The square mechanism with the orbit further out (specs/repairs.md, "What resists: the
+    square mechanism further out"): a violation under R1-R14 (a multiplicity on (3,1), next to
+    m); R15 repairs it (the finalisation's ties no longer send a robot into a level rival's
+    step)."""
     R = C("0,0 0,1 0,2 1,0 1,2 2,0 3,2 4,0 4,2")
     assert not admits_certificate(R)
-    assert verdict(GatheringRepairedModel(), R) == "violation"
+    assert verdict(GatheringRepairedModel({"repairs": 14}), R) == "violation"
+    assert verdict(GatheringRepairedModel({"repairs": 15}), R) == "verified"
+    assert verdict(GatheringRepairedModel(), R) == "verified"
 
 
 @pytest.mark.parametrize("name", sorted(PAPER_COUNTEREXAMPLES))
