@@ -225,7 +225,7 @@ def rule_of(ctx: Ctx, name: str, default):
     ``line_robot_may_step_off`` (:func:`line_robot_may_step_off`), ``interior_movers``
     (:func:`interior_movers`), ``unique_interior_approaches`` (:func:`unique_interior_approaches`),
     ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`),
-    ``i1_sym_rank`` (:func:`i1_line_rank`) and, in
+    ``i1_sym_rank`` (:func:`i1_line_rank`), ``step_off_lands`` (:func:`step_off_lands`) and, in
     :func:`models.gathering_core.ranked_steps`, ``step_contest``."""
     return ctx.overrides.get(name, default)
 
@@ -529,6 +529,13 @@ def step_off_line(ctx: Ctx, may_move, may_land, dest_key) -> dict | None:
     return {v: groups}
 
 
+def step_off_lands(ctx: Ctx, w: Node, m: Node, literal: bool) -> bool:
+    """Whether the I1 symmetry-breaking step off l may land on the free node w (the
+    symmetric-cases preamble): any such neighbour (``i1_sym_online=literal``), or one inside
+    the MED, at most k from m (``inside``).  The repaired model replaces this."""
+    return literal or _d(w, m) <= ctx.k
+
+
 def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     """I1, a single line of symmetry l (Section 4, "Symmetric cases").
 
@@ -550,7 +557,7 @@ def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
         ctx,
         lambda v: (may_step_off(ctx, v, m) and (literal or is_movable(ctx, v, gs))
                    and not i1_keeps_line_robot(ctx, v, m, interior)),
-        lambda w: literal or _d(w, m) <= ctx.k,
+        lambda w: rule_of(ctx, "step_off_lands", step_off_lands)(ctx, w, m, literal),
         lambda w: (_d(w, m), ctx.view(w)),
     )
     if movers:

@@ -36,6 +36,7 @@ from .gathering import (
     i3_no_target,
     interior_movers,
     line_robot_may_step_off,
+    step_off_lands,
     unique_interior_approaches,
 )
 from .gathering_core import Ctx, Plan, axis_penalty, steps_towards
@@ -314,6 +315,16 @@ def lone_pending_robot(ctx: Ctx, v: Node, t: Node) -> bool:
     return not any(shared)
 
 
+def step_off_within_budget(ctx: Ctx, w: Node, m: Node, literal: bool) -> bool:
+    """Change R17 (I1, symmetric-cases preamble: a robot on l steps off l): the step lands on w
+    only if the robot's whole walk, that step and then a shortest path from w to m, stays within
+    k, i.e. w is at most k - 1 from m (Theorem 3's bound for that robot); and the paper's test
+    (:func:`models.gathering.step_off_lands`) as well."""
+    if ctx.opts["repairs"] >= 17 and manhattan(w, m) > ctx.k - 1:
+        return False
+    return step_off_lands(ctx, w, m, literal)
+
+
 # ---------------------------------------------------------------------------------------------
 # The changes, in order
 # ---------------------------------------------------------------------------------------------
@@ -387,9 +398,14 @@ REPAIRS: list[dict] = [
      "change": "a robot that alone breaks a mirror symmetry through the multiplicity is the pending robot unless "
                "every one of its steps is on a shortest path of another robot as far from the multiplicity",
      "rules": ["final-I1-asym"]},
+    {"id": "R17", "hook": ("step_off_lands", step_off_within_budget),
+     "paragraph": "I1, symmetric cases, the preamble: a robot on l steps off l",
+     "change": "the step off l lands at most k - 1 from m, so that the robot's walk (that step, then a "
+               "shortest path to m) stays within k",
+     "rules": ["I1-sym-robot-on-line"]},
 ]
 
-DEFAULT_REPAIRS = 16
+DEFAULT_REPAIRS = 17
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""

@@ -496,10 +496,28 @@ def test_r16_the_lone_pending_robot_with_one_step_of_its_own():
     assert set(p.movers) == {(0, 3)} and set(q.movers) == {(1, 0)}
 
 
-@pytest.mark.parametrize("k", [15, 16])
-def test_r15_r16_alter_only_the_plans_of_their_rules(k):
+def test_r17_the_step_off_l_keeps_the_walk_within_k():
+    """C(0) of R17's motivating configuration, the diagonal x = y its line l, m = (1,1), k = 3
+    ((1,4) and (4,1) are 3 from m):
+        .o...
+        .....       The robots on l are (0,0), m and (2,2). R2 keeps the robot on m on l, and
+        .oo..       (0,0)'s neighbours off l towards m hold robots; (2,2) may step off to (2,3)
+        ooo..       or (3,2), 3 from m, so its walk would be 1 + 3 = 4 > k (the paper's test
+        oo..o       asks only that the node be in the MED).  R17: no robot steps off l; Case 2
+                    (l diagonal) moves the pair (0,1), (1,0) onto m."""
+    R = C("0,0 0,1 1,0 1,1 1,2 1,4 2,1 2,2 4,1")
+    p = GatheringRepairedModel({"repairs": 16}).plan(R)
+    q = GatheringRepairedModel({"repairs": 17}).plan(R)
+    assert (p.rule, p.movers) == ("I1-sym-robot-on-line", {(2, 2): [[(2, 3), (3, 2)]]})
+    assert (q.rule, q.movers) == ("I1-sym-diagonal", {(0, 1): [[(1, 1)]], (1, 0): [[(1, 1)]]})
+    # the paper's model takes the step off l as R1-R16 do
+    assert GatheringModel().plan(R).rule == "I1-sym-robot-on-line"
+
+
+@pytest.mark.parametrize("k", [15, 16, 17])
+def test_r15_r16_r17_alter_only_the_plans_of_their_rules(k):
     """As for R14: change k's plan differs from that of the first k - 1 changes only where the
-    latter fires one of change k's rules."""
+    latter fires one of change k's rules (what the re-check of a committed sweep relies on)."""
     rules = next(r["rules"] for r in REPAIRS if r["id"] == f"R{k}")
     rng = random.Random(k)
     before, after = GatheringRepairedModel({"repairs": k - 1}), GatheringRepairedModel({"repairs": k})
@@ -514,7 +532,7 @@ def test_r15_r16_alter_only_the_plans_of_their_rules(k):
         a, b = before.plan(R), after.plan(R)
         if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
             differ += 1
-            assert a.rule in rules and b.rule == a.rule
+            assert a.rule in rules and (b.rule == a.rule or k == 17)  # R17 may leave the step off l out
     assert differ > 0
 
 
@@ -540,6 +558,7 @@ MOTIVATING = {
     14: "0,0 0,4 1,2 2,0 2,1 2,3 2,4 4,0 4,4",
     15: "0,0 0,2 1,0 1,1 2,1 2,4 3,0 4,0 4,2",
     16: "0,0 0,1 0,3 0,4 1,0 2,0 3,0 4,0 4,4",
+    17: "0,0 0,1 1,0 1,1 1,2 1,4 2,1 2,2 4,1",
 }
 
 
