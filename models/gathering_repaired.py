@@ -70,11 +70,26 @@ def blocked_case1_last(ctx: Ctx, t: Node, interior: list[Node]):
     (:func:`neighbours_of_occupied_target`, change R3), a robot whose every step towards t lands
     on a robot other than on t goes after those with a free step (the rule of change R5, in the
     creating-multiplicity phase); then the paper's order.  If every candidate is blocked, the
-    order is the paper's."""
+    order is the paper's.  Change R17: blocked or :func:`mirror_blocked` (:func:`held_back`),
+    and :func:`mirror_case1_candidates` when every candidate is held back."""
     cands, rank = neighbours_of_occupied_target(ctx, t, interior)
     if ctx.opts["repairs"] >= 9:
-        return cands, lambda v: (blocked(ctx, v, t),) + tuple(rank(v))
+        if ctx.opts["repairs"] >= 17:
+            cands = mirror_case1_candidates(ctx, t, cands)
+        return cands, lambda v: (held_back(ctx, v, t),) + tuple(rank(v))
     return cands, rank
+
+
+def mirror_case1_candidates(ctx: Ctx, t: Node, cands: list[Node]) -> list[Node]:
+    """Change R17 (I3, creating multiplicity, Case 1): in a configuration with a single line of
+    symmetry, if every candidate is held back (:func:`held_back`: each of its steps lands on a
+    robot or on the line), the robots off t that are not held back may move too, closest first
+    (as R5 lets the other robots go in the finalisation).  Otherwise the candidates of R3/R9."""
+    if ctx.symmetry != "reflection" or algorithm_class(ctx.R) == "I1" or not cands:
+        return cands
+    if not all(held_back(ctx, v, t) for v in cands):
+        return cands
+    return sorted(set(cands) | {v for v in ctx.nodes if v != t and not held_back(ctx, v, t)})
 
 
 def blocked_robot_does_not_approach(ctx: Ctx, r: Node, t: Node, cls: str) -> bool:
@@ -200,6 +215,38 @@ def lone_mirror_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
     return False
 
 
+def mirror_restorers(ctx: Ctx, t: Node, pool: list[Node]) -> list[Node]:
+    """Change R17 (the I2 and I3 finalisation, amends R12): when no robot next to t is R12's
+    pending partner, the robots that may be the pending robot of a mirror pair one of whose
+    robots has moved go first, among those no farther from t than the paragraph's closest
+    (``pool``): a robot v with a free step w off the line of a reflection through t (vertical,
+    horizontal or diagonal) that maps the robots' nodes, v on w, onto themselves (the pair is
+    restored by v's step: the other robot of the pair stands on the image of w), or a robot
+    that may be the lone pending robot of R13 (:func:`lone_pending_robot`: the other robot of the
+    pair has joined t).  None outside the I2 and I3 classes."""
+    if algorithm_class(ctx.R) not in ("I2", "I3"):
+        return []
+    tx, ty = t
+    refl = (lambda x, y: (2 * tx - x, y), lambda x, y: (x, 2 * ty - y),
+            lambda x, y: (tx + y - ty, ty + x - tx), lambda x, y: (tx - y + ty, ty - x + tx))
+    reach = min((manhattan(u, t) for u in pool if u != t), default=0)
+    out = []
+    for v in ctx.nodes:
+        if v == t or manhattan(v, t) > reach:
+            continue
+        if lone_pending_robot(ctx, v, t):
+            out.append(v)
+            continue
+        for w in steps_towards(v, t):
+            if w == t or w in ctx.occupied:
+                continue
+            after = (set(ctx.nodes) - {v}) | {w}
+            if any(f(*w) != w and all(f(*u) in after for u in after) for f in refl):
+                out.append(v)
+                break
+    return out
+
+
 def lone_half_turn_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
     """Whether the half-turn about t maps the robots' nodes other than v onto themselves and v
     onto a free node (as :func:`lone_mirror_breaker`, for the half-turn)."""
@@ -213,13 +260,31 @@ def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
     return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
 
 
+def mirror_blocked(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R17 (I3, a single line of symmetry): whether v, off the line, has no step towards t
+    but onto a robot or onto the line, t excepted.  Its mirror image is selected with it and
+    steps onto the same node of the line, so either step makes a multiplicity off t."""
+    if ctx.opts["repairs"] < 17 or ctx.symmetry != "reflection" or ctx.on_axis(v):
+        return False
+    if algorithm_class(ctx.R) == "I1":
+        return False
+    return all(w != t and (w in ctx.occupied or axis_penalty(ctx, w, t) == 1) for w in steps_towards(v, t))
+
+
+def held_back(ctx: Ctx, v: Node, t: Node) -> bool:
+    """The robots R5 and R9 order last: :func:`blocked`, and from change R17 on
+    :func:`mirror_blocked`."""
+    return blocked(ctx, v, t) or mirror_blocked(ctx, v, t)
+
+
 def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     """Change R5 (the finalisation paragraphs: the robots closest to the multiplicity move
     towards it): a robot whose every step towards t lands on a robot (not on t) goes after
     those with a free step; if every robot of the paragraph's first group (the interior robots
     of I2, I3) is in that case, the other robots may go.  Then the paragraph's own order
     (:func:`models.gathering.final_select`).  Changes R8, R12 and R13 refine the pool and the
-    order (see there); change R14: the robots of :func:`box_corners` go first."""
+    order (see there); change R14: the robots of :func:`box_corners` go first; change R17: the
+    pool of :func:`mirror_restorers` when R12's is empty, and :func:`held_back` for R5's test."""
     if ctx.opts["repairs"] < 5:
         return final_select(ctx, t, pool, rank)
     if ctx.opts["repairs"] >= 8:
@@ -227,9 +292,11 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
         near = [v for v in ctx.nodes if manhattan(v, t) == 1]
         if ctx.opts["repairs"] >= 12:
             near = pending_partners(ctx, t, near)
+        if ctx.opts["repairs"] >= 17 and not near:
+            near = mirror_restorers(ctx, t, pool)
         if near:
             pool = near
-    if all(blocked(ctx, v, t) for v in pool):
+    if all(held_back(ctx, v, t) for v in pool):
         pool = [v for v in ctx.nodes if v != t]
     if ctx.opts["repairs"] >= 13 and ctx.symmetry == "asymmetric" and algorithm_class(ctx.R) == "I1":
         # change R13: among the closest, a robot that may be the pending partner of a pair first
@@ -247,7 +314,7 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
         # free step may be a level rival's next node goes after one with a step nobody contests
         base15 = rank
         rank = lambda v: (lambda k: k[:-1] + (level_contested(ctx, v, t), k[-1]))(tuple(base15(v)))  # noqa: E731
-    return final_select(ctx, t, pool, lambda v: (blocked(ctx, v, t),) + tuple(rank(v)))
+    return final_select(ctx, t, pool, lambda v: (held_back(ctx, v, t),) + tuple(rank(v)))
 
 
 def level_contested(ctx: Ctx, v: Node, t: Node) -> bool:
@@ -387,6 +454,16 @@ REPAIRS: list[dict] = [
      "change": "a robot that alone breaks a mirror symmetry through the multiplicity is the pending robot unless "
                "every one of its steps is on a shortest path of another robot as far from the multiplicity",
      "rules": ["final-I1-asym"]},
+    {"id": "R17", "hook": ("final_select", free_step_final),
+     "also": [("interior_movers", blocked_case1_last)],
+     "paragraph": "I2 and I3, creating multiplicity (Case 1) and finalisation: which robots move towards the "
+                  "target (amends R5, R9 and R12)",
+     "change": "in a configuration with a line of symmetry a robot off the line whose every step lands on a robot "
+               "or on the line (where its mirror image steps too) is blocked as in R5 and R9, and in Case 1 the other "
+               "robots may go when every candidate is; in the finalisation, the robot that may be the pending partner "
+               "of a mirror pair half-way to the target (its step restores the symmetry, or it is R13's lone pending "
+               "robot) goes first if no farther than the paragraph's closest",
+     "rules": ["final-I2", "final-I3", "I3-ds-case1", "I3-step-case1", "I3-fc-case1"]},
 ]
 
 DEFAULT_REPAIRS = 14
