@@ -70,18 +70,18 @@ def blocked_case1_last(ctx: Ctx, t: Node, interior: list[Node]):
     (:func:`neighbours_of_occupied_target`, change R3), a robot whose every step towards t lands
     on a robot other than on t goes after those with a free step (the rule of change R5, in the
     creating-multiplicity phase); then the paper's order.  If every candidate is blocked, the
-    order is the paper's.  Change R17: blocked or :func:`mirror_blocked` (:func:`held_back`),
+    order is the paper's.  Change R18: blocked or :func:`mirror_blocked` (:func:`held_back`),
     and :func:`mirror_case1_candidates` when every candidate is held back."""
     cands, rank = neighbours_of_occupied_target(ctx, t, interior)
     if ctx.opts["repairs"] >= 9:
-        if ctx.opts["repairs"] >= 17:
+        if ctx.opts["repairs"] >= 18:
             cands = mirror_case1_candidates(ctx, t, cands)
         return cands, lambda v: (held_back(ctx, v, t),) + tuple(rank(v))
     return cands, rank
 
 
 def mirror_case1_candidates(ctx: Ctx, t: Node, cands: list[Node]) -> list[Node]:
-    """Change R17 (I3, creating multiplicity, Case 1): in a configuration with a single line of
+    """Change R18 (I3, creating multiplicity, Case 1): in a configuration with a single line of
     symmetry, if every candidate is held back (:func:`held_back`: each of its steps lands on a
     robot or on the line), the robots off t that are not held back may move too, closest first
     (as R5 lets the other robots go in the finalisation).  Otherwise the candidates of R3/R9."""
@@ -216,7 +216,7 @@ def lone_mirror_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
 
 
 def mirror_restorers(ctx: Ctx, t: Node, pool: list[Node]) -> list[Node]:
-    """Change R17 (the I2 and I3 finalisation, amends R12): when no robot next to t is R12's
+    """Change R18 (the I2 and I3 finalisation, amends R12): when no robot next to t is R12's
     pending partner, the robots that may be the pending robot of a mirror pair one of whose
     robots has moved go first, among those no farther from t than the paragraph's closest
     (``pool``): a robot v with a free step w off the line of a reflection through t (vertical,
@@ -261,10 +261,10 @@ def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
 
 
 def mirror_blocked(ctx: Ctx, v: Node, t: Node) -> bool:
-    """Change R17 (I3, a single line of symmetry): whether v, off the line, has no step towards t
+    """Change R18 (I3, a single line of symmetry): whether v, off the line, has no step towards t
     but onto a robot or onto the line, t excepted.  Its mirror image is selected with it and
     steps onto the same node of the line, so either step makes a multiplicity off t."""
-    if ctx.opts["repairs"] < 17 or ctx.symmetry != "reflection" or ctx.on_axis(v):
+    if ctx.opts["repairs"] < 18 or ctx.symmetry != "reflection" or ctx.on_axis(v):
         return False
     if algorithm_class(ctx.R) == "I1":
         return False
@@ -272,7 +272,7 @@ def mirror_blocked(ctx: Ctx, v: Node, t: Node) -> bool:
 
 
 def held_back(ctx: Ctx, v: Node, t: Node) -> bool:
-    """The robots R5 and R9 order last: :func:`blocked`, and from change R17 on
+    """The robots R5 and R9 order last: :func:`blocked`, and from change R18 on
     :func:`mirror_blocked`."""
     return blocked(ctx, v, t) or mirror_blocked(ctx, v, t)
 
@@ -283,7 +283,7 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     those with a free step; if every robot of the paragraph's first group (the interior robots
     of I2, I3) is in that case, the other robots may go.  Then the paragraph's own order
     (:func:`models.gathering.final_select`).  Changes R8, R12 and R13 refine the pool and the
-    order (see there); change R14: the robots of :func:`box_corners` go first; change R17: the
+    order (see there); change R14: the robots of :func:`box_corners` go first; change R18: the
     pool of :func:`mirror_restorers` when R12's is empty, and :func:`held_back` for R5's test."""
     if ctx.opts["repairs"] < 5:
         return final_select(ctx, t, pool, rank)
@@ -292,7 +292,7 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
         near = [v for v in ctx.nodes if manhattan(v, t) == 1]
         if ctx.opts["repairs"] >= 12:
             near = pending_partners(ctx, t, near)
-        if ctx.opts["repairs"] >= 17 and not near:
+        if ctx.opts["repairs"] >= 18 and not near:
             near = mirror_restorers(ctx, t, pool)
         if near:
             pool = near
@@ -454,7 +454,7 @@ REPAIRS: list[dict] = [
      "change": "a robot that alone breaks a mirror symmetry through the multiplicity is the pending robot unless "
                "every one of its steps is on a shortest path of another robot as far from the multiplicity",
      "rules": ["final-I1-asym"]},
-    {"id": "R17", "hook": ("final_select", free_step_final),
+    {"id": "R18", "hook": ("final_select", free_step_final),
      "also": [("interior_movers", blocked_case1_last)],
      "paragraph": "I2 and I3, creating multiplicity (Case 1) and finalisation: which robots move towards the "
                   "target (amends R5, R9 and R12)",

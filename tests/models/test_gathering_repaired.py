@@ -495,7 +495,7 @@ def test_r16_the_lone_pending_robot_with_one_step_of_its_own():
     assert set(p.movers) == {(0, 3)} and set(q.movers) == {(1, 0)}
 
 
-def test_r17_a_mirror_robot_whose_free_step_is_on_the_line_is_held_back():
+def test_r18_a_mirror_robot_whose_free_step_is_on_the_line_is_held_back():
     """m = (2,2) holds two robots; the line of symmetry is the diagonal x = y (class I3):
         ...o.
         ....o
@@ -503,71 +503,71 @@ def test_r17_a_mirror_robot_whose_free_step_is_on_the_line_is_held_back():
         o....       first group).  (0,1)'s steps towards m: (0,2) holds a robot, (1,1) is on the
         ooo..       line, where (1,0), selected with it, steps too.  R1-R16 take (0,2) (the
                     step rule keeps off the line) and make two multiplicities off m.
-    Under R17 (0,1) and (1,0) are held
+    Under R18 (0,1) and (1,0) are held
     back like R5's blocked robots, so the other robots may go, closest first: the pair (0,2),
     (2,0), whose steps (1,2), (2,1) are free and off the line."""
     R = Configuration({(2, 2): 2, (0, 0): 1, (0, 1): 1, (0, 2): 1, (1, 0): 1, (2, 0): 1, (3, 4): 1, (4, 3): 1})
-    ctx16 = Ctx(R, dict(GatheringRepairedModel({"repairs": 16}).options))
     ctx17 = Ctx(R, dict(GatheringRepairedModel({"repairs": 17}).options))
-    assert ctx17.symmetry == "reflection"
-    assert not mirror_blocked(ctx16, (0, 1), (2, 2)) and mirror_blocked(ctx17, (0, 1), (2, 2))
-    assert mirror_blocked(ctx17, (1, 0), (2, 2)) and held_back(ctx17, (1, 0), (2, 2))
+    ctx18 = Ctx(R, dict(GatheringRepairedModel({"repairs": 18}).options))
+    assert ctx18.symmetry == "reflection"
+    assert not mirror_blocked(ctx17, (0, 1), (2, 2)) and mirror_blocked(ctx18, (0, 1), (2, 2))
+    assert mirror_blocked(ctx18, (1, 0), (2, 2)) and held_back(ctx18, (1, 0), (2, 2))
     # (0,2) has a free step off the line; (0,0) is on the line (no image to meet)
-    assert not mirror_blocked(ctx17, (0, 2), (2, 2)) and not mirror_blocked(ctx17, (0, 0), (2, 2))
-    p = GatheringRepairedModel({"repairs": 16}).plan(R)
-    q = GatheringRepairedModel({"repairs": 17}).plan(R)
+    assert not mirror_blocked(ctx18, (0, 2), (2, 2)) and not mirror_blocked(ctx18, (0, 0), (2, 2))
+    p = GatheringRepairedModel({"repairs": 17}).plan(R)
+    q = GatheringRepairedModel({"repairs": 18}).plan(R)
     assert p.rule == q.rule == "final-I3"
     assert p.movers == {(0, 1): [[(0, 2)], [(1, 1)]], (1, 0): [[(2, 0)], [(1, 1)]]}
     assert q.movers == {(0, 2): [[(1, 2)]], (2, 0): [[(2, 1)]]}
 
 
-def test_r17_the_pending_partner_of_a_half_moved_pair_goes_first():
+def test_r18_the_pending_partner_of_a_half_moved_pair_goes_first():
     """The states after the pair (0,2), (2,0) of the drawing above was sent: (0,2) has reached
     (1,2) (left) or has gone on onto m (right); (2,0) may be on its way to (2,1).
         ...o.        ...o.
         ....o        ....o
         .o2..        ..3..      Left: (2,0)'s step (2,1) makes the configuration symmetric in
-        o....        o....      x = y again, with (2,1) the image of (1,2) (R17's restorer).
+        o....        o....      x = y again, with (2,1) the image of (1,2) (R18's restorer).
         ooo..        ooo..      Right: without (2,0) the rest is symmetric, its image (0,2) is
                                 free and no robot as far from m shares its step (R13's lone
     pending robot).  Both are asymmetric (I2 finalisation): R1-R16 take the interior robot (1,0),
-    whose path (1,1), (2,1) ends on (2,0)'s destination; R17 takes (2,0), no farther from m
+    whose path (1,1), (2,1) ends on (2,0)'s destination; R18 takes (2,0), no farther from m
     than (1,0)."""
     rest = {(0, 0): 1, (0, 1): 1, (1, 0): 1, (2, 0): 1, (3, 4): 1, (4, 3): 1}
     left = Configuration({(2, 2): 2, (1, 2): 1, **rest})
     right = Configuration({(2, 2): 3, **rest})
     for R in (left, right):
-        ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 17}).options))
+        ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 18}).options))
         assert ctx.symmetry == "asymmetric"
         assert mirror_restorers(ctx, (2, 2), [(0, 1), (1, 0)]) == [(2, 0)]
         # no farther than the paragraph's closest: with a pool at distance 1, nobody
         assert mirror_restorers(ctx, (2, 2), [(2, 3)]) == []
-        p = GatheringRepairedModel({"repairs": 16}).plan(R)
-        q = GatheringRepairedModel({"repairs": 17}).plan(R)
+        p = GatheringRepairedModel({"repairs": 17}).plan(R)
+        q = GatheringRepairedModel({"repairs": 18}).plan(R)
         assert p.rule == q.rule == "final-I2"
         assert p.movers == {(1, 0): [[(1, 1)], [(2, 0)]]} and q.movers == {(2, 0): [[(2, 1)]]}
 
 
-def test_r17_case1_lets_the_other_robots_go_when_every_candidate_is_held_back():
+def test_r18_case1_lets_the_other_robots_go_when_every_candidate_is_held_back():
     """Creating multiplicity, I3 (line x + y = 4, target (2,2) holding a robot):
         ....o
         ...oo
         ..o.o       The closest interior robots are the pair (1,0), (4,3); both steps of each
         .o...       ((2,0), (1,1); (4,2), (3,3)) hold robots, so R9 keeps the paper's order and
-        ooo..       they make two multiplicities off the target.  R17: the other robots may go,
+        ooo..       they make two multiplicities off the target.  R18: the other robots may go,
                     closest first: (2,0), (4,2) step to (2,1), (3,2), next to the target."""
     R = C("0,0 1,0 1,1 2,0 2,2 3,3 4,2 4,3 4,4")
-    p = GatheringRepairedModel({"repairs": 16}).plan(R)
-    q = GatheringRepairedModel({"repairs": 17}).plan(R)
+    p = GatheringRepairedModel({"repairs": 17}).plan(R)
+    q = GatheringRepairedModel({"repairs": 18}).plan(R)
     assert p.rule == q.rule == "I3-ds-case1" and p.target == q.target == (2, 2)
     assert p.movers == {(1, 0): [[(2, 0)], [(1, 1)]], (4, 3): [[(4, 2)], [(3, 3)]]}
     assert q.movers == {(2, 0): [[(2, 1)]], (4, 2): [[(3, 2)]]}
-    assert verdict(GatheringRepairedModel({"repairs": 16}), R) == "violation"
-    assert verdict(GatheringRepairedModel({"repairs": 17}), R) == "verified"
+    assert verdict(GatheringRepairedModel({"repairs": 17}), R) == "violation"
+    assert verdict(GatheringRepairedModel({"repairs": 18}), R) == "verified"
 
 
-@pytest.mark.parametrize("k", [15, 16, 17])
-def test_r15_to_r17_alter_only_the_plans_of_their_rules(k):
+@pytest.mark.parametrize("k", [15, 16, 18])
+def test_r15_to_r18_alter_only_the_plans_of_their_rules(k):
     """As for R14: change k's plan differs from that of the first k - 1 changes only where the
     latter fires one of change k's rules."""
     rules = next(r["rules"] for r in REPAIRS if r["id"] == f"R{k}")
@@ -610,7 +610,7 @@ MOTIVATING = {
     14: "0,0 0,4 1,2 2,0 2,1 2,3 2,4 4,0 4,4",
     15: "0,0 0,2 1,0 1,1 2,1 2,4 3,0 4,0 4,2",
     16: "0,0 0,1 0,3 0,4 1,0 2,0 3,0 4,0 4,4",
-    17: "0,0 0,1 0,2 1,0 2,0 2,1 2,2 3,4 4,3",
+    18: "0,0 0,1 0,2 1,0 2,0 2,1 2,2 3,4 4,3",
 }
 
 
