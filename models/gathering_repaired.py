@@ -482,7 +482,7 @@ REPAIRS: list[dict] = [
      "rules": ["final-I2", "final-I3", "I3-ds-case1", "I3-step-case1", "I3-fc-case1"]},
 ]
 
-DEFAULT_REPAIRS = 17
+DEFAULT_REPAIRS = 18
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""
