@@ -284,32 +284,6 @@ def _symmetric_cases(rng, n):
     return out
 
 
-def test_r11_alters_only_the_plans_of_its_rules():
-    """What the incremental re-check of the 5x5 sweep relies on (verifier.modelcheck.sweep.
-    needs_recheck): R11's plan differs from R1-R10's only on configurations whose R1-R10 plan
-    fires one of R11_RULES; checked on random symmetric and asymmetric configurations, some of
-    which it does change."""
-    from models.gathering_repaired import R11_RULES
-
-    rng = random.Random(11)
-    ten, eleven = GatheringRepairedModel({"repairs": 10}), GatheringRepairedModel({"repairs": 11})
-    cases = _symmetric_cases(rng, 150)
-    for _ in range(60):
-        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
-        cases.append(Configuration(cells))
-    # every configuration planned while exploring R11's and R1's motivating configurations
-    for text in ("0,0 0,1 0,2 1,1 2,0 2,1 3,1 4,0 4,2", "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"):
-        Checker(ten, "async", options=dict(ten.options)).run(C(text))
-    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in ten.planned()]
-    differ = 0
-    for R in cases:
-        a, b = ten.plan(R), eleven.plan(R)
-        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
-            differ += 1
-            assert a.rule in R11_RULES and b.rule == a.rule
-    assert differ > 0
-
-
 def test_r12_r8_only_for_a_lone_mirror_breaker_in_i2_i3():
     """R12 (amends R8).  (a) I1, horizontal axis y = 1, multiplicity on m = (2,1):
         o...o
@@ -334,30 +308,6 @@ def test_r12_r8_only_for_a_lone_mirror_breaker_in_i2_i3():
     assert eleven.movers == {(0, 1): [[(1, 1)]]} and twelve.movers == {(1, 3): [[(1, 2)]]}
     c = Configuration({(1, 1): 2, (1, 0): 1, (0, 2): 1, (1, 3): 1, (1, 4): 1, (2, 0): 1, (3, 1): 1, (4, 1): 1})
     assert GatheringRepairedModel({"repairs": 12}).plan(c).movers == {(1, 0): [[(1, 1)]]}
-
-
-def test_r12_alters_only_the_plans_of_its_rules():
-    """What the incremental re-check relies on: R12's plan differs from R1-R11's only where the
-    R1-R11 plan fires one of R12's rules (the finalisations that select robots)."""
-    from models.gathering_repaired import REPAIRS
-
-    rules = next(r["rules"] for r in REPAIRS if r["id"] == "R12")
-    rng = random.Random(12)
-    eleven, twelve = GatheringRepairedModel({"repairs": 11}), GatheringRepairedModel({"repairs": 12})
-    cases = _symmetric_cases(rng, 100)
-    for _ in range(60):
-        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
-        cases.append(Configuration(cells))
-    for text in (MOTIVATING[12], R12_I1):
-        Checker(eleven, "async", options=dict(eleven.options)).run(C(text))
-    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in eleven.planned()]
-    differ = 0
-    for R in cases:
-        a, b = eleven.plan(R), twelve.plan(R)
-        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
-            differ += 1
-            assert a.rule in rules and b.rule == a.rule
-    assert differ > 0
 
 
 def test_r13_three_rules_on_states_of_its_motivating_configuration():
@@ -420,27 +370,6 @@ def test_r14_the_corners_of_a_box_centred_at_m_move_first():
     d = Configuration({(2, 1): 3, (1, 1): 1, (3, 1): 1, **corners})
     p, q = thirteen.plan(d), fourteen.plan(d)
     assert (p.rule, p.movers) == (q.rule, q.movers) and set(p.movers) == {(1, 1), (3, 1)}
-
-
-def test_r14_alters_only_the_plans_of_its_rules():
-    """What the re-check of a committed sweep relies on: R14's plan differs from R1-R13's only
-    where the R1-R13 plan fires one of R14's rules (the finalisations that select robots)."""
-    rules = next(r["rules"] for r in REPAIRS if r["id"] == "R14")
-    rng = random.Random(14)
-    thirteen, fourteen = GatheringRepairedModel({"repairs": 13}), GatheringRepairedModel({"repairs": 14})
-    cases = _symmetric_cases(rng, 100)
-    for _ in range(60):
-        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
-        cases.append(Configuration(cells))
-    Checker(thirteen, "async", options=dict(thirteen.options)).run(C(MOTIVATING[14]))
-    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in thirteen.planned()]
-    differ = 0
-    for R in cases:
-        a, b = thirteen.plan(R), fourteen.plan(R)
-        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
-            differ += 1
-            assert a.rule in rules and b.rule == a.rule
-    assert differ > 0
 
 
 def test_r15_level_contested_known_answers():
@@ -588,28 +517,6 @@ def test_r18_case1_lets_the_other_robots_go_when_every_candidate_is_held_back():
     assert verdict(GatheringRepairedModel({"repairs": 18}), R) == "verified"
 
 
-@pytest.mark.parametrize("k", [15, 16, 17, 18])
-def test_r15_to_r18_alter_only_the_plans_of_their_rules(k):
-    """As for R14: change k's plan differs from that of the first k - 1 changes only where the
-    latter fires one of change k's rules (what the re-check of a committed sweep relies on)."""
-    rules = next(r["rules"] for r in REPAIRS if r["id"] == f"R{k}")
-    rng = random.Random(k)
-    before, after = GatheringRepairedModel({"repairs": k - 1}), GatheringRepairedModel({"repairs": k})
-    cases = _symmetric_cases(rng, 100)
-    for _ in range(60):
-        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
-        cases.append(Configuration(cells))
-    Checker(before, "async", options=dict(before.options)).run(C(MOTIVATING[k]))
-    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in before.planned()]
-    differ = 0
-    for R in cases:
-        a, b = before.plan(R), after.plan(R)
-        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
-            differ += 1
-            assert a.rule in rules and (b.rule == a.rule or k == 17)  # R17 may leave the step off l out
-    assert differ > 0
-
-
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -635,6 +542,40 @@ MOTIVATING = {
     17: "0,0 0,1 1,0 1,1 1,2 1,4 2,1 2,2 4,1",
     18: "0,0 0,1 0,2 1,0 2,0 2,1 2,2 3,4 4,3",
 }
+
+
+# For each change with a list of rules, the configurations whose exploration provides the states
+# its plans are compared on (its motivating configuration; R11: and R1's; R12: and its I1 one)
+EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
+            14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
+            18: [MOTIVATING[18]]}
+
+
+@pytest.mark.parametrize("k", sorted(EXPLORED))
+def test_a_change_alters_only_the_plans_of_its_rules(k):
+    """What the incremental re-check of a committed sweep relies on (verifier.modelcheck.sweep.
+    needs_recheck, benchmarks/recheck_sweep.py): change k's plan differs from that of the first
+    k - 1 changes only where the latter fires one of change k's ``rules``, and (but for R17,
+    which may leave the step off l out) under the same rule.  Checked on random symmetric and
+    asymmetric configurations and on every state planned while exploring ``EXPLORED[k]``, some
+    of which it does change."""
+    rules = next(r["rules"] for r in REPAIRS if r["id"] == f"R{k}")
+    rng = random.Random(k)
+    before, after = GatheringRepairedModel({"repairs": k - 1}), GatheringRepairedModel({"repairs": k})
+    cases = _symmetric_cases(rng, 150 if k == 11 else 100)
+    for _ in range(60):
+        cells = {(rng.randrange(5), rng.randrange(5)): rng.choice((1, 1, 1, 2)) for _ in range(rng.randrange(6, 12))}
+        cases.append(Configuration(cells))
+    for text in EXPLORED[k]:
+        Checker(before, "async", options=dict(before.options)).run(C(text))
+    cases += [Configuration({(x, y): lam for x, y, lam in key}) for key in before.planned()]
+    differ = 0
+    for R in cases:
+        a, b = before.plan(R), after.plan(R)
+        if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
+            differ += 1
+            assert a.rule in rules and (b.rule == a.rule or k == 17)
+    assert differ > 0
 
 
 @pytest.mark.parametrize("k", sorted(MOTIVATING))
