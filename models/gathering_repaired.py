@@ -395,6 +395,10 @@ def step_off_within_budget(ctx: Ctx, w: Node, m: Node, literal: bool) -> bool:
 # ---------------------------------------------------------------------------------------------
 # The changes, in order
 # ---------------------------------------------------------------------------------------------
+#: the finalisation rules whose plans go through ``final_select`` (every finalisation that
+#: selects robots): what a change of that hook can alter (R12, R14, R15)
+FINAL_SELECT_RULES = ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]
+
 REPAIRS: list[dict] = [
     {"id": "R1", "option": ("i1_sym_rank", "target"),
      "paragraph": "I1, symmetric cases, Case 1 and Case 2, and the symmetric finalisation",
@@ -440,7 +444,7 @@ REPAIRS: list[dict] = [
      "change": "R8 applies only in the I2 and I3 finalisations, and only to a robot next to the multiplicity "
                "that alone breaks a mirror symmetry through it (the pending partner of a pair)",
      # the rules whose plans go through final_select (every finalisation that selects robots)
-     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+     "rules": FINAL_SELECT_RULES},
     {"id": "R13", "hook": ("step_contest", contested_step),
      "also": [("i1_sym_rank", line_robots_last), ("final_select", free_step_final)],
      "paragraph": "moving towards the target (amends R10), and the I1 finalisation (amends R1/R11)",
@@ -454,12 +458,12 @@ REPAIRS: list[dict] = [
      "change": "while four robots stand on the corners of a box centred at the multiplicity, some other robot "
                "is off it and the configuration does not map the four corners onto each other, those corners "
                "move first (before the robots closer to the multiplicity), so that they are never the last four",
-     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+     "rules": FINAL_SELECT_RULES},
     {"id": "R15", "hook": ("final_select", free_step_final),
      "paragraph": "the finalisation paragraphs: ties between the robots closest to the multiplicity",
      "change": "between robots the paragraph's order ties up to the view, a robot whose every free step is next "
                "to another robot as far from the multiplicity goes after one with an uncontested step",
-     "rules": ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]},
+     "rules": FINAL_SELECT_RULES},
     {"id": "R16", "hook": ("final_select", free_step_final),
      "paragraph": "the asymmetric I1 finalisation: the lone pending robot first (amends R13)",
      "change": "a robot that alone breaks a mirror symmetry through the multiplicity is the pending robot unless "
