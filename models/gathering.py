@@ -225,7 +225,8 @@ def rule_of(ctx: Ctx, name: str, default):
     ``line_robot_may_step_off`` (:func:`line_robot_may_step_off`), ``interior_movers``
     (:func:`interior_movers`), ``unique_interior_approaches`` (:func:`unique_interior_approaches`),
     ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`),
-    ``i1_sym_rank`` (:func:`i1_line_rank`), ``step_off_lands`` (:func:`step_off_lands`) and, in
+    ``i1_sym_rank`` (:func:`i1_line_rank`), ``step_off_lands`` (:func:`step_off_lands`),
+    ``boundary_enter_rank`` (:func:`boundary_enter_rank`) and, in
     :func:`models.gathering_core.ranked_steps`, ``step_contest``."""
     return ctx.overrides.get(name, default)
 
@@ -617,6 +618,12 @@ def unique_interior_approaches(ctx: Ctx, r: Node, t: Node, cls: str) -> bool:
     return r != t and _d(r, t) > stop_distance(ctx, cls)
 
 
+def boundary_enter_rank(ctx: Ctx, t: Node, rank_v):
+    """I2/I3 Cases 2 and 3: the order among the movable boundary robots, one of which enters
+    IR ("a movable boundary robot of minimum view"; the repaired model replaces this)."""
+    return rank_v
+
+
 def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
               cls: str = "I2") -> tuple[list[Node], str, int]:
     """The snapshot form of the I2/I3 cases.  Interior = strictly inside IR(R); a boundary
@@ -639,13 +646,14 @@ def ir_staged(ctx: Ctx, t: Node, min_interior: int, interior_approaches: bool,
         cands, rank = rule_of(ctx, "interior_movers", interior_movers)(ctx, t, interior)
         return select(cands, rank), "closest-interior", 1
     movable_boundary = [v for v in ctx.ir_boundary() if is_movable(ctx, v, gs)]
+    enter_rank = rule_of(ctx, "boundary_enter_rank", boundary_enter_rank)(ctx, t, rank_v)
     if interior:
         if interior_approaches and len(interior) == 1:
             r = interior[0]
             if rule_of(ctx, "unique_interior_approaches", unique_interior_approaches)(ctx, r, t, cls):
                 return [r], "approach", 2
-        return select(movable_boundary, rank_v), "enter", 2
-    return select(movable_boundary, rank_v), "enter", 3
+        return select(movable_boundary, enter_rank), "enter", 2
+    return select(movable_boundary, enter_rank), "enter", 3
 
 
 def i2_creating_multiplicity(ctx: Ctx) -> Plan:

@@ -392,6 +392,17 @@ def step_off_within_budget(ctx: Ctx, w: Node, m: Node, literal: bool) -> bool:
     return step_off_lands(ctx, w, m, literal)
 
 
+def unblocked_robot_enters(ctx: Ctx, t: Node, rank_v):
+    """Change R19 (I2 and I3, Cases 2 and 3: a movable boundary robot enters IR): a boundary
+    robot whose every step towards t lands on a robot other than on t (:func:`blocked`, R5's
+    and R9's test) goes after those with a free step; among them the paper's order (minimum
+    view, :func:`models.gathering.boundary_enter_rank`).  A blocked robot's step would make a
+    multiplicity off the target (in Case 2, on the interior robot waiting one move from it)."""
+    if ctx.opts["repairs"] < 19:
+        return rank_v
+    return lambda v: (blocked(ctx, v, t),) + tuple(rank_v(v))
+
+
 # ---------------------------------------------------------------------------------------------
 # The changes, in order
 # ---------------------------------------------------------------------------------------------
@@ -484,9 +495,14 @@ REPAIRS: list[dict] = [
                "of a mirror pair half-way to the target (its step restores the symmetry, or it is R13's lone pending "
                "robot) goes first if no farther than the paragraph's closest",
      "rules": ["final-I2", "final-I3", "I3-ds-case1", "I3-step-case1", "I3-fc-case1"]},
+    {"id": "R19", "hook": ("boundary_enter_rank", unblocked_robot_enters),
+     "paragraph": "I2 and I3, creating multiplicity, Cases 2 and 3: a movable boundary robot enters IR",
+     "change": "a boundary robot whose every step towards the target lands on a robot goes after those with a "
+               "free step (R5 and R9's rule for the entering robot)",
+     "rules": [f"{c}-{s}-case{n}" for c in ("I2", "I3") for s in ("ds", "step", "fc") for n in (2, 3)]},
 ]
 
-DEFAULT_REPAIRS = 18
+DEFAULT_REPAIRS = 19
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""

@@ -23,6 +23,7 @@ from models.gathering_repaired import (
     OPTIONS,
     REPAIRS,
     GatheringRepairedModel,
+    blocked,
     held_back,
     level_contested,
     lone_mirror_breaker,
@@ -517,6 +518,25 @@ def test_r18_case1_lets_the_other_robots_go_when_every_candidate_is_held_back():
     assert verdict(GatheringRepairedModel({"repairs": 18}), R) == "verified"
 
 
+def test_r19_a_blocked_boundary_robot_does_not_enter():
+    """C(0) of R19's motivating configuration (I2, step-graph, target * = (2,1) by the Weber
+    tie-break, k = 3); (1,1) is the one interior robot, one move from the target, so Case 2
+    has a movable boundary robot enter:
+        ..oo.
+        .o..o       The paper's order (minimum view) takes (0,1), whose one step (1,1) holds
+        oo*o.       the interior robot: the multiplicity there is not on a min-max node, and
+        .oo..       (3,3), 4 from it, walks more than k.  (0,1) and (1,0) are blocked (every
+                    step onto a robot); R19 lets (1,2), with free steps, enter instead."""
+    R = C("0,1 1,0 1,1 1,2 2,0 2,3 3,1 3,3 4,2")
+    p = GatheringRepairedModel({"repairs": 18}).plan(R)
+    q = GatheringRepairedModel({"repairs": 19}).plan(R)
+    assert p.rule == q.rule == "I2-step-case2" and p.target == q.target == (2, 1)
+    assert p.movers == {(0, 1): [[(1, 1)]]} and set(q.movers) == {(1, 2)}
+    ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 19}).options))
+    assert ctx.ir_interior() == [(1, 1)]
+    assert {v for v in ctx.ir_boundary() if blocked(ctx, v, (2, 1))} == {(0, 1), (1, 0)}
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -541,6 +561,7 @@ MOTIVATING = {
     16: "0,0 0,1 0,3 0,4 1,0 2,0 3,0 4,0 4,4",
     17: "0,0 0,1 1,0 1,1 1,2 1,4 2,1 2,2 4,1",
     18: "0,0 0,1 0,2 1,0 2,0 2,1 2,2 3,4 4,3",
+    19: "0,1 1,0 1,1 1,2 2,0 2,3 3,1 3,3 4,2",
 }
 
 
@@ -548,7 +569,7 @@ MOTIVATING = {
 # its plans are compared on (its motivating configuration; R11: and R1's; R12: and its I1 one)
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
-            18: [MOTIVATING[18]]}
+            18: [MOTIVATING[18]], 19: [MOTIVATING[19]]}
 
 
 @pytest.mark.parametrize("k", sorted(EXPLORED))
