@@ -201,15 +201,21 @@ def pending_partners(ctx: Ctx, t: Node, near: list[Node]) -> list[Node]:
     return [v for v in near if lone_mirror_breaker(ctx, v, t)]
 
 
+def reflections_through(t: Node) -> tuple:
+    """The reflections of the grid in the vertical, the horizontal and the two diagonal lines
+    through t, as maps (x, y) -> image."""
+    tx, ty = t
+    return (lambda x, y: (2 * tx - x, y), lambda x, y: (x, 2 * ty - y),
+            lambda x, y: (tx + y - ty, ty + x - tx), lambda x, y: (tx - y + ty, ty - x + tx))
+
+
 def lone_mirror_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
     """Whether a reflection in the vertical, horizontal or a diagonal line through t maps the
     robots' nodes other than v onto themselves and v onto a free node: v is then the one robot
     that breaks that symmetry, as the pending partner of a mirror pair is once the other robot
     of the pair has joined t."""
     rest = set(ctx.nodes) - {v}
-    tx, ty = t
-    for f in (lambda x, y: (2 * tx - x, y), lambda x, y: (x, 2 * ty - y),
-              lambda x, y: (tx + y - ty, ty + x - tx), lambda x, y: (tx - y + ty, ty - x + tx)):
+    for f in reflections_through(t):
         image = f(*v)
         if image != v and image not in rest and all(f(*u) in rest for u in rest):
             return True
@@ -227,9 +233,7 @@ def mirror_restorers(ctx: Ctx, t: Node, pool: list[Node]) -> list[Node]:
     pair has joined t).  None outside the I2 and I3 classes."""
     if algorithm_class(ctx.R) not in ("I2", "I3"):
         return []
-    tx, ty = t
-    refl = (lambda x, y: (2 * tx - x, y), lambda x, y: (x, 2 * ty - y),
-            lambda x, y: (tx + y - ty, ty + x - tx), lambda x, y: (tx - y + ty, ty - x + tx))
+    refl = reflections_through(t)
     reach = min((manhattan(u, t) for u in pool if u != t), default=0)
     out = []
     for v in ctx.nodes:
