@@ -70,6 +70,50 @@ def test_a_lone_robot_cannot_find_an_empty_target():
     assert answer("0,0", (0, 0)).answer == "yes"
 
 
+# -- a set of targets (gather on any one of them) ----------------------------------------
+def test_two_neighbours_gather_centrally_only_when_either_node_will_do():
+    # (0,0) and (1,0), budget 1: one robot a round, whichever moves lands on the other, so
+    # with both nodes as targets the centralized adversary loses; with m = (0,0) alone it
+    # activates the robot on m first and the pair ends on (1,0); SSYNC swaps them either way
+    two = parse_config("0,0 1,0")
+    either = eg.Question.of(two, (0, 0), 1, None, "centralized", ((1, 0),))
+    v = eg.decide(either)
+    assert v.answer == "yes" and v.recheck.ok
+    assert eg.decide(eg.Question.of(two, (0, 0), 1, None, "centralized")).answer == "no"
+    for sch in ("ssync", "async"):
+        assert eg.decide(eg.Question.of(two, (0, 0), 1, None, sch, ((1, 0),)), engine=False).answer == "no"
+
+
+def test_the_game_of_a_target_set_is_taken_up_to_the_symmetries_keeping_the_set():
+    q = eg.Question.of(parse_config("0,0 1,0"), (0, 0), 1, None, "ssync", ((1, 0), (0, 0)))
+    assert q.targets == ((0, 0), (1, 0))  # m itself is not repeated
+    syms = q.symmetries()
+    assert len(syms) == 2 and all(g((1, 0)) == (1, 0) for g in syms)  # identity, the mirror y -> -y
+    assert len(eg.Question.of(parse_config("0,0"), (0, 0), 0).symmetries()) == 8
+    assert eg.gathered(((1, 0, 0), (1, 0, 0)), q.targets) and not eg.gathered(((2, 0, 0),), q.targets)
+    assert not eg.gathered(((0, 0, 0), (1, 0, 0)), q.targets)  # on targets, but not on one node
+    assert eg.distance_to_targets((3, 0), q.targets) == 2
+
+
+def test_the_default_budget_with_a_target_set_is_the_distance_to_the_nearest():
+    q = eg.Question.of(parse_config("0,0 4,0"), (0, 0), None, None, "ssync", ((3, 0),))
+    assert sorted(q.robots) == [(0, 0, 0), (4, 0, 1)]
+
+
+def test_a_pending_move_is_executed_whatever_the_robot_would_now_decide():
+    # alone, a robot cannot find an empty target (above); one that has already looked and
+    # steps onto it arrives, and one stepping away runs out of budget
+    onto = eg.Question((), (1, 0), "async", pending=((0, 0, 1, 1, 0),))
+    v = eg.decide(onto)
+    assert v.answer == "yes" and v.recheck.ok and v.engine["verdict"] == "not run"
+    assert eg.decide(eg.Question((), (1, 0), "async", pending=((0, 0, 2, -1, 0),))).answer == "no"
+    assert eg.decide(eg.Question((), (1, 0), "async", pending=((0, 0, 3, -1, 0),))).answer == "no"
+    with pytest.raises(ValueError):
+        eg.Question((), (1, 0), "ssync", pending=((0, 0, 1, 1, 0),))
+    with pytest.raises(ValueError):
+        eg.Question((), (1, 0), "async", pending=((0, 0, 1, 1, 1),))
+
+
 def test_a_budget_below_the_distance_is_lost_at_once():
     assert answer("0,0 0,0 3,0", (0, 0), budget=2).answer == "no"
 
@@ -126,6 +170,16 @@ def test_verdict_invariant_under_grid_automorphisms(case):
     a = eg.decide(eg.Question(robots, (0, 0)), engine=False).answer
     moved = tuple(sorted((*(c + s for c, s in zip(g((x, y)), t)), b) for x, y, b in robots))
     assert eg.decide(eg.Question(moved, t), engine=False).answer == a
+
+
+@settings(max_examples=15, deadline=None)
+@given(small_states(), st.sampled_from([(1, 0), (1, 1), (2, 0)]))
+def test_verdict_with_a_target_set_invariant_under_grid_automorphisms(case, other):
+    robots, g, t = case
+    a = eg.decide(eg.Question(robots, (0, 0), others=(other,)), engine=False).answer
+    move = lambda v: tuple(c + s for c, s in zip(g(v), t))  # noqa: E731
+    moved = tuple(sorted((*move((x, y)), b) for x, y, b in robots))
+    assert eg.decide(eg.Question(moved, move((0, 0)), others=(move(other),)), engine=False).answer == a
 
 
 # -- the re-checks, the bounds ------------------------------------------------------------
@@ -189,3 +243,42 @@ def test_seeded_lazy_search_never_says_no():
     found = eg.decide(q_of("0,0 1,0 2,0", (1, 0)), engine=False).strategy
     res, strategy = eg.search_lazy(q3, seed=found)
     assert res == "yes" and eg.recheck_async(q3, strategy).ok
+
+
+# -- a counterexample trace, state by state ------------------------------------------------
+@pytest.fixture(scope="module")
+def square_trace(tmp_path_factory):
+    """The 3x3 square's shortest ASYNC counterexample under the repaired model with the
+    reading multi_target=class-target (20 events, two multiplicities side by side at the end)."""
+    out = tmp_path_factory.mktemp("trace")
+    res = CliRunner().invoke(main, ["run", "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2", "--model", "gathering-repaired",
+                                    "--option", "multi_target=class-target", "--export", str(out)])
+    assert res.exit_code == 1 and "violation of gathering" in res.output, res.output  # 1: a violation found
+    (path,) = out.glob("*.json")
+    return str(path), json.loads(path.read_text())
+
+
+def test_trace_states_match_the_trace_and_spend_the_budgets(square_trace):
+    _, trace = square_trace
+    qs = eg.trace_questions(trace)
+    assert len(qs) == len(trace["events"]) + 1 and qs[0][1].pending == ()
+    assert {r[2] for r in qs[0][1].robots} == {trace["k"]} and qs[0][1].targets == ((1, 1),)
+    for (n, q), e in zip(qs[1:], trace["events"]):
+        assert sorted(q.config().robots()) == sorted(map(tuple, e["configuration"]))
+        assert sorted((x, y, x + dx, y + dy) for x, y, _, dx, dy in q.pending) == sorted(
+            (*p["node"], *p["destination"]) for p in e["pending"])
+    # budgets: k minus the edges walked, summed over the robots = k * n - the number of moves
+    last = qs[-1][1]
+    spent = trace["k"] * 9 - sum(r[2] for r in last.robots) - sum(r[2] for r in last.pending)
+    assert spent == sum(1 for e in trace["events"] if e["kind"] == "move")
+
+
+def test_the_losing_event_of_a_trace_is_a_look(square_trace):
+    path, trace = square_trace
+    tp = eg.turning_point(trace)
+    assert tp.first_no == tp.last_yes + 1 and tp.event == trace["events"][tp.first_no - 1]
+    assert tp.event["kind"] == "look"  # a Move never turns "yes" into "no" (turning_point's argument)
+    res = CliRunner().invoke(main, ["endgame", "--trace", path])
+    assert res.exit_code == 0 and f"losing decision is event {tp.first_no}" in res.output
+    bad = CliRunner().invoke(main, ["endgame", "--trace", path, "--target", "1,1"])
+    assert bad.exit_code != 0 and "Traceback" not in bad.output

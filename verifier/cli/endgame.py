@@ -29,11 +29,13 @@ def _budget_at(text: str) -> tuple[Node, int]:
 
 @click.command("endgame")
 @click.argument("config", type=CONFIG, required=False)
-@click.option("--target", "target_text", metavar="X,Y", help="The node m every robot must end on.")
+@click.option("--target", "target_texts", multiple=True, metavar="X,Y",
+              help="The node m every robot must end on; repeated, a set of targets: every robot must end on one "
+                   "common node of the set (e.g. both of two candidates a symmetry swaps).")
 @click.option("--multiplicity", "mult_texts", multiple=True, metavar="X,Y",
               help="A node holding a multiplicity (two robots more than CONFIG lists there, or two if none); repeatable.")
 @click.option("--budget", type=click.IntRange(min=0), default=None,
-              help="Every robot's remaining travel budget (default: its distance to m, no slack).")
+              help="Every robot's remaining travel budget (default: its distance to the nearest target, no slack).")
 @click.option("--budget-at", "budget_at", multiple=True, metavar="X,Y=B",
               help="The budget of every robot on node X,Y (overrides --budget); repeatable.")
 @click.option("--scheduler", type=click.Choice(["ssync", "async", "fsync", "centralized"]), default="ssync",
@@ -47,9 +49,12 @@ def _budget_at(text: str) -> tuple[Node, int]:
               help="With --all-named: only this named state (repeatable); --out then keeps the other records.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
               help="With --all-named: write DIR/endgame.json and DIR/endgame.md.")
+@click.option("--trace", "trace_file", type=click.Path(dir_okay=False), default=None,
+              help="An ASYNC counterexample trace (JSON): decide its states from the last one back, to the last "
+                   "from which some algorithm gathers; the event after it is the model's losing decision.")
 @click.option("--json", "as_json", is_flag=True, help="One JSON document.")
-def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
-                only, out_dir, as_json):
+def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
+                only, out_dir, trace_file, as_json):
     """Does ANY algorithm gather CONFIG on --target within the robots' budgets?
 
     Decided exactly over every oblivious, anonymous, disoriented algorithm with weak
@@ -58,8 +63,13 @@ def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, m
     """
     from ..modelcheck import endgame as eg
 
+    if trace_file:
+        if config is not None or target_texts or all_named:
+            raise UserError("--trace takes no CONFIG, --target or --all-named (the trace gives the states)")
+        _trace_turning_point(eg, trace_file, max_states, timeout, as_json)
+        return
     if all_named:
-        if config is not None or target_text:
+        if config is not None or target_texts:
             raise UserError("--all-named takes no CONFIG and no --target")
         known = [n for n, *_ in eg.NAMED]
         bad = [n for n in only if n not in known]
@@ -83,9 +93,9 @@ def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, m
         raise UserError("--out and --only go with --all-named")
     if config is None:
         raise UserError("give a CONFIG and --target (or --all-named)")
-    if not target_text:
+    if not target_texts:
         raise UserError("--target X,Y is required")
-    m = _node(target_text, "--target")
+    m, *others = [_node(t, "--target") for t in target_texts]
     counts = {v: config.multiplicity(v) for v in config.nodes}
     for t in mult_texts:
         v = _node(t, "--multiplicity")
@@ -96,21 +106,21 @@ def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, m
         if v not in config:
             raise UserError(f"--budget-at {v[0]},{v[1]}: no robot there")
     try:
-        q = eg.Question.of(config, m, budget, budgets, scheduler)
+        q = eg.Question.of(config, m, budget, budgets, scheduler, tuple(others))
     except ValueError as exc:
         raise UserError(str(exc)) from None
     for x, y, b in q.robots:
-        from ..paper.grid import manhattan
-
-        if b < manhattan((x, y), m):
-            click.echo(f"note: the robot on {x},{y} has budget {b} < its distance {manhattan((x, y), m)} to m: "
+        d = eg.distance_to_targets((x, y), q.targets)
+        if b < d:
+            click.echo(f"note: the robot on {x},{y} has budget {b} < its distance {d} to the nearest target: "
                        "the answer is no at once", err=True)
             break
     v = eg.decide(q, max_states=max_states, timeout_s=timeout)
     if as_json:
         click.echo(json.dumps(v.to_json(), sort_keys=True))
         return
-    click.echo(f"state: {' '.join(f'{x},{y}(budget {b})' for x, y, b in q.robots)}; m = {m}; scheduler {scheduler}")
+    where = f"m = {m}" if not q.others else f"targets {', '.join(map(str, q.targets))} (any one, all robots on it)"
+    click.echo(f"state: {' '.join(f'{x},{y}(budget {b})' for x, y, b in q.robots)}; {where}; scheduler {scheduler}")
     click.echo(f"class: {eg.CLASS_TEXT}")
     click.echo(f"answer: {v.answer.upper()}: {v.reason}")
     click.echo(f"game: {v.states} states, {v.observations} observations, {v.clauses} clauses, {v.seconds:.1f} s")
@@ -124,3 +134,37 @@ def endgame_cmd(config, target_text, mult_texts, budget, budget_at, scheduler, m
         click.echo(f"strategy: {len(rows)} observations move, every other one met stays:")
         for row in rows:
             click.echo(f"  {row}")
+
+
+def _trace_turning_point(eg, path: str, max_states: int, timeout: float, as_json: bool) -> None:
+    """``verify endgame --trace``: :func:`verifier.modelcheck.endgame.turning_point`."""
+    from ..modelcheck.trace import TraceError, describe_event, load_trace
+
+    try:
+        trace = load_trace(path)
+        eg.trace_questions(trace)
+    except (TraceError, ValueError, KeyError) as exc:
+        raise UserError(f"{path}: {exc}") from None
+    progress = None if as_json else (lambda msg: click.echo(f"... {msg}", err=True))
+    tp = eg.turning_point(trace, max_states=max_states, timeout_s=timeout, progress=progress)
+    if as_json:
+        click.echo(json.dumps({"trace": path, **tp.to_json()}, sort_keys=True))
+        return
+    n = len(trace["events"])
+    click.echo(f"trace {path}: {trace['model']}, {n} events, {trace['property']} ({trace['kind']}); "
+               "targets: the min-max nodes of C(0); budgets: k minus the edges walked")
+    click.echo("states decided (ASYNC, pending moves kept), last first:")
+    for d in tp.decided:
+        click.echo(f"  after {d['events']:3d} events: {d['answer']:7s} ({d['states']} game states, {d['seconds']} s)")
+    if tp.event is not None:
+        click.echo(f"some algorithm gathers after {tp.last_yes} events, none after {tp.first_no}: the model's "
+                   f"losing decision is event {tp.first_no}: {describe_event(tp.event)}")
+    elif tp.last_yes == n:
+        click.echo(f"some algorithm gathers from the trace's last state: the model's own "
+                   f"{'dead end' if trace['kind'] == 'dead-end' else 'choice there'} is the losing decision")
+    elif tp.last_yes is not None:
+        click.echo(f"some algorithm gathers after {tp.last_yes} events (every later state undecided)")
+    elif tp.first_no == 0:
+        click.echo("no algorithm gathers even from C(0): the configuration is ungatherable within the budgets")
+    else:
+        click.echo("undecided: a bound was hit before a state from which some algorithm gathers")

@@ -103,36 +103,67 @@ State = tuple[Robot, ...]  # sorted multiset
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Question:
-    """Robots ``(x, y, budget)`` and the target ``m`` (every robot must end on m)."""
+    """Robots ``(x, y, budget)`` and the target ``m`` (every robot must end on m), or, with
+    ``others``, a set of targets: every robot must end on one common node of ``m`` and
+    ``others`` (e.g. every min-max node of C(0), where a configuration's symmetry swaps its
+    candidates and no single one can be demanded).  ``pending`` (ASYNC only): robots
+    ``(x, y, budget, dx, dy)`` that have looked and will step by (dx, dy), whatever happens
+    meanwhile (a state in the middle of an ASYNC execution, e.g. of a counterexample trace)."""
 
     robots: tuple[Robot, ...]
     target: Node
     scheduler: str = "ssync"
+    others: tuple[Node, ...] = ()
+    pending: tuple[tuple[int, int, int, int, int], ...] = ()
 
     def __post_init__(self):
         if self.scheduler not in SCHEDULERS:
             raise ValueError(f"unknown scheduler {self.scheduler!r}; choose from {', '.join(SCHEDULERS)}")
-        if not self.robots:
+        if not self.robots and not self.pending:
             raise ValueError("no robot")
         for x, y, b in self.robots:
             if b < 0:
                 raise ValueError(f"the robot on {(x, y)} has a negative budget")
+        if self.pending and self.scheduler != "async":
+            raise ValueError("pending moves exist only under the async scheduler")
+        for x, y, b, dx, dy in self.pending:
+            if abs(dx) + abs(dy) != 1 or b < 1:
+                raise ValueError(f"the pending robot on {(x, y)} must step to a neighbour and have a budget for it")
+        object.__setattr__(self, "pending", tuple(sorted(map(tuple, self.pending))))
+        object.__setattr__(self, "others", tuple(sorted(set(map(tuple, self.others)) - {tuple(self.target)})))
+
+    @property
+    def targets(self) -> tuple[Node, ...]:
+        """m, then the other nodes the robots may gather on."""
+        return (tuple(self.target),) + self.others
+
+    def relative_targets(self) -> tuple[Node, ...]:
+        """The targets with m moved to the origin."""
+        mx, my = self.target
+        return tuple((x - mx, y - my) for x, y in self.targets)
+
+    def symmetries(self) -> list:
+        """The point symmetries (about m) that map the target set onto itself: those the
+        game's states are taken up to (all 8 for a single target)."""
+        ts = set(self.relative_targets())
+        return [g for g in SYMMETRIES if {g(t) for t in ts} == ts]
 
     @staticmethod
     def of(config: Configuration, target: Node, budget: int | None = None, budgets: dict | None = None,
-           scheduler: str = "ssync") -> "Question":
+           scheduler: str = "ssync", others: tuple = ()) -> "Question":
         """Every robot of ``config`` (multiplicities counted) with budget ``budget``, or when
-        None its distance to m (no slack: robots on m stay); ``budgets`` overrides per node."""
+        None its distance to the nearest target (no slack: robots on m stay); ``budgets``
+        overrides per node."""
         robots = []
         for v in config.robots():
-            b = manhattan(v, target) if budget is None else budget
+            b = distance_to_targets(v, (tuple(target),) + tuple(others)) if budget is None else budget
             if budgets and v in budgets:
                 b = budgets[v]
             robots.append((v[0], v[1], b))
-        return Question(tuple(sorted(robots)), tuple(target), scheduler)
+        return Question(tuple(sorted(robots)), tuple(target), scheduler, tuple(others))
 
     def config(self) -> Configuration:
-        return Configuration([(x, y) for x, y, _ in self.robots])
+        return Configuration([(x, y) for x, y, _ in self.robots] + [(x, y) for x, y, *_ in self.pending])
 
     def relative(self) -> State:
         """The robots with m moved to the origin."""
@@ -188,24 +219,37 @@ def images(W: Configuration, v: Node, g0, d: Node) -> tuple[Node, ...]:
     return tuple(sorted({phi(w) for phi in automorphisms(W, include_identity=True) if phi(v) == v}))
 
 
-def affordable(robot: Robot, w: Node, m: Node) -> bool:
-    """A robot with budget b on v may step to w iff it can still reach m: b - 1 >= d(w, m)
-    (a stay is always affordable)."""
+def _as_targets(m) -> tuple[Node, ...]:
+    """A target ``(x, y)`` or a collection of targets, as a tuple of nodes."""
+    return (tuple(m),) if isinstance(m[0], int) else tuple(tuple(t) for t in m)
+
+
+def distance_to_targets(w: Node, m) -> int:
+    """The distance from w to the nearest target (``m``: one node or several)."""
+    return min(manhattan(w, t) for t in _as_targets(m))
+
+
+def affordable(robot: Robot, w: Node, m) -> bool:
+    """A robot with budget b on v may step to w iff it can still reach a target (``m``: one
+    node or several): b - 1 >= d(w, m) (a stay is always affordable)."""
     x, y, b = robot
     if (x, y) == w:
         return True
-    return b - 1 >= manhattan(w, m)
+    return b - 1 >= distance_to_targets(w, m)
 
 
-def gathered(state: State, m: Node) -> bool:
-    return all((x, y) == m for x, y, _ in state)
+def gathered(state: State, m) -> bool:
+    """Every robot on one node, and that node a target (``m``: one node or several)."""
+    nodes = {(x, y) for x, y, _ in state}
+    return len(nodes) == 1 and nodes.pop() in _as_targets(m)
 
 
-def canonical_state(state: State) -> State:
-    """``state`` (m at the origin) up to the 8 symmetries fixing the origin: the least
-    sorted image.  Exact: the class of algorithms is equivariant, so a state and its image
-    have the same executions up to that image."""
-    return min(tuple(sorted((*g((x, y)), b) for x, y, b in state)) for g in SYMMETRIES)
+def canonical_state(state: State, syms=SYMMETRIES) -> State:
+    """``state`` (m at the origin) up to the symmetries ``syms`` fixing the origin (all 8,
+    or those keeping the target set, :meth:`Question.symmetries`): the least sorted image.
+    Exact: the class of algorithms is equivariant, so a state and its image have the same
+    executions up to that image."""
+    return min(tuple(sorted((*g((x, y)), b) for x, y, b in state)) for g in syms)
 
 
 @dataclass
@@ -327,9 +371,9 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
     are not expanded and the encoding is marked incomplete."""
     if q.scheduler == "async":
         return encode_async(q, max_states)
-    m0 = (0, 0)
+    m0, syms = q.relative_targets(), q.symmetries()
     enc = Encoding(q)
-    start = canonical_state(q.relative())
+    start = canonical_state(q.relative(), syms)
     r0, _ = enc.reach(start)
     enc.clauses.add((r0,))
     queue = [start]
@@ -363,7 +407,7 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
             for used, moved in activations(info, decided, q.scheduler):
                 if q.scheduler != "fsync" and used != decided.keys():
                     continue  # the same clause comes from the choice of the activated alone
-                s2 = canonical_state(apply_moves(s, moved))
+                s2 = canonical_state(apply_moves(s, moved), syms)
                 if s2 not in enc.states and len(enc.states) >= max_states:
                     enc.complete = False
                     continue
@@ -403,14 +447,17 @@ def _choices(keys, feasible: dict, scheduler: str):
 AsyncRecord = tuple[int, int, int, int, int]
 
 
-def canonical_async(state) -> tuple:
-    """An ASYNC state (m at the origin) up to the 8 symmetries fixing the origin, pending
-    directions carried along."""
-    return min(tuple(sorted((*g((x, y)), b, *g((dx, dy))) for x, y, b, dx, dy in state)) for g in SYMMETRIES)
+def canonical_async(state, syms=SYMMETRIES) -> tuple:
+    """An ASYNC state (m at the origin) up to the symmetries ``syms`` fixing the origin
+    (:func:`canonical_state`), pending directions carried along."""
+    return min(tuple(sorted((*g((x, y)), b, *g((dx, dy))) for x, y, b, dx, dy in state)) for g in syms)
 
 
 def async_start(q: Question) -> tuple:
-    return tuple(sorted((x, y, b, 0, 0) for x, y, b in q.relative()))
+    """The question's ASYNC state with m at the origin: idle robots and pending ones."""
+    mx, my = q.target
+    return tuple(sorted([(x, y, b, 0, 0) for x, y, b in q.relative()]
+                        + [(x - mx, y - my, b, dx, dy) for x, y, b, dx, dy in q.pending]))
 
 
 def _positions(state) -> tuple[Robot, ...]:
@@ -440,9 +487,9 @@ def async_successors(state, decide_node):
 
 def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
     """The ASYNC game as CNF: as :func:`encode`, with Looks and Moves as transitions."""
-    m0 = (0, 0)
+    m0, syms = q.relative_targets(), q.symmetries()
     enc = Encoding(q)
-    start = canonical_async(async_start(q))
+    start = canonical_async(async_start(q), syms)
     r0, _ = enc.reach(start)
     enc.clauses.add((r0,))
     queue = [start]
@@ -483,7 +530,7 @@ def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
                 for w in info.dests((x, y), d):
                     succ.append((((key, d),), tuple(sorted(rest + [(x, y, b, w[0] - x, w[1] - y)]))))
         for ante, s2 in succ:
-            s2 = canonical_async(s2)
+            s2 = canonical_async(s2, syms)
             if s2 not in enc.states and len(enc.states) >= max_states:
                 enc.complete = False
                 continue
@@ -496,8 +543,8 @@ def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
 
 def recheck_async(q: Question, strategy: dict, max_states: int = 2_000_000) -> "Recheck":
     """:func:`recheck` for ASYNC: every interleaving of Looks and Moves of ``strategy``."""
-    m = q.target
-    start = tuple(sorted((x, y, b, 0, 0) for x, y, b in q.robots))
+    m = q.targets
+    start = tuple(sorted([(x, y, b, 0, 0) for x, y, b in q.robots] + list(q.pending)))
     seen = {start}
     stack = [start]
     used: dict = {}
@@ -506,12 +553,15 @@ def recheck_async(q: Question, strategy: dict, max_states: int = 2_000_000) -> "
         pos = _positions(s)
         W = weak_configuration(pos)
         obs = {v: observation(W, v) for v in W.nodes}
+        idle_nodes = {(r[0], r[1]) for r in s if not (r[3] or r[4])}
         for v, (key, _) in obs.items():
+            if v not in idle_nodes:
+                continue  # only an idle robot looks (a pending one moves whatever it would now decide)
             if key not in strategy:
                 return Recheck(False, len(seen), f"no decision for the observation of {v} in {_show(pos)}", used, key)
             used[key] = strategy[key]
         pending = any(r[3] or r[4] for r in s)
-        movers = {v for v, (key, _) in obs.items() if strategy[key] != STAY}
+        movers = {v for v, (key, _) in obs.items() if v in idle_nodes and strategy[key] != STAY}
         if not pending and gathered(pos, m):
             if movers:
                 return Recheck(False, len(seen), f"the gathered state {_show(pos)} does not stay", used)
@@ -594,8 +644,9 @@ def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
     """Every adversary play of ``strategy`` from ``q``, explored state by state in the
     question's own coordinates (no quotient): every reached state that is not gathered on m
     has a robot whose decision is a move, every image of every decided move is within the
-    robot's budget, every observation met has a decision, and the gathered state stays."""
-    m = q.target
+    robot's budget, every observation met has a decision, and the gathered state stays
+    (with several targets: gathered on one of them)."""
+    m = q.targets
     start = tuple(sorted(q.robots))
     seen = {start}
     stack = [start]
@@ -711,6 +762,9 @@ def recheck_with_engine(q: Question, strategy: dict, scheduler: str = "ssync", m
     from ..paper.definitions import radius
     from .engine import Checker
 
+    if q.pending:
+        return {"verdict": "not run", "states": None,
+                "message": "the model checker starts from a configuration, not from pending moves"}
     k = radius(q.config())
     if max(b for _, _, b in q.robots) > k:
         return {"verdict": "not run", "states": None,
@@ -748,6 +802,8 @@ class Verdict:
             "configuration": to_pairs_string(q.config()),
             "target": list(q.target),
             "scheduler": q.scheduler,
+            **({"other_targets": [list(t) for t in q.others]} if q.others else {}),
+            **({"pending": [list(r) for r in q.pending]} if q.pending else {}),
             "answer": self.answer,
             "reason": self.reason,
             "class": CLASS_TEXT,
@@ -791,6 +847,91 @@ def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, eng
             raise AssertionError(f"ENCODING BUG: the model checker rejects the strategy: {eng['message']}")
     return Verdict(q, "yes", "a strategy found and re-checked on every adversary play",
                    seconds=time.perf_counter() - t0, strategy=rc.used, recheck=rc, engine=eng, **stats)
+
+
+# ---------------------------------------------------------------------------------------
+# A counterexample trace, state by state: where does the model lose?
+# ---------------------------------------------------------------------------------------
+def trace_questions(trace: dict) -> list[tuple[int, "Question"]]:
+    """Every state of an ASYNC counterexample trace (:mod:`verifier.modelcheck.trace`
+    format: robot i starts on ``initial[i]``) as a question: (number of events before it,
+    question), C(0) first.  A robot's budget is k (the radius of C(0), the optimality of
+    Theorem 3) minus the edges it has walked; a robot that has looked and not moved is
+    pending; the targets are the min-max nodes of C(0) (a robot walking at most k can end
+    nowhere else, :func:`verifier.paper.definitions.minmax_nodes`)."""
+    from ..paper.definitions import minmax_nodes, radius
+
+    if trace.get("scheduler") != "async":
+        raise ValueError("only ASYNC traces are read state by state (Looks and Moves)")
+    initial = [tuple(v) for v in trace["initial"]]
+    C0 = Configuration(initial)
+    k = radius(C0)
+    m, *others = sorted(minmax_nodes(C0))
+    pos = dict(enumerate(initial))
+    walked = {i: 0 for i in pos}
+    pending: dict = {}
+
+    def question() -> Question:
+        idle = tuple(sorted((*pos[i], k - walked[i]) for i in pos if i not in pending))
+        pend = tuple((*pos[i], k - walked[i], pending[i][0] - pos[i][0], pending[i][1] - pos[i][1]) for i in pending)
+        return Question(idle, m, "async", tuple(others), pend)
+
+    out = [(0, question())]
+    for n, e in enumerate(trace["events"], start=1):
+        r = e["robot"]
+        if e["kind"] == "look":
+            if tuple(e["destination"]) != pos[r]:
+                pending[r] = tuple(e["destination"])
+        elif e["kind"] == "move":
+            dest = pending.pop(r)
+            walked[r] += manhattan(pos[r], dest)
+            pos[r] = dest
+        else:
+            raise ValueError(f"event {n}: only look and move events are read (not {e['kind']!r})")
+        out.append((n, question()))
+    return out
+
+
+@dataclass
+class TurningPoint:
+    """Where a trace loses: the states decided (events before each, answer, game states,
+    seconds), last first; ``last_yes`` / ``first_no``: the events before the last state from
+    which some algorithm gathers and before the first state after it from which none does
+    (None if not found); ``event``: the event between them (the model's losing decision)."""
+
+    decided: list
+    last_yes: int | None
+    first_no: int | None
+    event: dict | None
+
+    def to_json(self) -> dict:
+        return {"decided": self.decided, "last_yes": self.last_yes, "first_no": self.first_no, "event": self.event}
+
+
+def turning_point(trace: dict, max_states: int = 200_000, timeout_s: float = 600.0, progress=None) -> TurningPoint:
+    """Decide the states of ``trace`` (:func:`trace_questions`) from the last one backwards
+    until one is gatherable by some algorithm ("yes", its strategy re-checked) or undecided.
+
+    Why the event after the last "yes" is the model's own losing decision: if some strategy
+    wins from a state, it wins from every state the adversary can reach from it under that
+    strategy, so a Move (the adversary's timing) never goes from "yes" to "no", and neither
+    does a Look whose decision the winning strategy shares (the adversary's choice among a
+    symmetric view's images is part of every play).  A "yes" followed by a "no" is therefore
+    a Look at which the model decides as no winning strategy from that state does."""
+    qs = trace_questions(trace)
+    decided, first_no = [], None
+    for n, q in reversed(qs):
+        v = decide(q, max_states=max_states, timeout_s=timeout_s, engine=False)
+        decided.append({"events": n, "answer": v.answer, "states": v.states, "seconds": round(v.seconds, 2)})
+        if progress:
+            progress(f"after {n} events: {v.answer} ({v.states} states, {v.seconds:.1f} s)")
+        if v.answer == "no":
+            first_no = n
+            continue
+        if v.answer == "yes" and first_no is not None:
+            return TurningPoint(decided, n, first_no, trace["events"][first_no - 1])
+        return TurningPoint(decided, n if v.answer == "yes" else None, first_no, None)
+    return TurningPoint(decided, None, first_no, None)
 
 
 def _show(s: State) -> str:
@@ -869,8 +1010,8 @@ def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
     shown activates every mover (one robot, the first, under the centralized scheduler), each
     on its first destination."""
     s = tuple(sorted(q.robots))
-    xs = [x for x, _, _ in s] + [q.target[0]]
-    ys = [y for _, y, _ in s] + [q.target[1]]
+    xs = [x for x, _, _ in s] + [t[0] for t in q.targets]
+    ys = [y for _, y, _ in s] + [t[1] for t in q.targets]
     extent = (min(xs), min(ys), max(xs), max(ys))
     out = []
     for _ in range(rounds):
@@ -882,7 +1023,7 @@ def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
                 moves[v] = images(W, v, g0, strategy[key])
         pic = render_ascii(Configuration(Counter((x, y) for x, y, _ in s)), extent=extent).replace("\n", "/")
         desc = "; ".join(f"{v[0]},{v[1]} -> " + " or ".join(f"{w[0]},{w[1]}" for w in ws) for v, ws in sorted(moves.items()))
-        out.append(f"`{pic}`: " + (desc or ("gathered" if gathered(s, q.target) else "nobody moves")))
+        out.append(f"`{pic}`: " + (desc or ("gathered" if gathered(s, q.targets) else "nobody moves")))
         if not moves:
             break
         moved = [(r, moves[(r[0], r[1])][0]) for r in s if (r[0], r[1]) in moves]
