@@ -976,7 +976,7 @@ NAMED: tuple[tuple[str, str, tuple, Node, tuple], ...] = (
      "(1,0) and (3,2) not moved yet (budget 3), the four corners (budget 3)",
      tuple(sorted(_M_5X3 + [(1, 0, 3), (3, 2, 3)] + _CORNERS_5X3)), (2, 1), ("ssync",)),
     ("square-c0", "C(0) of the 3x3 square (Theorem 3's counterexample, finding F7): every robot budget k = 2",
-     _robots(SQUARE, lambda _i, _v: 2), (1, 1), ("ssync", "fsync", "centralized")),  # async: over 15 min here
+     _robots(SQUARE, lambda _i, _v: 2), (1, 1), ("ssync", "fsync", "centralized", "async")),
 )
 """(name, description, robots (x, y, budget), target, schedulers run by ``--all-named``)."""
 
