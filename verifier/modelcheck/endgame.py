@@ -74,6 +74,7 @@ import json
 import time
 from collections import Counter
 from dataclasses import dataclass, field
+from functools import lru_cache
 from itertools import combinations_with_replacement, product
 from pathlib import Path
 
@@ -197,6 +198,7 @@ def key_stabiliser(key) -> list:
     return [g for g in SYMMETRIES if {(*g((x, y)), lam) for x, y, lam in key} == cells]
 
 
+@lru_cache(maxsize=200_000)
 def decision_classes(key) -> tuple[Node, ...]:
     """The decisions open to a robot with this observation: the 5 local moves (stay and
     the 4 neighbours) up to the observation's own symmetries, one representative each
@@ -252,6 +254,31 @@ def canonical_state(state: State, syms=SYMMETRIES) -> State:
     return min(tuple(sorted((*g((x, y)), b) for x, y, b in state)) for g in syms)
 
 
+class WeakCache:
+    """What depends only on the weak configuration of a state (the nodes and lambda, not the
+    budgets or pending moves): each node's observation and each decision's images, computed
+    once per weak configuration met (game states that differ only in budgets share it)."""
+
+    def __init__(self):
+        self._obs: dict = {}
+        self._dests: dict = {}
+
+    def weak(self, state: State) -> tuple[Configuration, dict]:
+        cells = tuple(sorted(Counter((x, y) for x, y, _ in state).items()))
+        hit = self._obs.get(cells)
+        if hit is None:
+            W = weak_configuration(state)
+            hit = self._obs[cells] = (W, {v: observation(W, v) for v in W.nodes}, cells)
+        return hit
+
+    def dests(self, W: Configuration, cells, v: Node, g0, d: Node) -> tuple[Node, ...]:
+        k = (cells, v, d)
+        out = self._dests.get(k)
+        if out is None:
+            out = self._dests[k] = images(W, v, g0, d)
+        return out
+
+
 @dataclass
 class StateInfo:
     """One state's robots by node and each node's observation."""
@@ -260,26 +287,35 @@ class StateInfo:
     W: Configuration
     groups: dict  # (x, y, b) -> count
     node_obs: dict  # node -> (key, g0)
+    cache: "WeakCache | None" = None
+    cells: tuple = ()
 
     @staticmethod
-    def of(state: State) -> "StateInfo":
-        W = weak_configuration(state)
-        return StateInfo(state, W, dict(Counter(state)), {v: observation(W, v) for v in W.nodes})
+    def of(state: State, cache: "WeakCache | None" = None) -> "StateInfo":
+        if cache is None:
+            W = weak_configuration(state)
+            return StateInfo(state, W, dict(Counter(state)), {v: observation(W, v) for v in W.nodes})
+        W, node_obs, cells = cache.weak(state)
+        return StateInfo(state, W, dict(Counter(state)), node_obs, cache, cells)
 
     def observations(self) -> list:
         return sorted({k for k, _ in self.node_obs.values()})
 
     def dests(self, v: Node, d: Node) -> tuple[Node, ...]:
         key, g0 = self.node_obs[v]
+        if self.cache is not None:
+            return self.cache.dests(self.W, self.cells, v, g0, d)
         return images(self.W, v, g0, d)
 
     def affordable_class(self, key, d: Node, m: Node) -> bool:
-        """Every robot of this observation can afford every image of d."""
+        """Every robot of this observation can afford every image of d (:func:`affordable`)."""
+        ts = _as_targets(m)
         for (x, y, b), _ in self.groups.items():
             if self.node_obs[(x, y)][0] != key:
                 continue
-            if not all(affordable((x, y, b), w, m) for w in self.dests((x, y), d)):
-                return False
+            for w in self.dests((x, y), d):
+                if w != (x, y) and b - 1 < min(abs(w[0] - tx) + abs(w[1] - ty) for tx, ty in ts):
+                    return False
         return True
 
 
@@ -372,6 +408,7 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
     if q.scheduler == "async":
         return encode_async(q, max_states)
     m0, syms = q.relative_targets(), q.symmetries()
+    cache = WeakCache()
     enc = Encoding(q)
     start = canonical_state(q.relative(), syms)
     r0, _ = enc.reach(start)
@@ -380,7 +417,7 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
     while queue:
         s = queue.pop()
         rs = enc.states[s]
-        info = StateInfo.of(s)
+        info = StateInfo.of(s, cache)
         keys = info.observations()
         if gathered(s, m0):
             enc.clauses.add((-rs, enc.x(keys[0], STAY)))
@@ -488,6 +525,7 @@ def async_successors(state, decide_node):
 def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
     """The ASYNC game as CNF: as :func:`encode`, with Looks and Moves as transitions."""
     m0, syms = q.relative_targets(), q.symmetries()
+    cache = WeakCache()
     enc = Encoding(q)
     start = canonical_async(async_start(q), syms)
     r0, _ = enc.reach(start)
@@ -496,14 +534,15 @@ def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
     while queue:
         s = queue.pop()
         rs = enc.states[s]
-        info = StateInfo.of(_positions(s))
+        info = StateInfo.of(_positions(s), cache)
         idle = {(x, y) for x, y, _, dx, dy in s if not (dx or dy)}
         pending = any(r[3] or r[4] for r in s)
         if not pending and gathered(_positions(s), m0):
             enc.clauses.add((-rs, enc.x(info.observations()[0], STAY)))
             continue
         idle_info = StateInfo(info.state, info.W,
-                              dict(Counter((x, y, b) for x, y, b, dx, dy in s if not (dx or dy))), info.node_obs)
+                              dict(Counter((x, y, b) for x, y, b, dx, dy in s if not (dx or dy))), info.node_obs,
+                              info.cache, info.cells)
         movers_lits = []
         feasible: dict = {}
         for key in sorted({info.node_obs[v][0] for v in idle}):
