@@ -282,3 +282,18 @@ def test_the_losing_event_of_a_trace_is_a_look(square_trace):
     assert res.exit_code == 0 and f"losing decision is event {tp.first_no}" in res.output
     bad = CliRunner().invoke(main, ["endgame", "--trace", path, "--target", "1,1"])
     assert bad.exit_code != 0 and "Traceback" not in bad.output
+
+
+@settings(max_examples=30, deadline=None)
+@given(small_states(), st.lists(st.integers(0, 3), min_size=3, max_size=3))
+def test_the_weak_configuration_cache_gives_the_plain_observations_and_images(case, budgets):
+    robots, _, _ = case
+    cache = eg.WeakCache()
+    # two states with the same nodes and other budgets share the cached entry
+    other = tuple(sorted((x, y, b) for (x, y, _), b in zip(robots, budgets + [0] * len(robots))))
+    for state in (robots, other, robots):
+        plain, cached = eg.StateInfo.of(state), eg.StateInfo.of(state, cache)
+        assert plain.node_obs == cached.node_obs
+        for v in plain.node_obs:
+            for d in eg.decision_classes(plain.node_obs[v][0]):
+                assert plain.dests(v, d) == cached.dests(v, d)
