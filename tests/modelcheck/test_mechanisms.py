@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from verifier.modelcheck import mechanisms
-from verifier.modelcheck.mechanisms import (classify, dead_state_kind, final_configuration, label,
+from verifier.modelcheck.mechanisms import (classify, dead_state_kind, final_configuration, label, mechanism_tables,
                                           one_orbit_off, orbit_entry, record_orbit_entry, shape,
                                           summarise_mechanisms)
 from verifier.paper.configuration import Configuration
@@ -180,3 +180,23 @@ def test_record_orbit_entry_prefers_the_ungatherable_trace():
     assert record_orbit_entry({"ungatherable": {"orbit_entry": u}, "dead_end": {"orbit_entry": d}}) == u
     assert record_orbit_entry({"ungatherable": {}, "dead_end": {"orbit_entry": d}}) == d
     assert record_orbit_entry({"dead_end": None}) is None
+
+
+def test_the_losing_look_of_the_square_into_its_ungatherable_state(tmp_path):
+    """The 3x3 square under the repaired model: its shortest way into an ungatherable state
+    (two neighbouring multiplicities) loses at a Look whose state before it some algorithm
+    gathers from and after which none does (verify endgame --trace)."""
+    sweep = tmp_path / "s.jsonl"
+    sweep.write_text(json.dumps(_line("0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2", violations={"gathering": ["dead-end"]})) + "\n")
+    (rec,) = classify(str(sweep), "gathering-repaired", turning_points=100_000)
+    u = rec["ungatherable"]
+    tp = u["turning_point"]
+    assert u["confirmed"] and u["shape"] == "0,0* 0,1*"
+    assert tp["first_no"] == tp["last_yes"] + 1 <= u["events"] and tp["rule"].startswith("final-")
+    assert "looks" in tp["look"]
+    summary = summarise_mechanisms([rec])
+    assert summary["losing"] == [{"shape": tp["rule"], "count": 1, "first": rec["config"], "classes": {"I1": 1}}]
+    assert any("losing decision" in line for line in mechanism_tables(summary))
+    # without the option no game is played
+    (plain,) = classify(str(sweep), "gathering-repaired")
+    assert "turning_point" not in plain["ungatherable"]

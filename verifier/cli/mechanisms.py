@@ -20,7 +20,10 @@ from .params import SCHEDULER, UserError
 @click.option("--out", required=True, metavar="FILE", help="One JSON line per violating configuration (resumable).")
 @click.option("--report", metavar="FILE", help="Also write the Markdown tables here.")
 @click.option("--title", default="Why the configurations fail", show_default=True)
-def failures_cmd(sweep, model_name, option_pairs, scheduler, out, report, title):
+@click.option("--turning-points", "turning_points", type=click.IntRange(min=0), default=0, metavar="N",
+              help="Also find where each trace into an ungatherable state loses (verify endgame --trace; each game "
+                   "bounded by N states; 0: not).")
+def failures_cmd(sweep, model_name, option_pairs, scheduler, out, report, title, turning_points):
     """Re-check every violating configuration of SWEEP and name how it fails: the shape of its
     dead state, whether that state is partitive, the last one-orbit state before it."""
     from models.registry import ModelError, load_model, parse_options
@@ -37,7 +40,8 @@ def failures_cmd(sweep, model_name, option_pairs, scheduler, out, report, title)
     with ProgressBar(transient=True) as prog:
         task = prog.add_task("configurations", total=None)
         try:
-            recs = classify(sweep, model_name, opts, scheduler, out, progress=lambda i: prog.update(task, completed=i))
+            recs = classify(sweep, model_name, opts, scheduler, out, progress=lambda i: prog.update(task, completed=i),
+                            turning_points=turning_points)
         except ValueError as exc:
             raise UserError(str(exc)) from None
         except KeyboardInterrupt:

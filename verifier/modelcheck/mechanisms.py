@@ -145,6 +145,25 @@ def reach_ungatherable(R: Configuration) -> dict | None:
     entry = orbit_entry(tr)
     if entry is not None:
         out["orbit_entry"] = {"state": config_key(entry), "shape": shape(entry)}
+    if w.get("turning_points") and rep.confirmed:
+        out["turning_point"] = losing_look(tr, w["turning_points"])
+    return out
+
+
+def losing_look(trace: dict, max_states: int) -> dict:
+    """Where ``trace`` loses (:func:`verifier.modelcheck.endgame.turning_point`, each decided
+    state's game bounded by ``max_states``): the events before the last state from which some
+    algorithm gathers and before the first after it from which none does, and the Look between
+    them (its rule, the event in words); ``undecided`` when a bound stopped the walk back first."""
+    from .endgame import turning_point
+    from .trace import describe_event
+
+    tp = turning_point(trace, max_states=max_states, timeout_s=120.0)
+    out = {"last_yes": tp.last_yes, "first_no": tp.first_no, "decided": len(tp.decided)}
+    if tp.event is not None:
+        out.update(rule=tp.event.get("rule"), look=describe_event(tp.event))
+    else:
+        out["undecided"] = True
     return out
 
 
@@ -221,10 +240,11 @@ def recheck(line: dict) -> dict:
 
 
 def classify(path: str, model: str, options: dict | None = None, scheduler: str = "async", out: str | None = None,
-             max_states: int = 200_000, progress=None) -> list[dict]:
+             max_states: int = 200_000, progress=None, turning_points: int = 0) -> list[dict]:
     """The mechanism of every violating configuration of the sweep file ``path``
     (:func:`recheck`).  With ``out`` (gzipped if it ends in ``.gz``), records are appended as they are made and the ones already
-    there are kept (resume)."""
+    there are kept (resume).  ``turning_points`` > 0: also the losing Look of each trace into an
+    ungatherable state (:func:`losing_look`, games bounded by that many states)."""
     done = {}
     if out and os.path.exists(out):
         with open_text(out) as fh:
@@ -238,6 +258,9 @@ def classify(path: str, model: str, options: dict | None = None, scheduler: str 
     fh = open_text(out, "a") if out else None
     try:
         with checker_worker(model, options, scheduler, max_states):
+            from .sweep import _WORKER
+
+            _WORKER["turning_points"] = turning_points
             for i, line in enumerate(violating_lines(path)):
                 rec = done.get(line["config"])
                 if rec is None:
@@ -284,18 +307,22 @@ def summarise_mechanisms(records: Iterable[dict]) -> dict:
     ungatherable: dict = {}
     dead: dict = {}
     entries: dict = {}
+    losing: dict = {}
     for r in records:
         labels[r["label"]] += 1
         u = r.get("ungatherable")
         if u and u.get("confirmed"):
             _tally(ungatherable, u["shape"], r)
+            tp = u.get("turning_point")
+            if tp:
+                _tally(losing, tp.get("rule") or "(undecided: a game bound)", r)
         if r.get("dead_end"):
             _tally(dead, r["dead_end"]["shape"], r)
         e = record_orbit_entry(r)
         if e:
             _tally(entries, e["shape"], r)
     return {"labels": dict(labels.most_common()), "ungatherable": _rows(ungatherable, "shape"),
-            "dead": _rows(dead, "shape"), "entries": _rows(entries, "shape")}
+            "dead": _rows(dead, "shape"), "entries": _rows(entries, "shape"), "losing": _rows(losing, "shape")}
 
 
 def _table(rows: list[dict], head: str, limit: int) -> list[str]:
@@ -314,9 +341,12 @@ def mechanism_tables(summary: dict, limit: int = 15) -> list[str]:
     out = ["| mechanism | configurations |", "|---|---|"]
     out += [f"| {k} | {v} |" for k, v in summary["labels"].items()]
     for key, head, words in (("ungatherable", "ungatherable state", "Ungatherable (partitive) states reached first"),
+                             ("losing", "rule of the losing Look",
+                              "The model's losing decision on the trace into the ungatherable state (the Look after "
+                              "the last state from which some algorithm gathers, `verify endgame --trace`), by rule"),
                              ("entries", "one-orbit state", "One-orbit states passed last before the end of the trace"),
                              ("dead", "dead state", "Dead states of the shortest dead ends")):
-        if summary[key]:
+        if summary.get(key):
             out += ["", f"{words}:", ""] + _table(summary[key], head, limit)
     return out
 
