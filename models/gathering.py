@@ -226,7 +226,8 @@ def rule_of(ctx: Ctx, name: str, default):
     (:func:`interior_movers`), ``unique_interior_approaches`` (:func:`unique_interior_approaches`),
     ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`),
     ``i1_sym_rank`` (:func:`i1_line_rank`), ``step_off_lands`` (:func:`step_off_lands`),
-    ``boundary_enter_rank`` (:func:`boundary_enter_rank`) and, in
+    ``boundary_enter_rank`` (:func:`boundary_enter_rank`), ``i1_rotational_movers``
+    (:func:`i1_rotational_movers`) and, in
     :func:`models.gathering_core.ranked_steps`, ``step_contest``."""
     return ctx.overrides.get(name, default)
 
@@ -570,11 +571,17 @@ def i1_single_line(ctx: Ctx, m: Node, M: Diamond) -> Plan:
                 extra={"stage": stage, "axis": phi.axis})
 
 
+def i1_rotational_movers(ctx: Ctx, m: Node, M: Diamond) -> list[Node]:
+    """The robots off m that I1's rotational case may move: the movable ones (the guard sets of
+    the MED M, :func:`models.gathering_core.i1_guard_sets`; the repaired model replaces this)."""
+    gs = i1_guard_sets(ctx, M)
+    return [v for v in ctx.nodes if v != m and is_movable(ctx, v, gs)]
+
+
 def i1_rotational(ctx: Ctx, m: Node, M: Diamond) -> Plan:
     """I1 with rotational symmetry: target c = m (the centre); the movable robots closest to m
     (minimum view; an orbit of two or four) move towards m."""
-    gs = i1_guard_sets(ctx, M)
-    cands = [v for v in ctx.nodes if v != m and is_movable(ctx, v, gs)]
+    cands = rule_of(ctx, "i1_rotational_movers", i1_rotational_movers)(ctx, m, M)
     sel = select(cands, lambda v: (_d(v, m), ctx.view(v)))
     return Plan("I1", "creating-multiplicity", "I1-sym-rotation", m, move_towards(ctx, sel, m, "ir"))
 

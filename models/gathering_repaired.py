@@ -33,13 +33,14 @@ from .gathering import (
     GatheringModel,
     final_select,
     i1_line_rank,
+    i1_rotational_movers,
     i3_no_target,
     interior_movers,
     line_robot_may_step_off,
     step_off_lands,
     unique_interior_approaches,
 )
-from .gathering_core import Ctx, Plan, axis_penalty, steps_towards
+from .gathering_core import Ctx, Plan, axis_penalty, i1_guard_sets, steps_towards
 
 
 # ---------------------------------------------------------------------------------------------
@@ -414,6 +415,21 @@ def unblocked_robot_enters(ctx: Ctx, t: Node, rank_v):
 #: selects robots): what a change of that hook can alter (R12, R14, R15)
 FINAL_SELECT_RULES = ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]
 
+def lone_guards_only(ctx: Ctx, m: Node, M) -> list[Node]:
+    """Change R20 (I1, rotational symmetry, which robots may move): when no robot off m is
+    movable because every guard set's robots are images of each other (a guard is a robot of
+    maximum view in its set, and an orbit shares its view, so a whole orbit guards), only a
+    robot that is alone in one of its guard sets stays (the ``guard=unique`` reading of the
+    definition, used only here): the others may move, the paper's order (closest to m, then the
+    view) choosing among them.  Otherwise the paper's movable robots
+    (:func:`models.gathering.i1_rotational_movers`)."""
+    cands = i1_rotational_movers(ctx, m, M)
+    if ctx.opts["repairs"] < 20 or cands:
+        return cands
+    gs = i1_guard_sets(ctx, M)
+    return [v for v in ctx.nodes if v != m and all(len(S) > 1 for S in gs if v in S)]
+
+
 REPAIRS: list[dict] = [
     {"id": "R1", "option": ("i1_sym_rank", "target"),
      "paragraph": "I1, symmetric cases, Case 1 and Case 2, and the symmetric finalisation",
@@ -504,9 +520,14 @@ REPAIRS: list[dict] = [
      "change": "a boundary robot whose every step towards the target lands on a robot goes after those with a "
                "free step (R5 and R9's rule for the entering robot)",
      "rules": [f"{c}-{s}-case{n}" for c in ("I2", "I3") for s in ("ds", "step", "fc") for n in (2, 3)]},
+    {"id": "R20", "hook": ("i1_rotational_movers", lone_guards_only),
+     "paragraph": "I1, rotational symmetry: the movable robots closest to m move towards it",
+     "change": "when no robot is movable because every guard set is one orbit (all its robots of maximum view), "
+               "a robot is held only if it is alone in a guard set; the others may move",
+     "rules": ["I1-sym-rotation"]},
 ]
 
-DEFAULT_REPAIRS = 19
+DEFAULT_REPAIRS = 20
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""

@@ -537,6 +537,27 @@ def test_r19_a_blocked_boundary_robot_does_not_enter():
     assert {v for v in ctx.ir_boundary() if blocked(ctx, v, (2, 1))} == {(0, 1), (1, 0)}
 
 
+def test_r20_a_guard_set_that_is_one_orbit_does_not_hold_every_robot():
+    """C(0) of R20's motivating configuration (I1, a half-turn and two diagonal axes about
+    m = (2,2), k = 3):
+        ..oo.       The MED's boundaries x + y = 1 and x + y = 7 hold (0,1), (1,0) and (3,4),
+        ....o       (4,3); the other two are empty, and their co-boundary sides hold (0,2),
+        o.O.o       (2,4) and (2,0), (4,2).  Each guard set is two mirror images, which share
+        o....       the maximum view, so under the definition every robot guards and none is
+        .oo..       movable: nobody moves.  R20 holds only a robot alone in a guard set; the
+                    four robots two from m (the closest) step onto its four neighbours."""
+    R = C("0,1 0,2 1,0 2,0 2,2 2,4 3,4 4,2 4,3")
+    p = GatheringRepairedModel({"repairs": 19}).plan(R)
+    q = GatheringRepairedModel({"repairs": 20}).plan(R)
+    assert p.rule == q.rule == "I1-sym-rotation" and p.target == q.target == (2, 2)
+    assert p.movers == {}
+    assert q.movers == {(0, 2): [[(1, 2)]], (2, 0): [[(2, 1)]], (2, 4): [[(2, 3)]], (4, 2): [[(3, 2)]]}
+    ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 20}).options))
+    from models.gathering_core import Diamond, i1_guard_sets
+    sets = i1_guard_sets(ctx, Diamond((2, 2), 3))
+    assert sorted(map(sorted, sets)) == [[(0, 1), (1, 0)], [(0, 2), (2, 4)], [(2, 0), (4, 2)], [(3, 4), (4, 3)]]
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -562,6 +583,7 @@ MOTIVATING = {
     17: "0,0 0,1 1,0 1,1 1,2 1,4 2,1 2,2 4,1",
     18: "0,0 0,1 0,2 1,0 2,0 2,1 2,2 3,4 4,3",
     19: "0,1 1,0 1,1 1,2 2,0 2,3 3,1 3,3 4,2",
+    20: "0,1 0,2 1,0 2,0 2,2 2,4 3,4 4,2 4,3",
 }
 
 
@@ -569,7 +591,7 @@ MOTIVATING = {
 # its plans are compared on (its motivating configuration; R11: and R1's; R12: and its I1 one)
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
-            18: [MOTIVATING[18]], 19: [MOTIVATING[19]]}
+            18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]]}
 
 
 @pytest.mark.parametrize("k", sorted(EXPLORED))
