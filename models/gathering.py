@@ -227,7 +227,7 @@ def rule_of(ctx: Ctx, name: str, default):
     ``i3_no_target`` (:func:`i3_no_target`), ``final_select`` (:func:`final_select`),
     ``i1_sym_rank`` (:func:`i1_line_rank`), ``step_off_lands`` (:func:`step_off_lands`),
     ``boundary_enter_rank`` (:func:`boundary_enter_rank`), ``i1_rotational_movers``
-    (:func:`i1_rotational_movers`) and, in
+    (:func:`i1_rotational_movers`), ``no_final_target`` (:func:`no_final_target`) and, in
     :func:`models.gathering_core.ranked_steps`, ``step_contest``."""
     return ctx.overrides.get(name, default)
 
@@ -796,6 +796,13 @@ def final_select(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     return select(pool, rank)
 
 
+def no_final_target(ctx: Ctx, cls: str, how: str) -> Plan:
+    """The finalisation when :func:`finalisation_target` finds no target (several
+    multiplicities, none of them the unique Weber node): everybody stays (the repaired model
+    replaces this)."""
+    return Plan(cls, "finalisation", "final-no-target", None, note=how)
+
+
 def finalisation(ctx: Ctx) -> Plan:
     """The Finalisation paragraphs, by the class of the current configuration:
 
@@ -812,7 +819,7 @@ def finalisation(ctx: Ctx) -> Plan:
     t, how = finalisation_target(ctx)
     cls = algorithm_class(ctx.R)
     if t is None:
-        return Plan(cls, "finalisation", "final-no-target", None, note=how)
+        return rule_of(ctx, "no_final_target", no_final_target)(ctx, cls, how)
     others = [v for v in ctx.nodes if v != t]
     final_sel = rule_of(ctx, "final_select", final_select)
     pick = lambda pool, rank: final_sel(ctx, t, pool, rank)  # noqa: E731

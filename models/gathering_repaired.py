@@ -24,7 +24,7 @@ one is ungatherable by any algorithm and is excluded from the claims about this 
 from __future__ import annotations
 
 from verifier.paper.classes import algorithm_class
-from verifier.paper.definitions import central_nodes, minmax_graph
+from verifier.paper.definitions import central_nodes, minmax_graph, weber_nodes
 from verifier.paper.grid import Node, manhattan, neighbours
 
 from .gathering import OPTIONS as PAPER_OPTIONS
@@ -37,6 +37,7 @@ from .gathering import (
     i3_no_target,
     interior_movers,
     line_robot_may_step_off,
+    no_final_target,
     step_off_lands,
     unique_interior_approaches,
 )
@@ -408,6 +409,30 @@ def unblocked_robot_enters(ctx: Ctx, t: Node, rank_v):
     return lambda v: (blocked(ctx, v, t),) + tuple(rank_v(v))
 
 
+def multiplicity_on_minmax_node(ctx: Ctx, cls: str, how: str) -> Plan:
+    """Change R21 (the finalisation with several multiplicities, none of them the unique Weber
+    node, where the paper's finalisation has no target): if exactly one multiplicity stands on
+    a node that is both a min-max node and a (tied) Weber node of the current configuration, it
+    is the target t, and the robots on the multiplicities next to t step onto it; every other
+    robot, the singles included, waits.
+    Every step lands on t, so no multiplicity is made off t.  If no other multiplicity is next
+    to t, or none or several multiplicities are on such nodes, the paper's rule
+    (:func:`models.gathering.no_final_target`: everybody stays)."""
+    if ctx.opts["repairs"] < 21:
+        return no_final_target(ctx, cls, how)
+    mults = [v for v in ctx.nodes if ctx.R.lam(v) == 2]
+    both = set(ctx.vm) & set(weber_nodes(ctx.R))
+    on_vm = [v for v in mults if v in both]
+    if len(on_vm) != 1:
+        return no_final_target(ctx, cls, how)
+    t = on_vm[0]
+    sel = sorted(v for v in mults if manhattan(v, t) == 1)
+    if not sel:
+        return no_final_target(ctx, cls, how)
+    return Plan(cls, "finalisation", "final-multi-minmax", t, {v: [[t]] for v in sel},
+                extra={"target_by": "minmax-multiplicity"})
+
+
 # ---------------------------------------------------------------------------------------------
 # The changes, in order
 # ---------------------------------------------------------------------------------------------
@@ -525,6 +550,13 @@ REPAIRS: list[dict] = [
      "change": "when no robot is movable because every guard set is one orbit (all its robots of maximum view), "
                "a robot is held only if it is alone in a guard set; the others may move",
      "rules": ["I1-sym-rotation"]},
+    {"id": "R21", "hook": ("no_final_target", multiplicity_on_minmax_node),
+     "paragraph": "the finalisation with several multiplicities (Lemma 27: m the unique Weber node)",
+     "change": "when no multiplicity is the unique Weber node but exactly one stands on a node that is a min-max "
+               "node and a Weber node of the current configuration, it is the target and the robots on the "
+               "multiplicities next to it step onto it, every other robot waiting",
+     # only the states where the paper's finalisation finds no target (final-no-target) change
+     "rules": ["final-no-target"]},
 ]
 
 DEFAULT_REPAIRS = 20
@@ -558,7 +590,7 @@ class GatheringRepairedModel(GatheringModel):
     """The paper's model with the changes of :data:`REPAIRS` (see the module docstring)."""
 
     name = "gathering-repaired"
-    rules = PAPER_RULES + ["I3-line-onto-candidate"]
+    rules = PAPER_RULES + ["I3-line-onto-candidate", "final-multi-minmax"]
     OPTIONS = OPTIONS
     # a later change may replace a hook an earlier one replaced; its function calls the earlier
     # one below its own number (R9 wraps R3's interior_movers)

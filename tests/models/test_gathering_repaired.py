@@ -36,7 +36,7 @@ from verifier.cli import main
 from verifier.modelcheck.engine import Checker
 from verifier.modelcheck.sweep import config_key, initial_configurations
 from verifier.paper.configuration import Configuration, parse_config
-from verifier.paper.definitions import minmax_nodes
+from verifier.paper.definitions import minmax_nodes, weber_nodes
 from verifier.paper.impossibility import admits_certificate
 from verifier.paper.symmetry import automorphisms
 
@@ -556,6 +556,41 @@ def test_r20_a_guard_set_that_is_one_orbit_does_not_hold_every_robot():
     from models.gathering_core import Diamond, i1_guard_sets
     sets = i1_guard_sets(ctx, Diamond((2, 2), 3))
     assert sorted(map(sorted, sets)) == [[(0, 1), (1, 0)], [(0, 2), (2, 4)], [(2, 0), (4, 2)], [(3, 4), (4, 3)]]
+def test_r21_the_multiplicity_on_a_minmax_node_is_the_target():
+    """Several multiplicities (``2``), the weak Weber nodes tied, so the paper's finalisation has
+    no target and everybody stays (``final-no-target``).  R21's motivating dead state (I4 C(0),
+    the centre m = (2,2)) and the 3x3 square's (m = (1,1)):
+        ....o
+        .....       Weak centralities: (2,2) 4+0+1+4 = 9, (2,3) 5+1+0+3 = 9: two Weber
+        ..2..       nodes.  The min-max nodes are (0,4), (1,3), (2,2), (3,1): one
+        ..2..       multiplicity is on a node both Weber and min-max, (2,2), the target; the
+        o....       robots of (2,3) step onto it, the singles wait.
+    (top row y = 4).  Square: singles (0,0), (0,2), multiplicities (1,1), (2,1); Weber nodes
+    (0,1), (1,1) (5 each), V_M = {(0,1), (1,1)}, so (1,1) is the target and (2,1)'s robots step
+    onto it."""
+    before, after = GatheringRepairedModel({"repairs": 20}), GatheringRepairedModel({"repairs": 21})
+    R = Configuration({(0, 0): 1, (2, 2): 2, (2, 3): 2, (4, 4): 1})
+    assert sorted(minmax_nodes(R)) == [(0, 4), (1, 3), (2, 2), (3, 1)] and sorted(weber_nodes(R)) == [(2, 2), (2, 3)]
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == "final-no-target" and p.target is None and not p.movers
+    assert q.rule == "final-multi-minmax" and q.target == (2, 2) and q.movers == {(2, 3): [[(2, 2)]]}
+    S = Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 2, (2, 1): 2})
+    assert sorted(minmax_nodes(S)) == sorted(weber_nodes(S)) == [(0, 1), (1, 1)]
+    q = after.plan(S)
+    assert q.rule == "final-multi-minmax" and q.target == (1, 1) and q.movers == {(2, 1): [[(1, 1)]]}
+    assert q.rule in after.rules
+
+
+def test_r21_otherwise_everybody_stays():
+    """R21 keeps the paper's rule when both multiplicities are Weber and min-max nodes
+    ({(0,0), (0,1)}, the partitive state of the square mechanism), and when the other
+    multiplicity is not next to the target (singles (0,0), (0,2), multiplicities (1,1), (3,1):
+    V_M = {(1,1)}, a Weber node, but a step of (3,1)'s robots would land on (2,1), off it)."""
+    after = GatheringRepairedModel({"repairs": 21})
+    for cells in ({(0, 0): 2, (0, 1): 2}, {(0, 0): 1, (0, 2): 1, (1, 1): 2, (3, 1): 2}):
+        q = after.plan(Configuration(cells))
+        assert q.rule == "final-no-target" and q.target is None and not q.movers
+    assert minmax_nodes(Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 2, (3, 1): 2})) == [(1, 1)]
 
 
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
@@ -584,6 +619,7 @@ MOTIVATING = {
     18: "0,0 0,1 0,2 1,0 2,0 2,1 2,2 3,4 4,3",
     19: "0,1 1,0 1,1 1,2 2,0 2,3 3,1 3,3 4,2",
     20: "0,1 0,2 1,0 2,0 2,2 2,4 3,4 4,2 4,3",
+    21: "0,0 0,2 1,1 2,0 2,2 2,4 3,3 4,2 4,4",
 }
 
 
@@ -591,7 +627,10 @@ MOTIVATING = {
 # its plans are compared on (its motivating configuration; R11: and R1's; R12: and its I1 one)
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
-            18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]]}
+            18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]]}
+
+# A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
+NEW_RULE = {21: "final-multi-minmax"}
 
 
 @pytest.mark.parametrize("k", sorted(EXPLORED))
@@ -601,7 +640,7 @@ def test_a_change_alters_only_the_plans_of_its_rules(k):
     k - 1 changes only where the latter fires one of change k's ``rules``, and (but for R17,
     which may leave the step off l out) under the same rule.  Checked on random symmetric and
     asymmetric configurations and on every state planned while exploring ``EXPLORED[k]``, some
-    of which it does change."""
+    of which it does change.  R21's plans carry their own rule (``NEW_RULE``)."""
     rules = next(r["rules"] for r in REPAIRS if r["id"] == f"R{k}")
     rng = random.Random(k)
     before, after = GatheringRepairedModel({"repairs": k - 1}), GatheringRepairedModel({"repairs": k})
@@ -617,7 +656,7 @@ def test_a_change_alters_only_the_plans_of_its_rules(k):
         a, b = before.plan(R), after.plan(R)
         if (a.rule, a.target, a.movers) != (b.rule, b.target, b.movers):
             differ += 1
-            assert a.rule in rules and (b.rule == a.rule or k == 17)
+            assert a.rule in rules and (b.rule in (a.rule, NEW_RULE.get(k)) or k == 17)
     assert differ > 0
 
 
