@@ -559,7 +559,7 @@ REPAIRS: list[dict] = [
      "rules": ["final-no-target"]},
 ]
 
-DEFAULT_REPAIRS = 20
+DEFAULT_REPAIRS = 21
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""
