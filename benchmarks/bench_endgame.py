@@ -7,7 +7,7 @@ a committed counterexample trace, each up to a state bound.
 One row per question: game states, clauses, seconds, the 1-minute load average (the machine is
 shared).  To compare two versions, run this script in two checkouts side by side and report the
 ratio of their seconds on equal states and clauses (the encoding is deterministic, so equal
-counts mean the same game).
+counts mean the same game).  The last such comparison: results/checker/bench-endgame.md.
 """
 
 from __future__ import annotations

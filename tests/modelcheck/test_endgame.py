@@ -297,3 +297,18 @@ def test_the_weak_configuration_cache_gives_the_plain_observations_and_images(ca
         for v in plain.node_obs:
             for d in eg.decision_classes(plain.node_obs[v][0]):
                 assert plain.dests(v, d) == cached.dests(v, d)
+
+
+def test_a_state_past_a_robots_budget_is_lost_without_a_game():
+    """An optimality counterexample of the repaired 5x5 sweep: its last states have a robot
+    that has walked more than k, so they are 'no' at once (no game); the walk back goes on."""
+    import pathlib
+
+    path = pathlib.Path(__file__).parents[2] / "results" / "checker" / "traces-repaired-n9-b5" / \
+        "I1-optimality-state-0_0-0_2-1_0-1_2-2_0-3_0-3_2-4_0-4_2.json"
+    trace = json.loads(path.read_text())
+    qs = eg.trace_questions(trace)
+    assert qs[-1][1] is None and qs[0][1] is not None
+    tp = eg.turning_point(trace, max_states=2_000)
+    assert tp.decided[0]["answer"] == "no" and "more than k" in tp.decided[0]["reason"]
+    assert tp.decided[0]["states"] == 0

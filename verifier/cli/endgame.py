@@ -155,7 +155,8 @@ def _trace_turning_point(eg, path: str, max_states: int, timeout: float, as_json
                "targets: the min-max nodes of C(0); budgets: k minus the edges walked")
     click.echo("states decided (ASYNC, pending moves kept), last first:")
     for d in tp.decided:
-        click.echo(f"  after {d['events']:3d} events: {d['answer']:7s} ({d['states']} game states, {d['seconds']} s)")
+        why = d.get("reason") or f"{d['states']} game states, {d['seconds']} s"
+        click.echo(f"  after {d['events']:3d} events: {d['answer']:7s} ({why})")
     if tp.event is not None:
         click.echo(f"some algorithm gathers after {tp.last_yes} events, none after {tp.first_no}: the model's "
                    f"losing decision is event {tp.first_no}: {describe_event(tp.event)}")

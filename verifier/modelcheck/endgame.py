@@ -891,13 +891,15 @@ def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, eng
 # ---------------------------------------------------------------------------------------
 # A counterexample trace, state by state: where does the model lose?
 # ---------------------------------------------------------------------------------------
-def trace_questions(trace: dict) -> list[tuple[int, "Question"]]:
+def trace_questions(trace: dict) -> list[tuple[int, "Question | None"]]:
     """Every state of an ASYNC counterexample trace (:mod:`verifier.modelcheck.trace`
     format: robot i starts on ``initial[i]``) as a question: (number of events before it,
     question), C(0) first.  A robot's budget is k (the radius of C(0), the optimality of
     Theorem 3) minus the edges it has walked; a robot that has looked and not moved is
     pending; the targets are the min-max nodes of C(0) (a robot walking at most k can end
-    nowhere else, :func:`verifier.paper.definitions.minmax_nodes`)."""
+    nowhere else, :func:`verifier.paper.definitions.minmax_nodes`).  None instead of a
+    question where a robot has walked more than k, or will by its pending step: no algorithm
+    gathers within the budgets from there, nor from any later state."""
     from ..paper.definitions import minmax_nodes, radius
 
     if trace.get("scheduler") != "async":
@@ -910,7 +912,9 @@ def trace_questions(trace: dict) -> list[tuple[int, "Question"]]:
     walked = {i: 0 for i in pos}
     pending: dict = {}
 
-    def question() -> Question:
+    def question() -> Question | None:
+        if any(k - walked[i] < (1 if i in pending else 0) for i in pos):
+            return None  # a robot has walked more than k, or its pending step will make it
         idle = tuple(sorted((*pos[i], k - walked[i]) for i in pos if i not in pending))
         pend = tuple((*pos[i], k - walked[i], pending[i][0] - pos[i][0], pending[i][1] - pos[i][1]) for i in pending)
         return Question(idle, m, "async", tuple(others), pend)
@@ -960,6 +964,11 @@ def turning_point(trace: dict, max_states: int = 200_000, timeout_s: float = 600
     qs = trace_questions(trace)
     decided, first_no = [], None
     for n, q in reversed(qs):
+        if q is None:
+            decided.append({"events": n, "answer": "no", "states": 0, "seconds": 0.0,
+                            "reason": "a robot has walked more than k, or its pending step will make it"})
+            first_no = n
+            continue
         v = decide(q, max_states=max_states, timeout_s=timeout_s, engine=False)
         decided.append({"events": n, "answer": v.answer, "states": v.states, "seconds": round(v.seconds, 2)})
         if progress:
