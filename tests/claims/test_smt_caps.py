@@ -238,7 +238,7 @@ def _interrupt(proc, after_line: str | None = None, after: float = 3.0, limit: f
 
 
 def test_ctrl_c_single_claim_exits_130_without_a_verdict(tmp_path):
-    proc = _start(["lemma", "5", "--box", "17"], tmp_path)  # still running when the signal comes
+    proc = _start(["lemma", "5", "--box", "33"], tmp_path)  # still running when the signal comes (about 25 s idle)
     code, out, err, took = _interrupt(proc, after=3.0)
     assert code == 130, (out, err)
     assert "verdict:" not in out and "UNKNOWN" not in out
