@@ -313,9 +313,8 @@ class StateInfo:
         for (x, y, b), _ in self.groups.items():
             if self.node_obs[(x, y)][0] != key:
                 continue
-            for w in self.dests((x, y), d):
-                if w != (x, y) and b - 1 < min(abs(w[0] - tx) + abs(w[1] - ty) for tx, ty in ts):
-                    return False
+            if not all(affordable((x, y, b), w, ts) for w in self.dests((x, y), d)):
+                return False
         return True
 
 
