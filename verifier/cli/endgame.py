@@ -52,9 +52,12 @@ def _budget_at(text: str) -> tuple[Node, int]:
 @click.option("--trace", "trace_file", type=click.Path(dir_okay=False), default=None,
               help="An ASYNC counterexample trace (JSON): decide its states from the last one back, to the last "
                    "from which some algorithm gathers; the event after it is the model's losing decision.")
+@click.option("--multiplicity-on-target", "on_target", is_flag=True,
+              help="Also demand that no state has a multiplicity off the targets, or multiplicities on two of them "
+                   "(not with --scheduler async).")
 @click.option("--json", "as_json", is_flag=True, help="One JSON document.")
 def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
-                only, out_dir, trace_file, as_json):
+                only, out_dir, trace_file, on_target, as_json):
     """Does ANY algorithm gather CONFIG on --target within the robots' budgets?
 
     Decided exactly over every oblivious, anonymous, disoriented algorithm with weak
@@ -106,7 +109,7 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
         if v not in config:
             raise UserError(f"--budget-at {v[0]},{v[1]}: no robot there")
     try:
-        q = eg.Question.of(config, m, budget, budgets, scheduler, tuple(others))
+        q = eg.Question.of(config, m, budget, budgets, scheduler, tuple(others), on_target)
     except ValueError as exc:
         raise UserError(str(exc)) from None
     for x, y, b in q.robots:
@@ -122,6 +125,8 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
     where = f"m = {m}" if not q.others else f"targets {', '.join(map(str, q.targets))} (any one, all robots on it)"
     click.echo(f"state: {' '.join(f'{x},{y}(budget {b})' for x, y, b in q.robots)}; {where}; scheduler {scheduler}")
     click.echo(f"class: {eg.CLASS_TEXT}")
+    if on_target:
+        click.echo("demanded too: no multiplicity off the targets, and never multiplicities on two targets at once")
     click.echo(f"answer: {v.answer.upper()}: {v.reason}")
     click.echo(f"game: {v.states} states, {v.observations} observations, {v.clauses} clauses, {v.seconds:.1f} s")
     if scheduler in ("ssync", "fsync", "centralized") and v.answer == "no":

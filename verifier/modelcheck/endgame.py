@@ -109,13 +109,16 @@ class Question:
     ``others`` (e.g. every min-max node of C(0), where a configuration's symmetry swaps its
     candidates and no single one can be demanded).  ``pending`` (ASYNC only): robots
     ``(x, y, budget, dx, dy)`` that have looked and will step by (dx, dy), whatever happens
-    meanwhile (a state in the middle of an ASYNC execution, e.g. of a counterexample trace)."""
+    meanwhile (a state in the middle of an ASYNC execution, e.g. of a counterexample trace).
+    ``multiplicity_on_target``: also demand that no reached state has a multiplicity off the
+    targets or multiplicities on two targets (:func:`spoils_multiplicity`; not under async)."""
 
     robots: tuple[Robot, ...]
     target: Node
     scheduler: str = "ssync"
     others: tuple[Node, ...] = ()
     pending: tuple[tuple[int, int, int, int, int], ...] = ()
+    multiplicity_on_target: bool = False
 
     def __post_init__(self):
         if self.scheduler not in SCHEDULERS:
@@ -127,6 +130,8 @@ class Question:
                 raise ValueError(f"the robot on {(x, y)} has a negative budget")
         if self.pending and self.scheduler != "async":
             raise ValueError("pending moves exist only under the async scheduler")
+        if self.multiplicity_on_target and self.scheduler == "async":
+            raise ValueError("the multiplicity restriction is encoded for ssync, fsync and centralized only")
         for x, y, b, dx, dy in self.pending:
             if abs(dx) + abs(dy) != 1 or b < 1:
                 raise ValueError(f"the pending robot on {(x, y)} must step to a neighbour and have a budget for it")
@@ -151,7 +156,7 @@ class Question:
 
     @staticmethod
     def of(config: Configuration, target: Node, budget: int | None = None, budgets: dict | None = None,
-           scheduler: str = "ssync", others: tuple = ()) -> "Question":
+           scheduler: str = "ssync", others: tuple = (), multiplicity_on_target: bool = False) -> "Question":
         """Every robot of ``config`` (multiplicities counted) with budget ``budget``, or when
         None its distance to the nearest target (no slack: robots on m stay); ``budgets``
         overrides per node."""
@@ -161,7 +166,8 @@ class Question:
             if budgets and v in budgets:
                 b = budgets[v]
             robots.append((v[0], v[1], b))
-        return Question(tuple(sorted(robots)), tuple(target), scheduler, tuple(others))
+        return Question(tuple(sorted(robots)), tuple(target), scheduler, tuple(others),
+                        multiplicity_on_target=multiplicity_on_target)
 
     def config(self) -> Configuration:
         return Configuration([(x, y) for x, y, _ in self.robots] + [(x, y) for x, y, *_ in self.pending])
@@ -244,6 +250,18 @@ def gathered(state: State, m) -> bool:
     """Every robot on one node, and that node a target (``m``: one node or several)."""
     nodes = {(x, y) for x, y, _ in state}
     return len(nodes) == 1 and nodes.pop() in _as_targets(m)
+
+
+def spoils_multiplicity(state, m) -> bool:
+    """A multiplicity on a node that is not a target, or multiplicities on two targets (the
+    robots can then not gather on every node holding one): what ``multiplicity_on_target``
+    forbids.  Its "no" is a "no" for the stricter demand that every multiplicity ever formed is
+    on the node where the robots gather (:mod:`verifier.paper.frozen`), which also excludes
+    multiplicities on two targets one after the other."""
+    ts = _as_targets(m)
+    counts = Counter((r[0], r[1]) for r in state)
+    mult = [v for v, c in counts.items() if c > 1]
+    return any(v not in ts for v in mult) or len(mult) > 1
 
 
 def canonical_state(state: State, syms=SYMMETRIES) -> State:
@@ -412,6 +430,9 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
     start = canonical_state(q.relative(), syms)
     r0, _ = enc.reach(start)
     enc.clauses.add((r0,))
+    strict = q.multiplicity_on_target
+    if strict and spoils_multiplicity(start, m0):
+        enc.clauses.add((-r0,))
     queue = [start]
     while queue:
         s = queue.pop()
@@ -444,13 +465,17 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
                 if q.scheduler != "fsync" and used != decided.keys():
                     continue  # the same clause comes from the choice of the activated alone
                 s2 = canonical_state(apply_moves(s, moved), syms)
+                ante = used if q.scheduler != "fsync" else choice.keys()
+                if strict and spoils_multiplicity(s2, m0):
+                    # the adversary may reach a spoiled state: these decisions are forbidden here
+                    enc.clauses.add(tuple(sorted([-rs] + [-enc.x(k, choice[k]) for k in ante])))
+                    continue
                 if s2 not in enc.states and len(enc.states) >= max_states:
                     enc.complete = False
                     continue
                 r2, new = enc.reach(s2)
                 if new:
                     queue.append(s2)
-                ante = used if q.scheduler != "fsync" else choice.keys()
                 enc.clauses.add(tuple(sorted([-rs, r2] + [-enc.x(k, choice[k]) for k in ante])))
     return enc
 
@@ -691,6 +716,8 @@ def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
     used: dict = {}
     while stack:
         s = stack.pop()
+        if q.multiplicity_on_target and spoils_multiplicity(s, m):
+            return Recheck(False, len(seen), f"a multiplicity off the targets (or on two) in {_show(s)}", used)
         W = weak_configuration(s)
         obs = {v: observation(W, v) for v in W.nodes}
         decided = {}
