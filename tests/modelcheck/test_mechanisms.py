@@ -108,6 +108,22 @@ def test_label_of_a_dead_end_at_the_start_and_of_state_properties():
         "state property only: multiplicity, optimality"
 
 
+def test_a_frozen_axis_c0_is_named_before_its_dead_end():
+    """Finding F1's shape in the 5x5 box (tests/paper/test_frozen.py works its certificate by
+    hand): the record carries the certificate and the label says no algorithm passes; a dead
+    end at C(0) of a configuration whose fixed robot can step off the axis keeps its label."""
+    line = {"config": "0,0 0,1 0,2 1,0 1,2 2,0 2,1 2,4 4,2", "class": "I3", "violations": {"gathering": ["dead-end"]}}
+    dead = {"property": "gathering", "kind": "dead-end", "events": [],
+            "initial": [list(map(int, p.split(","))) for p in line["config"].split()]}
+    rec = mechanisms.mechanism(line, [dead])
+    assert rec["frozen_axis"]["certified"] and rec["frozen_axis"]["fixed_robots"] == [[0, 0]]
+    assert rec["label"] == "no algorithm can pass every property (frozen-axis certificate of C(0))"
+    free = dict(line, config="0,0 0,2 1,2 1,3 2,0 2,1 2,4 3,1 4,2")
+    dead_free = dict(dead, initial=[list(map(int, p.split(","))) for p in free["config"].split()])
+    rec = mechanisms.mechanism(free, [dead_free])
+    assert "frozen_axis" not in rec and rec["label"] == "dead end at C(0)"
+
+
 def test_classify_rechecks_resumes_and_flags_a_line_that_does_not_come_back(tmp_path):
     """A C(0) dead end of the paper's model (specs/algorithm.md's I3 case without target), and a
     line that wrongly claims a violation for a configuration that gathers."""

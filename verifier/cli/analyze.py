@@ -86,6 +86,13 @@ def analyze(config: Configuration, as_json: bool) -> None:
     click.echo(f"in U: literal {yes[u['literal']]}, partitive {yes[u['partitive']]}, "
                f"literal-parallel {yes[u['literal-parallel']]}  ({U_READINGS})")
     click.echo(certificate_line(info["ungatherable"]))
+    fz = info.get("frozen_axis")
+    if fz:
+        nodes = " and ".join(f"({x}, {y})" for x, y in fz["fixed_robots"])
+        who = f"the robot on {nodes}" if len(fz["fixed_robots"]) == 1 else f"the robots on {nodes}"
+        click.echo(f"frozen-axis certificate: {fz['automorphism']}; {who} can never step off it "
+                   f"({fz['states']} invariant states): no algorithm gathers on a min-max node within k with "
+                   "multiplicities only where it gathers")
     conds = [c for c, v in info["conditions"].items() if v]
     click.echo(f"Lemma 8 conditions: {', '.join(conds) if conds else 'none of C1, C2, C3'}")
     wr = info["weber_rectangle"]

@@ -20,7 +20,10 @@ reduces it to a *mechanism*, so that thousands of failures can be named in a few
   continuation fails, whatever the algorithm does next; so such a configuration fails because of
   the moves that led there, and a change of the rules after that point cannot repair it;
 * :func:`mechanism`: the record of one configuration: its failing properties, the shape of its
-  dead state up to the grid's symmetries and translations, and its orbit entry;
+  dead state up to the grid's symmetries and translations, its orbit entry, and C(0)'s
+  frozen-axis certificate when it has one (:mod:`verifier.paper.frozen`: then no algorithm
+  gathers it on a min-max node within k with multiplicities only where it gathers, so no
+  change of the rules can make it pass every property);
 * :func:`classify` / :func:`summarise_mechanisms`: a whole sweep file, and the table by shape.
 
 ``verify failures SWEEP.jsonl[.gz] --model M --out OUT.jsonl`` writes one line per violating
@@ -36,6 +39,7 @@ from contextlib import contextmanager
 from typing import Iterable
 
 from ..paper.configuration import Configuration, parse_config
+from ..paper.frozen import frozen_axis_certificate
 from ..paper.impossibility import partitive_certificates
 from ..paper.symmetry import automorphisms, canonical_form
 from .engine import StateProperty
@@ -181,12 +185,17 @@ def mechanism(line: dict, traces: list[dict], ungatherable: dict | None = None) 
             out["dead_end"]["orbit_entry"] = {"state": config_key(entry), "shape": shape(entry)}
     if ungatherable is not None:
         out["ungatherable"] = ungatherable
+    frozen = frozen_axis_certificate(parse_config(line["config"]))
+    if frozen is not None:
+        out["frozen_axis"] = frozen.describe()
     out["label"] = label(out)
     return out
 
 
 def label(rec: dict) -> str:
     """A one-line name of the mechanism (the table's row)."""
+    if rec.get("frozen_axis"):
+        return "no algorithm can pass every property (frozen-axis certificate of C(0))"
     u = rec.get("ungatherable")
     if u is not None and u.get("confirmed"):
         via = " through a one-orbit state" if "orbit_entry" in u else ""

@@ -15,6 +15,7 @@ from .classes import algorithm_class, in_U, in_U_literal
 from .configuration import Configuration, render_ascii
 from .definitions import centers_box, gm_class, intersection_rectangle, interior_robots_ir, mer, minmax_nodes, radius
 from .extremes import LIST_LIMIT, TooLarge, conditions_fast, rect_count, weber_minmax_segments, weber_rectangle
+from .frozen import frozen_axis_certificate
 from .impossibility import ungatherable
 from .symmetry import automorphisms, is_asymmetric, key_corners
 
@@ -25,7 +26,7 @@ PICTURE_LIMIT = 200
 def analyze(R: Configuration) -> dict:
     """A JSON-ready summary of R: radius, V_M, kind of G_M, symmetries, class, C1-C3,
     Weber nodes, and the impossibility certificates (``ungatherable``: partitive and min-max,
-    :mod:`.impossibility`).  ``minmax_nodes``, ``weber_nodes`` and ``weber_minmax_nodes`` are None when
+    :mod:`.impossibility`; ``frozen_axis``: :mod:`.frozen`, None when there is none).  ``minmax_nodes``, ``weber_nodes`` and ``weber_minmax_nodes`` are None when
     they hold more than LIST_LIMIT nodes; ``minmax_box``, ``weber_rectangle`` and
     ``weber_minmax_segments`` describe them whatever their size; ``omitted`` lists what was
     left out."""
@@ -64,6 +65,12 @@ def analyze(R: Configuration) -> dict:
         omitted.append(f"the picture (the MER is {rect.width + 1} x {rect.height + 1} nodes; pictures are drawn "
                        f"up to {PICTURE_LIMIT} x {PICTURE_LIMIT})")
     literal_u = in_U_literal(R)
+    if R.has_multiplicity() or n_vm > LIST_LIMIT:
+        frozen = None
+        omitted.append("the frozen-axis certificate (defined for initial configurations with a listed V_M)")
+    else:
+        res = frozen_axis_certificate(R)
+        frozen = res.describe() if res is not None else None
     return {
         "robots": [[x, y] for x, y in R.robots()],
         "n": R.n,
@@ -80,6 +87,7 @@ def analyze(R: Configuration) -> dict:
         "in_U": {"literal": literal_u, "partitive": in_U(R, "partitive"),
                  "literal-parallel": in_U(R, "literal-parallel")},
         "ungatherable": ungatherable(R),
+        "frozen_axis": frozen,
         "conditions": conditions_fast(R),
         "weber_nodes": weber_list,
         "weber_rectangle": {"x": [weber.xmin, weber.xmax], "y": [weber.ymin, weber.ymax], "count": n_weber},

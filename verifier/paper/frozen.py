@@ -54,8 +54,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .configuration import Configuration
-from .definitions import minmax_nodes, radius
+from .definitions import centers_box, minmax_nodes, radius
 from .grid import Node, manhattan
+from .impossibility import fixes_a_node_of
 from .symmetry import Automorphism, automorphisms
 
 STEPS: tuple[Node, ...] = ((1, 0), (-1, 0), (0, 1), (0, -1))
@@ -70,12 +71,12 @@ def fixing_involutions(R: Configuration) -> list[Automorphism]:
     every min-max node, and half-turns about a node that is not a min-max node (the
     candidates of :func:`frozen_axis_certificate`).  In the order of
     :func:`verifier.paper.symmetry.automorphisms`."""
-    M = minmax_nodes(R)
+    box = centers_box(R)
     out = []
     for phi in automorphisms(R):
         if phi.order != 2 or not phi.fixes_a_node():
             continue
-        if any(phi(v) == v for v in M):
+        if fixes_a_node_of(phi, box):  # some min-max node is fixed (Lemma 2: V_M is that box's nodes)
             continue
         if all(R.multiplicity(phi(v)) == c for v, c in R.items()):
             out.append(phi)

@@ -191,6 +191,34 @@ def mechanism_lines(sweep: Path, domain: set[str]) -> tuple[list[str], list[dict
     return out, recs
 
 
+def frozen_lines(lines: list[dict]) -> list[str]:
+    """The violating configurations of ``lines`` whose C(0) has a frozen-axis certificate
+    (:func:`verifier.paper.frozen.frozen_axis_certificate`): no algorithm gathers them on a
+    min-max node within k with multiplicities only where it gathers, so no change of the rules
+    makes them pass gathering, optimality and the multiplicity property together."""
+    from ..paper.frozen import frozen_axis_certificate
+
+    found = []
+    for ln in lines:
+        if ln["verdict"] == "violation":
+            res = frozen_axis_certificate(parse_config(ln["config"]))
+            if res is not None:
+                found.append((ln["config"], res))
+    if not found:
+        return []
+    words = {1: "one robot", 2: "two robots"}
+    fixed = " or ".join(words.get(n, f"{n} robots") for n in sorted({len(r.fixed_robots) for _, r in found}))
+    has = "of the violating configurations have" if len(found) > 1 else "violating configuration has"
+    out = [f"{len(found)} {has} a **frozen-axis certificate** "
+           "(`verifier/paper/frozen.py`): an involution of C(0) that fixes no min-max node and fixes "
+           f"{fixed}, none of which can ever step off it without a multiplicity off the "
+           "meeting node or a walk longer than k, while the adversary moves the other robots in mirror pairs. So no "
+           "algorithm gathers them on a min-max node within k with multiplicities only where it gathers: they resist "
+           "every change. " + ", ".join(f"`{c}`" for c, _ in found[:MAX_LISTED])
+           + (f" and {len(found) - MAX_LISTED} more." if len(found) > MAX_LISTED else "."), ""]
+    return out
+
+
 ENDGAME_FILE = "endgame.json"
 """``checker/endgame.json``: whether any algorithm gathers from named states (``verify endgame
 --all-named``, :mod:`verifier.modelcheck.endgame`)."""
@@ -318,6 +346,7 @@ def repaired_section(results_dir: Path | str = "results") -> list[str]:
         bad = _violations(rep)
         why, recs = mechanism_lines(sweeps[key], {ln["config"] for ln in rep})
         lines += why
+        lines += frozen_lines(rep)
         if len(recs) > len(most):
             most = recs
         if bad:
