@@ -869,6 +869,7 @@ class Verdict:
             "scheduler": q.scheduler,
             **({"other_targets": [list(t) for t in q.others]} if q.others else {}),
             **({"pending": [list(r) for r in q.pending]} if q.pending else {}),
+            **({"multiplicity_on_target": True} if q.multiplicity_on_target else {}),
             "answer": self.answer,
             "reason": self.reason,
             "class": CLASS_TEXT,
@@ -1026,6 +1027,7 @@ def _no_slack(m: Node):
 
 
 SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
+FROZEN_FIVE = "0,0 0,1 1,0 2,4 4,2"
 TRACE_5X3 = "0,0 0,1 0,2 1,0 1,2 2,0 3,2 4,0 4,2"
 _M_5X3 = [(2, 1, 2), (2, 1, 1), (2, 1, 1)]  # (2,0) walked 1 edge, (0,1) and (1,2) walked 2
 _CORNERS_5X3 = [(0, 0, 3), (4, 0, 3), (0, 2, 3), (4, 2, 3)]
@@ -1051,14 +1053,28 @@ NAMED: tuple[tuple[str, str, tuple, Node, tuple], ...] = (
      tuple(sorted(_M_5X3 + [(1, 0, 3), (3, 2, 3)] + _CORNERS_5X3)), (2, 1), ("ssync",)),
     ("square-c0", "C(0) of the 3x3 square (Theorem 3's counterexample, finding F7): every robot budget k = 2",
      _robots(SQUARE, lambda _i, _v: 2), (1, 1), ("ssync", "fsync", "centralized", "async")),
+    ("frozen-five", f"C(0) = `{FROZEN_FIVE}`, the smallest configuration with a frozen-axis certificate "
+     "(verifier/paper/frozen.py): targets both min-max nodes (1,2) and (2,1), every budget k = 3, and no "
+     "multiplicity off the targets (never on two at once); the certificate says no",
+     _robots(FROZEN_FIVE, lambda _i, _v: 3), (1, 2), ("ssync",),
+     {"others": ((2, 1),), "multiplicity_on_target": True}),
+    ("frozen-five-escape", "the same C(0) after the robot on (0,0) steps onto (0,1), off the axis: a multiplicity "
+     "off V_M, which the certificate's demand forbids; without that demand (budgets 2 on (0,1), 3 elsewhere)",
+     ((0, 1, 2), (0, 1, 2), (1, 0, 3), (2, 4, 3), (4, 2, 3)), (1, 2), ("ssync",), {"others": ((2, 1),)}),
 )
-"""(name, description, robots (x, y, budget), target, schedulers run by ``--all-named``)."""
+"""(name, description, robots (x, y, budget), target, schedulers run by ``--all-named``[, the
+other fields of :class:`Question`: ``others``, ``multiplicity_on_target``])."""
+
+
+def _named(entry, scheduler: str) -> Question:
+    _, _, robots, m, _, *extra = entry
+    return Question(robots, m, scheduler, **(extra[0] if extra else {}))
 
 
 def named_question(name: str, scheduler: str = "ssync") -> Question:
-    for n, _, robots, m, _ in NAMED:
-        if n == name:
-            return Question(robots, m, scheduler)
+    for entry in NAMED:
+        if entry[0] == name:
+            return _named(entry, scheduler)
     raise KeyError(name)
 
 
@@ -1107,7 +1123,9 @@ def main_line(q: Question, strategy: dict, rounds: int = 20) -> list[str]:
 
 def _main_line_of_record(r: dict) -> list[str]:
     """:func:`main_line` from a JSON record (robots, target, strategy)."""
-    q = Question(tuple(tuple(x) for x in r["robots"]), tuple(r["target"]), r["scheduler"])
+    q = Question(tuple(tuple(x) for x in r["robots"]), tuple(r["target"]), r["scheduler"],
+                 tuple(tuple(t) for t in r.get("other_targets", ())),
+                 multiplicity_on_target=r.get("multiplicity_on_target", False))
     strategy = {tuple(tuple(c) for c in e["observation"]): tuple(e["move"]) for e in r["strategy"]}
     return main_line(q, strategy)
 
@@ -1115,11 +1133,12 @@ def _main_line_of_record(r: dict) -> list[str]:
 def run_named(names=None, max_states: int = 400_000, timeout_s: float = 900.0, progress=None) -> list[dict]:
     """Decide every named state under its schedulers; one JSON record each."""
     out = []
-    for name, desc, robots, m, schedulers in NAMED:
+    for entry in NAMED:
+        name, desc, _, _, schedulers = entry[:5]
         if names and name not in names:
             continue
         for sch in schedulers:
-            q = Question(robots, m, sch)
+            q = _named(entry, sch)
             if progress:
                 progress(f"{name} {sch}")
             v = decide(q, max_states=max_states, timeout_s=timeout_s)
@@ -1166,7 +1185,8 @@ def render_named(records: list[dict], command: str) -> str:
         moves = len(r.get("strategy_moves", [])) if r["answer"] == "yes" else ""
         rc = r["recheck"]["states"] if "recheck" in r else ""
         eng = r.get("engine_recheck", {}).get("verdict", "") if r["answer"] == "yes" else ""
-        lines.append(f"| {r['name']} | {robots} | {tuple(r['target'])} | {r['scheduler']} | **{r['answer']}** | "
+        m = " or ".join(str(tuple(t)) for t in [r["target"], *r.get("other_targets", [])])
+        lines.append(f"| {r['name']} | {robots} | {m} | {r['scheduler']} | **{r['answer']}** | "
                      f"{r['states']} | {r['observations']} | {r['clauses']} | {moves} | {rc} | {eng} | {r['seconds']} |")
     lines += ["", "## The states", ""]
     seen = set()
@@ -1201,7 +1221,7 @@ def write_named(directory: str, command: str, names=None, **kw) -> tuple[str, st
     js, md = d / "endgame.json", d / "endgame.md"
     if names and js.exists():
         old = [r for r in json.loads(js.read_text(encoding="utf-8"))["records"] if r["name"] not in names]
-        order = {(n, sch): (i, j) for i, (n, _, _, _, schs) in enumerate(NAMED) for j, sch in enumerate(schs)}
+        order = {(e[0], sch): (i, j) for i, e in enumerate(NAMED) for j, sch in enumerate(e[4])}
         recs = sorted(old + recs, key=lambda r: order.get((r["name"], r["scheduler"]), (len(NAMED), 0)))
     js.write_text(json.dumps({"command": command, "class": CLASS_TEXT, "records": recs}, indent=1, sort_keys=True) + "\n",
                   encoding="utf-8")
