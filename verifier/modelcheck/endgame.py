@@ -30,7 +30,9 @@ local moves up to the observation's own symmetries).  Two states with the same o
 get the same decision, whatever the hidden counts and budgets.
 
 Nothing else is restricted: a robot may step away from m if its budget allows it (it must
-then come back, parity); robots on m may leave it.  The budgets make every move cost one unit
+then come back, parity); robots on m may leave it; multiplicities may form anywhere, unless the
+question demands otherwise (``multiplicity_on_target``: never a multiplicity off the targets nor
+on two of them, the demand of the frozen-axis certificate, :mod:`verifier.paper.frozen`).  The budgets make every move cost one unit
 of a finite resource, so every execution makes finitely many moves and the game graph is a
 DAG (rounds in which no robot moves change nothing and are skipped).
 
@@ -1032,7 +1034,7 @@ TRACE_5X3 = "0,0 0,1 0,2 1,0 1,2 2,0 3,2 4,0 4,2"
 _M_5X3 = [(2, 1, 2), (2, 1, 1), (2, 1, 1)]  # (2,0) walked 1 edge, (0,1) and (1,2) walked 2
 _CORNERS_5X3 = [(0, 0, 3), (4, 0, 3), (0, 2, 3), (4, 2, 3)]
 ALL = ("ssync", "async", "fsync", "centralized")
-NAMED: tuple[tuple[str, str, tuple, Node, tuple], ...] = (
+NAMED: tuple[tuple, ...] = (
     ("square-end", "F7's end state: the 3x3 square's five inner robots on m = (1,1), the four corners left; "
      "budgets = distances (robots on m stay)",
      _robots("1,1 1,1 1,1 1,1 1,1 0,0 0,2 2,0 2,2", _no_slack((1, 1))), (1, 1), ALL),
