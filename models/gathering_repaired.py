@@ -129,12 +129,23 @@ def line_robots_last(ctx: Ctx, m: Node, final: bool = False):
     first key back, robots *on* l after every pair off l (:func:`models.gathering.i1_line_rank`,
     ``i1_sym_rank=line``); then the distance to m, then the view.  Applies only where R1 does
     (``i1_sym_rank=target``); otherwise the ranking of the option in force.  Only the rules
-    :data:`R11_RULES` call it."""
+    :data:`R11_RULES` call it.
+
+    Change R22 (amends R13's order in the symmetric I1 finalisation): among the robots closest
+    to m (after R13's square-orbit test and the robots on l last), a pair whose every free step
+    towards m is next to another robot as far from m (:func:`level_contested`, R15's test: that
+    robot may be moving onto it, on this Look or on an earlier one) goes after a pair with a step
+    of its own; then the paper's distance to l and the view."""
     rank = i1_line_rank(ctx, m, final)
     if ctx.opts["repairs"] < 11 or ctx.opts["i1_sym_rank"] != "target":
         return rank
     if square_orbit_left(ctx, m):
         return lambda v: (ctx.on_axis(v), manhattan(v, m), ctx.view(v))
+    if ctx.opts["repairs"] >= 22 and final:
+        # change R22: among the robots closest to m, a pair whose every free step a level rival
+        # may take goes after a pair with a step of its own, before the distance to l
+        return lambda v: (manhattan(v, m), leaves_square_orbit(ctx, v, m), ctx.on_axis(v),
+                          level_contested(ctx, v, m), ctx.dist_to_axis(v), ctx.view(v))
     if ctx.opts["repairs"] >= 13 and final:
         # change R13: among the robots closest to m, the paper's order (pairs off l by distance
         # to l, robots on l last), and no pair whose departure leaves a square orbit first
@@ -557,6 +568,11 @@ REPAIRS: list[dict] = [
                "multiplicities next to it step onto it, every other robot waiting",
      # only the states where the paper's finalisation finds no target (final-no-target) change
      "rules": ["final-no-target"]},
+    {"id": "R22", "hook": ("i1_sym_rank", line_robots_last),
+     "paragraph": "I1, the symmetric finalisation: the pairs closest to m, the pair closer to l first (amends R13)",
+     "change": "among the robots closest to m, a pair whose every free step is next to another robot as far from m "
+               "(which may be moving onto it) goes after a pair with a step of its own, before the distance to l",
+     "rules": ["final-I1-sym-line"]},
 ]
 
 DEFAULT_REPAIRS = 21

@@ -593,6 +593,29 @@ def test_r21_otherwise_everybody_stays():
     assert minmax_nodes(Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 2, (3, 1): 2})) == [(1, 1)]
 
 
+def test_r22_a_level_contested_pair_goes_after_a_pair_with_a_step_of_its_own():
+    """The symmetric I1 finalisation (line y = 2, m = (2,2) the multiplicity), the state before
+    the dead end of R22's motivating configurations:
+        .o...
+        o....       The four singles are 3 from m, none leaves a square orbit, none is on l.
+        ..2..       R13's order: the pair closer to l first, (0,1) and (0,3) (1 from l), step
+        o....       (1,1) and (1,3) ((0,2) is on l, where the mirror image steps too).  But
+        .o...       (1,1) is next to (1,0), as far from m, which may be moving onto it (in the
+                    traces it is: its Look was in C(0), its partner has joined m); (0,2) is
+    next to (0,3): every free step of (0,1) is level-contested (R15's test), and so is (0,3)'s.
+    (1,0)'s step (2,0) is next to no robot 3 from m.  R22: the pair (1,0), (1,4) goes first,
+    by its uncontested steps (2,0), (2,4)."""
+    R = Configuration({(2, 2): 2, (0, 1): 1, (0, 3): 1, (1, 0): 1, (1, 4): 1})
+    ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 22}).options))
+    assert ctx.symmetry == "reflection" and ctx.axis.axis == "horizontal"
+    assert [level_contested(ctx, v, (2, 2)) for v in [(0, 1), (0, 3), (1, 0), (1, 4)]] == [True, True, False, False]
+    p = GatheringRepairedModel({"repairs": 21}).plan(R)
+    q = GatheringRepairedModel({"repairs": 22}).plan(R)
+    assert p.rule == q.rule == "final-I1-sym-line" and p.target == q.target == (2, 2)
+    assert p.movers == {(0, 1): [[(1, 1)], [(0, 2)]], (0, 3): [[(1, 3)], [(0, 2)]]}
+    assert q.movers == {(1, 0): [[(2, 0)], [(1, 1)]], (1, 4): [[(2, 4)], [(1, 3)]]}
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -620,6 +643,7 @@ MOTIVATING = {
     19: "0,1 1,0 1,1 1,2 2,0 2,3 3,1 3,3 4,2",
     20: "0,1 0,2 1,0 2,0 2,2 2,4 3,4 4,2 4,3",
     21: "0,0 0,2 1,1 2,0 2,2 2,4 3,3 4,2 4,4",
+    22: "0,1 0,3 1,0 1,4 2,0 2,2 3,4 4,2 4,3",
 }
 
 
@@ -627,7 +651,8 @@ MOTIVATING = {
 # its plans are compared on (its motivating configuration; R11: and R1's; R12: and its I1 one)
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
-            18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]]}
+            18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]],
+            22: [MOTIVATING[22]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
