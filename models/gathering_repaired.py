@@ -74,7 +74,8 @@ def blocked_case1_last(ctx: Ctx, t: Node, interior: list[Node]):
     on a robot other than on t goes after those with a free step (the rule of change R5, in the
     creating-multiplicity phase); then the paper's order.  If every candidate is blocked, the
     order is the paper's.  Change R18: blocked or :func:`mirror_blocked` (:func:`held_back`),
-    and :func:`mirror_case1_candidates` when every candidate is held back."""
+    and :func:`mirror_case1_candidates` when every candidate is held back (change R23: in an
+    asymmetric configuration too)."""
     cands, rank = neighbours_of_occupied_target(ctx, t, interior)
     if ctx.opts["repairs"] >= 9:
         if ctx.opts["repairs"] >= 18:
@@ -87,8 +88,12 @@ def mirror_case1_candidates(ctx: Ctx, t: Node, cands: list[Node]) -> list[Node]:
     """Change R18 (I3, creating multiplicity, Case 1): in a configuration with a single line of
     symmetry, if every candidate is held back (:func:`held_back`: each of its steps lands on a
     robot or on the line), the robots off t that are not held back may move too, closest first
-    (as R5 lets the other robots go in the finalisation).  Otherwise the candidates of R3/R9."""
-    if ctx.symmetry != "reflection" or algorithm_class(ctx.R) == "I1" or not cands:
+    (as R5 lets the other robots go in the finalisation).  Otherwise the candidates of R3/R9.
+    Change R23 (I2, creating multiplicity, Case 1): the same in an asymmetric configuration
+    (every candidate :func:`blocked`: the other robots with a free step may move, closest
+    first)."""
+    sym_ok = ctx.symmetry == "reflection" or (ctx.opts["repairs"] >= 23 and ctx.symmetry == "asymmetric")
+    if not sym_ok or algorithm_class(ctx.R) == "I1" or not cands:
         return cands
     if not all(held_back(ctx, v, t) for v in cands):
         return cands
@@ -573,6 +578,11 @@ REPAIRS: list[dict] = [
      "change": "among the robots closest to m, a pair whose every free step is next to another robot as far from m "
                "(which may be moving onto it) goes after a pair with a step of its own, before the distance to l",
      "rules": ["final-I1-sym-line"]},
+    {"id": "R23", "hook": ("interior_movers", blocked_case1_last),
+     "paragraph": "I2, creating multiplicity, Case 1: the interior robot closest to the target moves (amends R9 and R18)",
+     "change": "in an asymmetric configuration too, when every candidate's every step lands on a robot, the other "
+               "robots with a free step towards the target may move, closest first (R18's rule for I3)",
+     "rules": ["I2-ds-case1", "I2-step-case1", "I2-fc-case1"]},
 ]
 
 DEFAULT_REPAIRS = 21

@@ -616,6 +616,28 @@ def test_r22_a_level_contested_pair_goes_after_a_pair_with_a_step_of_its_own():
     assert q.movers == {(1, 0): [[(2, 0)], [(1, 1)]], (1, 4): [[(2, 4)], [(1, 3)]]}
 
 
+def test_r23_case1_lets_the_other_robots_go_when_every_candidate_is_blocked():
+    """C(0) of R23's motivating configuration (I2, asymmetric, disconnected step-graph: the
+    min-max nodes (1,2), (2,1), (3,0), k = 3, the target * = (2,1) the central one):
+        .....
+        ...o.       Case 1: the interior robots of IR are (1,0) and (3,2); each step of
+        ..ooo       (1,0) ((1,1), (2,0)) and of (3,2) ((2,2), (3,1)) holds a robot, so R9
+        .o*o.       keeps the paper's order (distance, view): (1,0) steps onto (1,1), a
+        ooo..       multiplicity off the target, 4 from (4,2) (more than k).
+    R23 (R18's rule, in an asymmetric configuration): the other robots with a free step may move,
+    closest first; (1,1), (2,0), (2,2), (3,1) are next to the free target, and the view takes
+    (1,1), which steps onto it."""
+    R = C("0,0 1,0 1,1 2,0 2,2 3,1 3,2 3,3 4,2")
+    ctx = Ctx(R, dict(GatheringRepairedModel({"repairs": 23}).options))
+    assert ctx.symmetry == "asymmetric" and sorted(ctx.ir_interior()) == [(1, 0), (3, 2)]
+    assert all(blocked(ctx, v, (2, 1)) for v in ctx.ir_interior())
+    p = GatheringRepairedModel({"repairs": 22}).plan(R)
+    q = GatheringRepairedModel({"repairs": 23}).plan(R)
+    assert p.rule == q.rule == "I2-ds-case1" and p.target == q.target == (2, 1)
+    assert p.movers == {(1, 0): [[(1, 1)], [(2, 0)]]}
+    assert q.movers == {(1, 1): [[(2, 1)]]}
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -644,6 +666,7 @@ MOTIVATING = {
     20: "0,1 0,2 1,0 2,0 2,2 2,4 3,4 4,2 4,3",
     21: "0,0 0,2 1,1 2,0 2,2 2,4 3,3 4,2 4,4",
     22: "0,1 0,3 1,0 1,4 2,0 2,2 3,4 4,2 4,3",
+    23: "0,0 1,0 1,1 2,0 2,2 3,1 3,2 3,3 4,2",
 }
 
 
@@ -652,7 +675,7 @@ MOTIVATING = {
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
             18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]],
-            22: [MOTIVATING[22]]}
+            22: [MOTIVATING[22]], 23: [MOTIVATING[23]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
