@@ -585,7 +585,7 @@ REPAIRS: list[dict] = [
      "rules": ["I2-ds-case1", "I2-step-case1", "I2-fc-case1"]},
 ]
 
-DEFAULT_REPAIRS = 21
+DEFAULT_REPAIRS = 23
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""
