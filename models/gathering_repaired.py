@@ -307,7 +307,8 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     of I2, I3) is in that case, the other robots may go.  Then the paragraph's own order
     (:func:`models.gathering.final_select`).  Changes R8, R12 and R13 refine the pool and the
     order (see there); change R14: the robots of :func:`box_corners` go first; change R18: the
-    pool of :func:`mirror_restorers` when R12's is empty, and :func:`held_back` for R5's test."""
+    pool of :func:`mirror_restorers` when R12's is empty, and :func:`held_back` for R5's test;
+    change R24: :func:`level_lone_breaker` instead of a selection that is all level-contested."""
     if ctx.opts["repairs"] < 5:
         return final_select(ctx, t, pool, rank)
     if ctx.opts["repairs"] >= 8:
@@ -337,7 +338,33 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
         # free step may be a level rival's next node goes after one with a step nobody contests
         base15 = rank
         rank = lambda v: (lambda k: k[:-1] + (level_contested(ctx, v, t), k[-1]))(tuple(base15(v)))  # noqa: E731
-    return final_select(ctx, t, pool, lambda v: (held_back(ctx, v, t),) + tuple(rank(v)))
+    key = lambda v: (held_back(ctx, v, t),) + tuple(rank(v))  # noqa: E731
+    sel = final_select(ctx, t, pool, key)
+    if ctx.opts["repairs"] >= 24:
+        sel = level_lone_breaker(ctx, t, sel)
+    return sel
+
+
+def level_lone_breaker(ctx: Ctx, t: Node, sel: list[Node]) -> list[Node]:
+    """Change R24 (the finalisation paragraphs: the robots closest to the multiplicity t move
+    towards it; amends R15's tie-break and, for this case, R14's corners first): if every robot
+    the paragraph selects (``sel``) is level-contested (:func:`level_contested`: each of its free
+    steps is next to another robot as far from t, which may have looked already and be pending
+    onto it), so is every robot as far from t (held back ones excepted), the configuration is
+    asymmetric, and exactly one of those robots alone breaks a mirror symmetry through t
+    (:func:`lone_mirror_breaker`, R12's test: the pending partner of a mirror pair whose other
+    robot has joined t), that robot goes instead.  (Where a robot as far has a step of its own,
+    the lone breaker may be a robot that has just stepped into place, with the paragraph's robot
+    pending onto its step: ``0,0 0,1 0,2 1,0 1,3 2,0 3,1 3,4 4,3``.)  Otherwise the paragraph's choice.  It is as far from t as the paragraph's robots
+    and moves along a shortest path to t, so only who moves changes."""
+    if not sel or ctx.symmetry != "asymmetric" or not all(level_contested(ctx, v, t) for v in sel):
+        return sel
+    d = min(manhattan(v, t) for v in sel)
+    level = [v for v in ctx.nodes if v != t and manhattan(v, t) == d and not held_back(ctx, v, t)]
+    if not all(level_contested(ctx, v, t) for v in level):
+        return sel
+    lone = [v for v in level if lone_mirror_breaker(ctx, v, t)]
+    return lone if len(lone) == 1 else sel
 
 
 def level_contested(ctx: Ctx, v: Node, t: Node) -> bool:
@@ -583,6 +610,14 @@ REPAIRS: list[dict] = [
      "change": "in an asymmetric configuration too, when every candidate's every step lands on a robot, the other "
                "robots with a free step towards the target may move, closest first (R18's rule for I3)",
      "rules": ["I2-ds-case1", "I2-step-case1", "I2-fc-case1"]},
+    {"id": "R24", "hook": ("final_select", free_step_final),
+     "paragraph": "the finalisation paragraphs: the robots closest to the multiplicity move towards it (amends R15, "
+                  "and R14's corners first in this case)",
+     "change": "when every robot the paragraph selects, and every robot as far from the multiplicity, has each "
+               "free step next to another robot as far (which may be pending onto it) and the configuration is "
+               "asymmetric, the only robot as far that alone breaks a mirror symmetry through the multiplicity "
+               "(R12's pending partner) goes instead",
+     "rules": FINAL_SELECT_RULES},
 ]
 
 DEFAULT_REPAIRS = 23

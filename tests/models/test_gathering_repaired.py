@@ -636,6 +636,46 @@ def test_r23_case1_lets_the_other_robots_go_when_every_candidate_is_blocked():
     assert p.rule == q.rule == "I2-ds-case1" and p.target == q.target == (2, 1)
     assert p.movers == {(1, 0): [[(1, 1)], [(2, 0)]]}
     assert q.movers == {(1, 1): [[(2, 1)]]}
+def test_r24_the_lone_breaker_goes_instead_of_a_level_contested_selection():
+    """R24 in its motivating state (the Look at which R1-R23 lose).  I2, asymmetric, m = (2,2):
+        ..o.o
+        .o.o.       R1-R21: R14's corners (1,1), (1,3), (3,1), (3,3) of the box centred at m
+        ..2..       first, the interior ones (1,1), (3,3) of IR, and the view picks (3,3),
+        .o.o.       whose steps (2,3), (3,2) are next to (2,4), (3,1), as far from m.  Every
+        o....       robot 2 from m is level-contested; (2,4) alone breaks the mirror symmetry
+    in x = y (its image (4,2) is free): the pending partner of a pair whose other robot has
+    joined m (in the trace of ``0,0 1,1 1,3 2,0 2,1 2,4 3,1 3,3 4,4`` it is pending onto (2,3),
+    since an I4 look).  R24 moves (2,4), whatever R14 says."""
+    before, after = GatheringRepairedModel({"repairs": 23}), GatheringRepairedModel({"repairs": 24})
+    R = Configuration({(0, 0): 1, (1, 1): 1, (1, 3): 1, (2, 2): 2, (2, 4): 1, (3, 1): 1, (3, 3): 1, (4, 4): 1})
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I2"
+    assert p.movers == {(3, 3): [[(2, 3)], [(3, 2)]]}
+    assert q.movers == {(2, 4): [[(2, 3)]]}
+    ctx = Ctx(R, dict(after.options))
+    assert [v for v in ctx.nodes if lone_mirror_breaker(ctx, v, (2, 2))] == [(2, 4)]
+    assert all(level_contested(ctx, v, (2, 2)) for v in ctx.nodes if abs(v[0] - 2) + abs(v[1] - 2) == 2)
+
+
+def test_r24_keeps_the_paragraphs_choice_otherwise():
+    """R24 changes nothing (a) when the lone breaker is not as far from m as the selection: the
+    state above with (2,4) on (3,4) (the paragraph's (3,3) is still level-contested, its steps
+    (2,3), (3,2) next to (1,3), (3,1); (3,4) alone breaks x = y but is 3 from m, so (3,3) stays);
+    (b) in a symmetric configuration, since R24's clause needs an asymmetric one: I3, line
+    x + y = 4, (0,0), (0,2), (1,3), (2,4), (4,4) and m (2,2), the pair (0,2),
+    (2,4) selected, each step next to (1,3), which is pending in some executions and the pair
+    in others (specs/repairs.md, R24: the line-robot clause that was dropped); (c) when some
+    robot as far from m has a step of its own: `0,0 0,2 1,1 1,3 m 3,1 3,4 4,3` (I2), the
+    paragraph's (1,1) is level-contested and (0,2) alone breaks x = y, but (1,3), (3,1) have the
+    free steps (2,3), (3,2); in the trace of ``0,0 0,1 0,2 1,0 1,3 2,0 3,1 3,4 4,3`` (0,2) has
+    just arrived and (1,1) is pending onto (1,2), (0,2)'s only step."""
+    before, after = GatheringRepairedModel({"repairs": 23}), GatheringRepairedModel({"repairs": 24})
+    for cells in ({(0, 0): 1, (1, 1): 1, (1, 3): 1, (2, 2): 2, (3, 4): 1, (3, 1): 1, (3, 3): 1, (4, 4): 1},
+                  {(0, 0): 1, (0, 2): 1, (1, 3): 1, (2, 2): 2, (2, 4): 1, (4, 4): 1},
+                  {(0, 0): 1, (0, 2): 1, (1, 1): 1, (1, 3): 1, (2, 2): 2, (3, 1): 1, (3, 4): 1, (4, 3): 1}):
+        R = Configuration(cells)
+        p, q = before.plan(R), after.plan(R)
+        assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
 
 
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
@@ -667,6 +707,7 @@ MOTIVATING = {
     21: "0,0 0,2 1,1 2,0 2,2 2,4 3,3 4,2 4,4",
     22: "0,1 0,3 1,0 1,4 2,0 2,2 3,4 4,2 4,3",
     23: "0,0 1,0 1,1 2,0 2,2 3,1 3,2 3,3 4,2",
+    24: "0,0 1,1 1,3 2,0 2,1 2,4 3,1 3,3 4,4",
 }
 
 
@@ -675,7 +716,7 @@ MOTIVATING = {
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
             18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]],
-            22: [MOTIVATING[22]], 23: [MOTIVATING[23]]}
+            22: [MOTIVATING[22]], 23: [MOTIVATING[23]], 24: [MOTIVATING[24]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
