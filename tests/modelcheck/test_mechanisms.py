@@ -9,7 +9,7 @@ from verifier.modelcheck import mechanisms
 from verifier.modelcheck.mechanisms import (classify, dead_state_kind, final_configuration, label, mechanism_tables,
                                           one_orbit_off, orbit_entry, record_orbit_entry, shape,
                                           summarise_mechanisms)
-from verifier.paper.configuration import Configuration
+from verifier.paper.configuration import Configuration, parse_config
 from verifier.paper.grid import SYMMETRIES
 
 SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"
@@ -122,6 +122,26 @@ def test_a_frozen_axis_c0_is_named_before_its_dead_end():
     dead_free = dict(dead, initial=[list(map(int, p.split(","))) for p in free["config"].split()])
     rec = mechanisms.mechanism(free, [dead_free])
     assert "frozen_axis" not in rec and rec["label"] == "dead end at C(0)"
+
+
+def test_the_losing_look_of_a_multiplicity_off_the_target():
+    """Group E of R24's section (specs/repairs.md): under R1-R21 the repaired model gathers
+    ``0,2 1,0 1,1 2,0 2,2 2,4 3,3 4,2 4,3`` but forms a multiplicity off the target.  With the
+    multiplicity demand the walk back on its 16-event trace finds that some algorithm still
+    gathers with multiplicities only on a min-max node after 13 events, none after 14 (a robot
+    next to m looks and steps towards a node that a pending robot will also reach)."""
+    from verifier.modelcheck import sweep
+
+    config = "0,2 1,0 1,1 2,0 2,2 2,4 3,3 4,2 4,3"
+    with mechanisms.checker_worker("gathering-repaired", {"repairs": 21}):
+        again = sweep.check_configuration(parse_config(config))
+        assert again["verdict"] == "violation" and set(again["violations"]) == {"multiplicity"}
+        sweep._WORKER["turning_points"] = 100_000
+        rec = mechanisms.mechanism({"config": config, "class": again["class"], "violations": again["violations"]},
+                                   again["traces"])
+    tp = rec["multiplicity_turning_point"]
+    assert (tp["last_yes"], tp["first_no"], tp["rule"]) == (13, 14, "final-I1-asym")
+    assert rec["label"] == "state property only: multiplicity"
 
 
 def test_classify_rechecks_resumes_and_flags_a_line_that_does_not_come_back(tmp_path):

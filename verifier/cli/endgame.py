@@ -54,7 +54,7 @@ def _budget_at(text: str) -> tuple[Node, int]:
                    "from which some algorithm gathers; the event after it is the model's losing decision.")
 @click.option("--multiplicity-on-target", "on_target", is_flag=True,
               help="Also demand that no state has a multiplicity off the targets, or multiplicities on two of them "
-                   "(not with --scheduler async).")
+                   "(with --trace too).")
 @click.option("--json", "as_json", is_flag=True, help="One JSON document.")
 def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
                 only, out_dir, trace_file, on_target, as_json):
@@ -69,7 +69,7 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
     if trace_file:
         if config is not None or target_texts or all_named:
             raise UserError("--trace takes no CONFIG, --target or --all-named (the trace gives the states)")
-        _trace_turning_point(eg, trace_file, max_states, timeout, as_json)
+        _trace_turning_point(eg, trace_file, max_states, timeout, as_json, on_target)
         return
     if all_named:
         if config is not None or target_texts:
@@ -141,7 +141,7 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
             click.echo(f"  {row}")
 
 
-def _trace_turning_point(eg, path: str, max_states: int, timeout: float, as_json: bool) -> None:
+def _trace_turning_point(eg, path: str, max_states: int, timeout: float, as_json: bool, on_target: bool = False) -> None:
     """``verify endgame --trace``: :func:`verifier.modelcheck.endgame.turning_point`."""
     from ..modelcheck.trace import TraceError, describe_event, load_trace
 
@@ -151,13 +151,15 @@ def _trace_turning_point(eg, path: str, max_states: int, timeout: float, as_json
     except (TraceError, ValueError, KeyError) as exc:
         raise UserError(f"{path}: {exc}") from None
     progress = None if as_json else (lambda msg: click.echo(f"... {msg}", err=True))
-    tp = eg.turning_point(trace, max_states=max_states, timeout_s=timeout, progress=progress)
+    tp = eg.turning_point(trace, max_states=max_states, timeout_s=timeout, progress=progress,
+                          multiplicity_on_target=on_target)
     if as_json:
         click.echo(json.dumps({"trace": path, **tp.to_json()}, sort_keys=True))
         return
     n = len(trace["events"])
     click.echo(f"trace {path}: {trace['model']}, {n} events, {trace['property']} ({trace['kind']}); "
-               "targets: the min-max nodes of C(0); budgets: k minus the edges walked")
+               "targets: the min-max nodes of C(0); budgets: k minus the edges walked"
+               + ("; demanded too: no multiplicity off the targets, never on two" if on_target else ""))
     click.echo("states decided (ASYNC, pending moves kept), last first:")
     for d in tp.decided:
         why = d.get("reason") or f"{d['states']} game states, {d['seconds']} s"

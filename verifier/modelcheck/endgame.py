@@ -113,7 +113,7 @@ class Question:
     ``(x, y, budget, dx, dy)`` that have looked and will step by (dx, dy), whatever happens
     meanwhile (a state in the middle of an ASYNC execution, e.g. of a counterexample trace).
     ``multiplicity_on_target``: also demand that no reached state has a multiplicity off the
-    targets or multiplicities on two targets (:func:`spoils_multiplicity`; not under async)."""
+    targets or multiplicities on two targets (:func:`spoils_multiplicity`)."""
 
     robots: tuple[Robot, ...]
     target: Node
@@ -132,8 +132,6 @@ class Question:
                 raise ValueError(f"the robot on {(x, y)} has a negative budget")
         if self.pending and self.scheduler != "async":
             raise ValueError("pending moves exist only under the async scheduler")
-        if self.multiplicity_on_target and self.scheduler == "async":
-            raise ValueError("the multiplicity restriction is encoded for ssync, fsync and centralized only")
         for x, y, b, dx, dy in self.pending:
             if abs(dx) + abs(dy) != 1 or b < 1:
                 raise ValueError(f"the pending robot on {(x, y)} must step to a neighbour and have a budget for it")
@@ -556,6 +554,9 @@ def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
     start = canonical_async(async_start(q), syms)
     r0, _ = enc.reach(start)
     enc.clauses.add((r0,))
+    strict = q.multiplicity_on_target
+    if strict and spoils_multiplicity(start, m0):
+        enc.clauses.add((-r0,))
     queue = [start]
     while queue:
         s = queue.pop()
@@ -596,6 +597,11 @@ def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
                     succ.append((((key, d),), tuple(sorted(rest + [(x, y, b, w[0] - x, w[1] - y)]))))
         for ante, s2 in succ:
             s2 = canonical_async(s2, syms)
+            if strict and spoils_multiplicity(s2, m0):
+                # a Move (no antecedent) or a Look into a spoiled state: the state, or the
+                # decision taken in it, is forbidden
+                enc.clauses.add(tuple(sorted([-rs] + [-enc.x(k, d) for k, d in ante])))
+                continue
             if s2 not in enc.states and len(enc.states) >= max_states:
                 enc.complete = False
                 continue
@@ -616,6 +622,8 @@ def recheck_async(q: Question, strategy: dict, max_states: int = 2_000_000) -> "
     while stack:
         s = stack.pop()
         pos = _positions(s)
+        if q.multiplicity_on_target and spoils_multiplicity(pos, m):
+            return Recheck(False, len(seen), f"a multiplicity off the targets (or on two) in {_show(pos)}", used)
         W = weak_configuration(pos)
         obs = {v: observation(W, v) for v in W.nodes}
         idle_nodes = {(r[0], r[1]) for r in s if not (r[3] or r[4])}
@@ -920,7 +928,7 @@ def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, eng
 # ---------------------------------------------------------------------------------------
 # A counterexample trace, state by state: where does the model lose?
 # ---------------------------------------------------------------------------------------
-def trace_questions(trace: dict) -> list[tuple[int, "Question | None"]]:
+def trace_questions(trace: dict, multiplicity_on_target: bool = False) -> list[tuple[int, "Question | None"]]:
     """Every state of an ASYNC counterexample trace (:mod:`verifier.modelcheck.trace`
     format: robot i starts on ``initial[i]``) as a question: (number of events before it,
     question), C(0) first.  A robot's budget is k (the radius of C(0), the optimality of
@@ -928,7 +936,9 @@ def trace_questions(trace: dict) -> list[tuple[int, "Question | None"]]:
     pending; the targets are the min-max nodes of C(0) (a robot walking at most k can end
     nowhere else, :func:`verifier.paper.definitions.minmax_nodes`).  None instead of a
     question where a robot has walked more than k, or will by its pending step: no algorithm
-    gathers within the budgets from there, nor from any later state."""
+    gathers within the budgets from there, nor from any later state.  With
+    ``multiplicity_on_target`` every question makes that demand, and a state that already
+    breaks it (:func:`spoils_multiplicity`) is None too."""
     from ..paper.definitions import minmax_nodes, radius
 
     if trace.get("scheduler") != "async":
@@ -944,9 +954,11 @@ def trace_questions(trace: dict) -> list[tuple[int, "Question | None"]]:
     def question() -> Question | None:
         if any(k - walked[i] < (1 if i in pending else 0) for i in pos):
             return None  # a robot has walked more than k, or its pending step will make it
+        if multiplicity_on_target and spoils_multiplicity(list(pos.values()), (m, *others)):
+            return None  # the demand is already broken
         idle = tuple(sorted((*pos[i], k - walked[i]) for i in pos if i not in pending))
         pend = tuple((*pos[i], k - walked[i], pending[i][0] - pos[i][0], pending[i][1] - pos[i][1]) for i in pending)
-        return Question(idle, m, "async", tuple(others), pend)
+        return Question(idle, m, "async", tuple(others), pend, multiplicity_on_target)
 
     out = [(0, question())]
     for n, e in enumerate(trace["events"], start=1):
@@ -980,7 +992,8 @@ class TurningPoint:
         return {"decided": self.decided, "last_yes": self.last_yes, "first_no": self.first_no, "event": self.event}
 
 
-def turning_point(trace: dict, max_states: int = 200_000, timeout_s: float = 600.0, progress=None) -> TurningPoint:
+def turning_point(trace: dict, max_states: int = 200_000, timeout_s: float = 600.0, progress=None,
+                  multiplicity_on_target: bool = False) -> TurningPoint:
     """Decide the states of ``trace`` (:func:`trace_questions`) from the last one backwards
     until one is gatherable by some algorithm ("yes", its strategy re-checked) or undecided.
 
@@ -989,13 +1002,16 @@ def turning_point(trace: dict, max_states: int = 200_000, timeout_s: float = 600
     strategy, so a Move (the adversary's timing) never goes from "yes" to "no", and neither
     does a Look whose decision the winning strategy shares (the adversary's choice among a
     symmetric view's images is part of every play).  A "yes" followed by a "no" is therefore
-    a Look at which the model decides as no winning strategy from that state does."""
-    qs = trace_questions(trace)
+    a Look at which the model decides as no winning strategy from that state does.
+    ``multiplicity_on_target``: every state's question also demands no multiplicity off the
+    targets (:func:`trace_questions`); the same argument holds for that game."""
+    qs = trace_questions(trace, multiplicity_on_target)
     decided, first_no = [], None
     for n, q in reversed(qs):
         if q is None:
             decided.append({"events": n, "answer": "no", "states": 0, "seconds": 0.0,
-                            "reason": "a robot has walked more than k, or its pending step will make it"})
+                            "reason": "a robot has walked more than k, or its pending step will make it"
+                                      + (", or a multiplicity is off the targets" if multiplicity_on_target else "")})
             first_no = n
             continue
         v = decide(q, max_states=max_states, timeout_s=timeout_s, engine=False)

@@ -154,21 +154,30 @@ def reach_ungatherable(R: Configuration) -> dict | None:
     return out
 
 
-def losing_look(trace: dict, max_states: int) -> dict:
+def losing_look(trace: dict, max_states: int, multiplicity_on_target: bool = False) -> dict:
     """Where ``trace`` loses (:func:`verifier.modelcheck.endgame.turning_point`, each decided
     state's game bounded by ``max_states``): the events before the last state from which some
     algorithm gathers and before the first after it from which none does, and the Look between
-    them (its rule, the event in words); ``undecided`` when a bound stopped the walk back first."""
+    them (its rule, the event in words); ``undecided`` when a bound stopped the walk back first.
+    ``multiplicity_on_target``: "gathers" also demands no multiplicity off the min-max nodes of
+    C(0) (never on two), for a trace into a multiplicity off the target."""
     from .endgame import turning_point
     from .trace import describe_event
 
-    tp = turning_point(trace, max_states=max_states, timeout_s=120.0)
+    tp = turning_point(trace, max_states=max_states, timeout_s=120.0, multiplicity_on_target=multiplicity_on_target)
     out = {"last_yes": tp.last_yes, "first_no": tp.first_no, "decided": len(tp.decided)}
     if tp.event is not None:
         out.update(rule=tp.event.get("rule"), look=describe_event(tp.event))
     else:
         out["undecided"] = True
     return out
+
+
+def _turning_point_budget() -> int:
+    """The game bound of the turning points asked of the current :func:`checker_worker` (0: none)."""
+    from . import sweep
+
+    return sweep._WORKER.get("turning_points") or 0
 
 
 def mechanism(line: dict, traces: list[dict], ungatherable: dict | None = None) -> dict:
@@ -185,6 +194,11 @@ def mechanism(line: dict, traces: list[dict], ungatherable: dict | None = None) 
             out["dead_end"]["orbit_entry"] = {"state": config_key(entry), "shape": shape(entry)}
     if ungatherable is not None:
         out["ungatherable"] = ungatherable
+    mult = next((t for t in traces if t["property"] == "multiplicity"), None)
+    budget = _turning_point_budget()
+    if mult is not None and budget and mult.get("scheduler") == "async":
+        # where the model's multiplicity off the target becomes unavoidable for every algorithm
+        out["multiplicity_turning_point"] = losing_look(mult, budget, multiplicity_on_target=True)
     frozen = frozen_axis_certificate(parse_config(line["config"]))
     if frozen is not None:
         out["frozen_axis"] = frozen.describe()
@@ -317,8 +331,12 @@ def summarise_mechanisms(records: Iterable[dict]) -> dict:
     dead: dict = {}
     entries: dict = {}
     losing: dict = {}
+    losing_mult: dict = {}
     for r in records:
         labels[r["label"]] += 1
+        tm = r.get("multiplicity_turning_point")
+        if tm:
+            _tally(losing_mult, tm.get("rule") or "(undecided: a game bound)", r)
         u = r.get("ungatherable")
         if u and u.get("confirmed"):
             _tally(ungatherable, u["shape"], r)
@@ -331,7 +349,8 @@ def summarise_mechanisms(records: Iterable[dict]) -> dict:
         if e:
             _tally(entries, e["shape"], r)
     return {"labels": dict(labels.most_common()), "ungatherable": _rows(ungatherable, "shape"),
-            "dead": _rows(dead, "shape"), "entries": _rows(entries, "shape"), "losing": _rows(losing, "shape")}
+            "dead": _rows(dead, "shape"), "entries": _rows(entries, "shape"), "losing": _rows(losing, "shape"),
+            "losing_multiplicity": _rows(losing_mult, "shape")}
 
 
 def _table(rows: list[dict], head: str, limit: int) -> list[str]:
@@ -353,6 +372,10 @@ def mechanism_tables(summary: dict, limit: int = 15) -> list[str]:
                              ("losing", "rule of the losing Look",
                               "The model's losing decision on the trace into the ungatherable state (the Look after "
                               "the last state from which some algorithm gathers, `verify endgame --trace`), by rule"),
+                             ("losing_multiplicity", "rule of the losing Look",
+                              "The model's losing decision on the trace into a multiplicity off the target (the Look "
+                              "after the last state from which some algorithm gathers with multiplicities only on a "
+                              "min-max node of C(0), `verify endgame --trace --multiplicity-on-target`), by rule"),
                              ("entries", "one-orbit state", "One-orbit states passed last before the end of the trace"),
                              ("dead", "dead state", "Dead states of the shortest dead ends")):
         if summary.get(key):
