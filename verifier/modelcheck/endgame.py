@@ -1074,7 +1074,7 @@ NAMED: tuple[tuple, ...] = (
     ("frozen-five", f"C(0) = `{FROZEN_FIVE}`, the smallest configuration with a frozen-axis certificate "
      "(verifier/paper/frozen.py): targets both min-max nodes (1,2) and (2,1), every budget k = 3, and no "
      "multiplicity off the targets (never on two at once); the certificate says no",
-     _robots(FROZEN_FIVE, lambda _i, _v: 3), (1, 2), ("ssync",),
+     _robots(FROZEN_FIVE, lambda _i, _v: 3), (1, 2), ("ssync", "async"),
      {"others": ((2, 1),), "multiplicity_on_target": True}),
     ("frozen-five-escape", "the same C(0) after the robot on (0,0) steps onto (0,1), off the axis: a multiplicity "
      "off V_M, which the certificate's demand forbids; without that demand (budgets 2 on (0,1), 3 elsewhere)",
