@@ -196,8 +196,10 @@ def mechanism(line: dict, traces: list[dict], ungatherable: dict | None = None) 
         out["ungatherable"] = ungatherable
     mult = next((t for t in traces if t["property"] == "multiplicity"), None)
     budget = _turning_point_budget()
-    if mult is not None and budget and mult.get("scheduler") == "async":
-        # where the model's multiplicity off the target becomes unavoidable for every algorithm
+    if mult is not None and budget and mult.get("scheduler") == "async" and set(out["failures"]) == {"multiplicity"}:
+        # a configuration the model gathers but through a multiplicity off the target: where
+        # that multiplicity becomes unavoidable for every algorithm (the other failing records
+        # have the turning point of their trace into an ungatherable state, when they reach one)
         out["multiplicity_turning_point"] = losing_look(mult, budget, multiplicity_on_target=True)
     frozen = frozen_axis_certificate(parse_config(line["config"]))
     if frozen is not None:
