@@ -55,11 +55,9 @@ from dataclasses import dataclass
 
 from .configuration import Configuration
 from .definitions import centers_box, minmax_nodes, radius
-from .grid import Node, manhattan
+from .grid import Node, manhattan, neighbours
 from .impossibility import fixes_a_node_of
 from .symmetry import Automorphism, automorphisms
-
-STEPS: tuple[Node, ...] = ((1, 0), (-1, 0), (0, 1), (0, -1))
 
 Robot = tuple[int, int, int]  # (x, y, edges walked)
 State = tuple[Robot, ...]  # sorted
@@ -89,11 +87,6 @@ def common_targets(state: State, targets: tuple[Node, ...], k: int) -> tuple[Nod
     return tuple(g for g in targets if all(manhattan((x, y), g) <= k - w for x, y, w in state))
 
 
-def _has_multiplicity(state: State) -> bool:
-    nodes = [(x, y) for x, y, _ in state]
-    return len(set(nodes)) < len(nodes)
-
-
 def invariant_successors(state: State, sigma: Automorphism, targets: tuple[Node, ...], k: int):
     """The sigma-invariant states one paired activation leads to without spoiling the
     property: the robot on an occupied node v steps by d and, when sigma(v) != v, the one on
@@ -108,8 +101,7 @@ def invariant_successors(state: State, sigma: Automorphism, targets: tuple[Node,
             continue
         u = sigma(v)
         done.update((v, u))
-        for dx, dy in STEPS:
-            a = (v[0] + dx, v[1] + dy)
+        for a in neighbours(v):
             b = sigma(a)
             if u == v and b != a:
                 continue  # a fixed robot stepping off the fixed set: an escape, not an invariant move
@@ -136,8 +128,7 @@ def escapes(state: State, sigma: Automorphism, targets: tuple[Node, ...], k: int
     for v in sorted(pos):
         if sigma(v) != v:
             continue
-        for dx, dy in STEPS:
-            a = (v[0] + dx, v[1] + dy)
+        for a in neighbours(v):
             if sigma(a) == a or (a in pos and a not in targets):
                 continue
             new = [r for r in state if (r[0], r[1]) != v] + [(a[0], a[1], pos[v] + 1)]
