@@ -207,14 +207,18 @@ def frozen_lines(lines: list[dict]) -> list[str]:
     if not found:
         return []
     words = {1: "one robot", 2: "two robots"}
-    fixed = " or ".join(words.get(n, f"{n} robots") for n in sorted({len(r.fixed_robots) for _, r in found}))
-    has = "of the violating configurations have" if len(found) > 1 else "violating configuration has"
+    counts = sorted({len(r.fixed_robots) for _, r in found})
+    fixed = " or ".join(words.get(n, f"{n} robots") for n in counts)
+    many = len(found) > 1
+    has = "of the violating configurations have" if many else "violating configuration has"
     out = [f"{len(found)} {has} a **frozen-axis certificate** "
            "(`verifier/paper/frozen.py`): an involution of C(0) that fixes no min-max node and fixes "
-           f"{fixed}, none of which can ever step off it without a multiplicity off the "
-           "meeting node or a walk longer than k, while the adversary moves the other robots in mirror pairs. So no "
-           "algorithm gathers them on a min-max node within k with multiplicities only where it gathers: they resist "
-           "every change. " + ", ".join(f"`{c}`" for c, _ in found[:MAX_LISTED])
+           f"{fixed}. While the adversary moves the other robots in mirror pairs, the fixed "
+           f"robot{'s' if counts != [1] else ''} can never step off the axis (or centre) without a multiplicity off the "
+           "meeting node or a walk longer than k. So no algorithm gathers "
+           f"{'them' if many else 'it'} on a min-max node within k with multiplicities only where it gathers: "
+           f"{'they resist' if many else 'it resists'} every change. "
+           + ", ".join(f"`{c}`" for c, _ in found[:MAX_LISTED])
            + (f" and {len(found) - MAX_LISTED} more." if len(found) > MAX_LISTED else "."), ""]
     return out
 
