@@ -87,6 +87,36 @@ def test_z3_keyboard_interrupt_is_raised_not_answered(monkeypatch):
         interrupts.reset()
 
 
+def test_an_interrupt_in_a_destructor_is_remembered_not_printed(monkeypatch, capsys):
+    """A KeyboardInterrupt raised inside ``__del__`` (where Ctrl-C lands when z3 frees an AST)
+    is silenced and remembered by the command line's hook; any other exception raised there is
+    still printed as Python prints it."""
+    import gc
+    import sys
+
+    class Raises:
+        def __init__(self, exc):
+            self.exc = exc
+
+        def __del__(self):
+            raise self.exc
+
+    monkeypatch.setattr(sys, "unraisablehook", interrupts._unraisable)
+    interrupts.reset()
+    try:
+        Raises(KeyboardInterrupt())
+        gc.collect()
+        assert interrupts.seen() and capsys.readouterr().err == ""
+        with pytest.raises(KeyboardInterrupt):
+            interrupts.checkpoint()
+        interrupts.reset()
+        Raises(ValueError("not an interrupt"))
+        gc.collect()
+        assert not interrupts.seen() and "ValueError: not an interrupt" in capsys.readouterr().err
+    finally:
+        interrupts.reset()
+
+
 def test_shrinking_cut_short_keeps_the_counterexample(monkeypatch):
     """Every query after the first ends at the time cap: the first counterexample is kept,
     re-checked, and marked not proven minimal (stopped by the time cap)."""

@@ -10,7 +10,9 @@ Two things can lose an interrupt in a Python program that calls z3:
   ...") and dropped: the program goes on as if nothing happened.
 
 So :func:`install` (done by the command line, once) replaces the SIGINT handler by one that
-remembers the signal before raising, and :func:`checkpoint` -- called by the checkers between
+remembers the signal before raising (and the hook for exceptions raised in destructors by one
+that keeps a :class:`KeyboardInterrupt` there silent, since it is remembered, and prints every
+other one as Python does), and :func:`checkpoint` -- called by the checkers between
 solver queries and inside enumeration loops -- raises :class:`KeyboardInterrupt` again when
 an interrupt was seen.  Library code never turns a :class:`KeyboardInterrupt` into a verdict;
 the command line reports it in one line and exits with :data:`EXIT_STATUS`.
@@ -19,6 +21,7 @@ the command line reports it in one line and exits with :data:`EXIT_STATUS`.
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 
 EXIT_STATUS = 130
@@ -40,11 +43,22 @@ def _handler(signum, frame):
     raise KeyboardInterrupt
 
 
+def _unraisable(info) -> None:
+    """``sys.unraisablehook``: a KeyboardInterrupt raised inside a destructor (z3's ``__del__``)
+    is remembered (:func:`checkpoint` raises it again) instead of printed with a traceback."""
+    if isinstance(info.exc_value, KeyboardInterrupt):
+        _seen.set()
+        return
+    sys.__unraisablehook__(info)
+
+
 def install() -> None:
-    """Remember every SIGINT (then raise KeyboardInterrupt as Python's own handler does).
-    Only the main thread can install a handler; elsewhere this does nothing."""
+    """Remember every SIGINT (then raise KeyboardInterrupt as Python's own handler does), also
+    one that lands in a destructor (:func:`_unraisable`).  Only the main thread can install a
+    handler; elsewhere this does nothing."""
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGINT, _handler)
+        sys.unraisablehook = _unraisable
 
 
 def raise_now() -> None:
