@@ -69,7 +69,11 @@ def analyze(R: Configuration) -> dict:
         frozen = None
         omitted.append("the frozen-axis certificate (defined for initial configurations with a listed V_M)")
     else:
-        res = frozen_axis_certificate(R)
+        try:
+            res = frozen_axis_certificate(R)
+        except ValueError as exc:  # the exploration's state bound: no answer, never a guess
+            res = None
+            omitted.append(f"the frozen-axis certificate ({exc})")
         frozen = res.describe() if res is not None else None
     return {
         "robots": [[x, y] for x, y in R.robots()],
