@@ -90,7 +90,7 @@ def analyze(config: Configuration, as_json: bool) -> None:
     if fz:
         nodes = " and ".join(f"({x}, {y})" for x, y in fz["fixed_robots"])
         who = f"the robot on {nodes}" if len(fz["fixed_robots"]) == 1 else f"the robots on {nodes}"
-        click.echo(f"frozen-axis certificate: {fz['automorphism']}; {who} can never step off it "
+        click.echo(f"frozen-axis certificate: {fz['automorphism']}; {who} can never step off its fixed set "
                    f"({fz['states']} invariant states): no algorithm gathers on a min-max node within k with "
                    "multiplicities only where it gathers")
     conds = [c for c, v in info["conditions"].items() if v]
