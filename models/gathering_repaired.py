@@ -355,8 +355,9 @@ def level_lone_breaker(ctx: Ctx, t: Node, sel: list[Node]) -> list[Node]:
     (:func:`lone_mirror_breaker`, R12's test: the pending partner of a mirror pair whose other
     robot has joined t), that robot goes instead.  (Where a robot as far has a step of its own,
     the lone breaker may be a robot that has just stepped into place, with the paragraph's robot
-    pending onto its step: ``0,0 0,1 0,2 1,0 1,3 2,0 3,1 3,4 4,3``.)  Otherwise the paragraph's choice.  It is as far from t as the paragraph's robots
-    and moves along a shortest path to t, so only who moves changes."""
+    pending onto its step: ``0,0 0,1 0,2 1,0 1,3 2,0 3,1 3,4 4,3``.)  Otherwise the paragraph's
+    choice.  It is as far from t as the paragraph's robots and moves along a shortest path to t,
+    so only who moves changes."""
     if not sel or ctx.symmetry != "asymmetric" or not all(level_contested(ctx, v, t) for v in sel):
         return sel
     d = min(manhattan(v, t) for v in sel)

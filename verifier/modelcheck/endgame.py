@@ -29,12 +29,13 @@ robot, up to the 8 symmetries), mapped to a *decision class* (:func:`decision_cl
 local moves up to the observation's own symmetries).  Two states with the same observation
 get the same decision, whatever the hidden counts and budgets.
 
-Nothing else is restricted: a robot may step away from m if its budget allows it (it must
-then come back, parity); robots on m may leave it; multiplicities may form anywhere, unless the
-question demands otherwise (``multiplicity_on_target``: never a multiplicity off the targets nor
-on two of them, the demand of the frozen-axis certificate, :mod:`verifier.paper.frozen`).  The budgets make every move cost one unit
-of a finite resource, so every execution makes finitely many moves and the game graph is a
-DAG (rounds in which no robot moves change nothing and are skipped).
+Nothing else is restricted: a robot may step away from m if its budget allows it (it must then
+come back, parity); robots on m may leave it; multiplicities may form anywhere, unless the
+question demands otherwise (``multiplicity_on_target``: never a multiplicity off the targets
+nor on two of them, the demand of the frozen-axis certificate, :mod:`verifier.paper.frozen`).
+The budgets make every move cost one unit of a finite resource, so every execution makes
+finitely many moves and the game graph is a DAG (rounds in which no robot moves change nothing
+and are skipped).
 
 The adversary
 -------------

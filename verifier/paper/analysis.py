@@ -26,8 +26,9 @@ PICTURE_LIMIT = 200
 def analyze(R: Configuration) -> dict:
     """A JSON-ready summary of R: radius, V_M, kind of G_M, symmetries, class, C1-C3,
     Weber nodes, and the impossibility certificates (``ungatherable``: partitive and min-max,
-    :mod:`.impossibility`; ``frozen_axis``: :mod:`.frozen`, None when there is none).  ``minmax_nodes``, ``weber_nodes`` and ``weber_minmax_nodes`` are None when
-    they hold more than LIST_LIMIT nodes; ``minmax_box``, ``weber_rectangle`` and
+    :mod:`.impossibility`; ``frozen_axis``: :mod:`.frozen`, None when there is none).
+    ``minmax_nodes``, ``weber_nodes`` and ``weber_minmax_nodes`` are None when they hold more
+    than LIST_LIMIT nodes; ``minmax_box``, ``weber_rectangle`` and
     ``weber_minmax_segments`` describe them whatever their size; ``omitted`` lists what was
     left out."""
     omitted: list[str] = []
