@@ -124,6 +124,31 @@ def test_categories():
     assert rd.counterexample_category(asym, None)["robustness"] == "defaults only"
 
 
+FROZEN = "0,0 0,1 0,2 1,0 1,2 2,0 2,1 2,4 4,2"  # specs/impossibility.md: the robot on (0,0) is frozen on x = y
+
+
+def test_frozen_axis_category_under_the_grid_symmetries():
+    """A configuration with a frozen-axis certificate (and no partitive or min-max one) is
+    named so, not "Gathering() fails", in every image under the 8 symmetries and a
+    translation; a mirror-symmetric one whose fixed robot can escape keeps the flaw category."""
+    from verifier.paper.grid import SYMMETRIES
+    from verifier.paper.impossibility import ungatherable
+
+    R = parse_config(FROZEN)
+    assert ungatherable(R) == {"partitive": [], "minmax": []}
+    for g in SYMMETRIES:
+        img = parse_config(" ".join(f"{x + 7},{y - 3}" for x, y in (g(v) for v in R.nodes)))
+        assert rd.certificate_category(img) == rd.FROZEN_AXIS
+    assert rd.counterexample_category(R, None)["label"] == f"{rd.FROZEN_AXIS}; defaults only"
+    # symmetric in x = y too, but its robot on (0,0) has a free neighbour: an escape, no
+    # certificate (the first of specs/repairs.md's four I3 dead ends at C(0))
+    esc = parse_config("0,0 0,2 1,2 1,3 2,0 2,1 2,4 3,1 4,2")
+    assert rd.certificate_category(esc) == rd.ALGORITHM_FLAW
+    # with a multiplicity there is no frozen-axis test (initial configurations only)
+    multi = parse_config(FROZEN + " 4,2")
+    assert rd.certificate_category(multi) != rd.FROZEN_AXIS
+
+
 def test_run_cli_block_lists_every_combination():
     """verify run BLOCK --readings all --json: every combination tried, with its verdict, and a
     summary (issue 11, must show)."""

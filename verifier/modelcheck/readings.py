@@ -419,22 +419,43 @@ def reading_text(options: dict, model: str = "gathering") -> str:
 # ---------------------------------------------------------------------------------------
 UNGATHERABLE = "ungatherable, not in U"
 IN_U = "ungatherable, in U"
+FROZEN_AXIS = "frozen-axis certificate, no algorithm keeps every property"
 ALGORITHM_FLAW = "no certificate, Gathering() fails"
 
 
 def certificate_category(R) -> str:
-    """Whether R's failure is a flaw of U or of Gathering(): ``ungatherable, not in U`` when R
-    has an impossibility certificate (a partitive automorphism or a min-max certificate,
-    :func:`verifier.paper.impossibility.ungatherable`: no algorithm gathers R on a min-max node)
-    and is outside U (literal reading, Corollaries 2-4); ``ungatherable, in U`` when it has one
-    and is in U (the paper claims nothing there); ``no certificate, Gathering() fails``
-    otherwise (some algorithm might gather R; this one does not)."""
+    """Whether R's failure is a flaw of U, of the problem's demands together, or of Gathering():
+
+    * ``ungatherable, not in U``: R has an impossibility certificate (a partitive automorphism
+      or a min-max certificate, :func:`verifier.paper.impossibility.ungatherable`: no algorithm
+      gathers R on a min-max node) and is outside U (literal reading, Corollaries 2-4);
+    * ``ungatherable, in U``: it has one and is in U (the paper claims nothing there);
+    * ``frozen-axis certificate, no algorithm keeps every property``: no certificate of those
+      two kinds, but a frozen-axis certificate (:func:`verifier.paper.frozen.frozen_axis_certificate`):
+      no algorithm gathers R on a min-max node within the radius with every multiplicity on the
+      meeting node (the checker's properties optimality and multiplicity taken together with
+      gathering), so the failure is not one a change of Gathering()'s rules can remove;
+    * ``no certificate, Gathering() fails`` otherwise (some algorithm might pass every property
+      on R; this one does not).
+
+    Reading: the frozen-axis test is made for initial configurations only (one robot per node;
+    a configuration with a multiplicity gets no frozen-axis category), and an exploration
+    stopped by its state bound counts as no certificate found (the category then says
+    "no certificate", which the exploration did not refute: none of the committed sweeps has
+    such a line)."""
     from ..paper.classes import in_U_literal
+    from ..paper.frozen import frozen_axis_certificate
     from ..paper.impossibility import ungatherable
 
     u = ungatherable(R)
     if u["partitive"] or u["minmax"]:
         return IN_U if in_U_literal(R) else UNGATHERABLE
+    if not R.has_multiplicity():
+        try:
+            if frozen_axis_certificate(R) is not None:
+                return FROZEN_AXIS
+        except ValueError:  # the exploration reached its state bound: no certificate found
+            pass
     return ALGORITHM_FLAW
 
 

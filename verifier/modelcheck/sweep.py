@@ -499,6 +499,9 @@ def render_categories(summary: dict) -> str:
     out.append("")
     out.append("'ungatherable, not in U': the configuration has a partitive automorphism or a min-max certificate "
                "(verify analyze; specs/impossibility.md) yet is outside U, so the failure is U's, not Gathering()'s. "
+               "'frozen-axis certificate': no algorithm gathers it on a min-max node within the radius with every "
+               "multiplicity on the meeting node (verify analyze; specs/impossibility.md), so no change of the rules "
+               "removes the failure. "
                "'robust': a violation under every combination of the options the exploration reads; "
                "'reading-dependent': some combination gathers with every property kept.")
     return "\n".join(out)

@@ -109,8 +109,8 @@ def section4_lead(records: list[dict], lines: list[dict] | None, gaps: dict | No
     """The Markdown lines of the lead (module docstring)."""
     out = ["## Gathering() (Section 4): the strongest findings", ""]
     out += ["### Robust flaws of Gathering()", ""]
-    out.append("Configurations with no impossibility certificate (no partitive automorphism, no min-max certificate: "
-               "`verify analyze`), on which Gathering() fails under *every* combination of the model's options that "
+    out.append("Configurations with no impossibility certificate (no partitive automorphism, no min-max certificate, no "
+               "frozen-axis certificate: `verify analyze`), on which Gathering() fails under *every* combination of the model's options that "
                "its explorations read (`verify run CONFIG --readings all`), so no reading of Section 4 that the model "
                "knows answers them.")
     out.append("")
