@@ -69,6 +69,18 @@ def test_section_from_made_up_sweeps(tmp_path):
     assert f"| R1-R{len(REPAIRS)} | 0 |  | 1 |" in text
 
 
+def test_an_unknown_paper_verdict_is_neither_fixed_nor_broken():
+    from verifier.report.repaired import sweep_table
+
+    paper = [line(FREE_I1, "I1", "unknown"), line(FREE_I2, "I2", "violation"), line(CERT, "I3", "verified")]
+    rep = [line(FREE_I1, "I1", "verified"), line(FREE_I2, "I2", "verified"), line(CERT, "I3", "unknown")]
+    rows = sweep_table(paper, rep)
+    assert "| I1 | 1 | 0 | 1 | 0 | 0 | 0 | 0 |" in rows  # unknown -> verified: not fixed
+    assert "| I2 | 1 | 1 | 1 | 0 | 0 | 1 | 0 |" in rows
+    assert "| I3 | 1 | 0 | 0 | 0 | 1 | 0 | 1 |" in rows  # verified -> unknown: broken
+    assert "| all | 3 | 1 | 2 | 0 | 1 | 1 | 1 |" in rows
+
+
 def test_section_without_files(tmp_path):
     text = "\n".join(repaired_section(tmp_path))
     assert "No sweep of the repaired model is committed" in text and "is not committed" in text

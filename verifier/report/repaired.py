@@ -30,7 +30,9 @@ from ..paper.impossibility import admits_certificate
 
 CHECKER_DIR = Path("results") / "checker"
 STEPS_FILE = "repairs-steps-n9-b4-async.json"
-SWEEP_RE = re.compile(r"^algorithm-(gathering(?:-repaired)?)-n(\d+)-b(\d+)(-sample\d+-seed\d+)?-async\.jsonl(\.gz)?$")
+# a seeded sample is named before or after the scheduler (both spellings are committed)
+SWEEP_RE = re.compile(r"^algorithm-(gathering(?:-repaired)?)-n(\d+)-b(\d+)(-sample\d+-seed\d+)?-async"
+                      r"(-sample\d+-seed\d+)?\.jsonl(\.gz)?$")
 
 
 def read_lines(path: Path) -> list[dict]:
@@ -78,7 +80,7 @@ def _sweeps(checker_dir: Path) -> dict[tuple, Path]:
     for f in sorted(checker_dir.iterdir()) if checker_dir.is_dir() else []:
         m = SWEEP_RE.match(f.name)
         if m:
-            out[(m.group(1), int(m.group(2)), int(m.group(3)), m.group(4) or "")] = f
+            out[(m.group(1), int(m.group(2)), int(m.group(3)), m.group(4) or m.group(5) or "")] = f
     return out
 
 
@@ -99,7 +101,8 @@ def sweep_table(paper: list[dict] | None, repaired: list[dict]) -> list[str]:
     """Markdown rows: per class, configurations in the domain, violations of the paper's model
     (if its sweep is given) and of the repaired one, and, configuration by configuration, how many
     the repaired model fixes (the paper's model violates, the repaired one verifies) and breaks (the
-    paper's model verifies, the repaired one does not)."""
+    paper's model verifies, the repaired one does not); a configuration the paper's model left
+    unknown (its state bound) counts as neither."""
     rc = _count(repaired)
     pc = _count(paper) if paper is not None else None
     change: Counter = Counter()
@@ -107,9 +110,13 @@ def sweep_table(paper: list[dict] | None, repaired: list[dict]) -> list[str]:
         before = {ln["config"]: ln["verdict"] for ln in paper}
         for ln in repaired:
             was = before.get(ln["config"])
-            if was is None or (was == "verified") == (ln["verdict"] == "verified"):
+            # an exploration the paper's model left unknown (state bound) is neither fixed nor broken
+            if was == "violation" and ln["verdict"] == "verified":
+                what = "fixed"
+            elif was == "verified" and ln["verdict"] != "verified":
+                what = "broken"
+            else:
                 continue
-            what = "fixed" if ln["verdict"] == "verified" else "broken"
             change[(ln["class"], what)] += 1
             change[("all", what)] += 1
     rows = ["| class | configurations | paper: violation | repaired: verified | repaired: violation | repaired: unknown "
