@@ -70,8 +70,18 @@ def assert_agree(R, scheduler, model=MODEL, oracles=ORACLES, **kw):
         projected = {canonical([r[:4] + (0, r[5]) for r in k[0]], k[1]) for k in ref.last_keys}
         assert set(fast.last_keys) == projected
         assert b.rule_counts.keys() == a.rule_counts.keys()
-    else:  # the reference stopped at the bound: what it found is real, the fast engine finds it too
-        assert kinds(a) <= kinds(b) and b.verdict in ("violation", "unknown")
+    elif not b.complete or b.violations:  # the reference stopped at the bound: what it found is real,
+        assert kinds(a) <= kinds(b) and b.verdict in ("violation", "unknown")  # the fast engine finds it too
+    else:
+        # the fast engine finished within the bound where the reference did not: its states are the
+        # reference's with the travel counters dropped, so there may be fewer of them (seen with
+        # 0,0 0,1 1,0 1,2 2,0 2,1 2,4 3,4 4,2 4,3 4,4 under SSYNC: 215 against 618); the reference
+        # is then run with ten times the bound, and when it finishes the verdicts must agree
+        assert not a.violations, (scheduler, R)
+        again = Checker(model, scheduler, max_states=10 * (kw.get("bound") or BOUNDS[scheduler]),
+                        oracle=oracles["reference"], **{k: v for k, v in kw.items() if k != "bound"}).run(R)
+        if again.complete:
+            assert (b.verdict, kinds(b)) == (again.verdict, kinds(again)), (scheduler, R)
     for v in b.violations:  # every trace of the fast engine rebuilds, re-checks and replays
         tr = build_trace(v, R, model, scheduler, {}, model.name, anchors=b.anchors, oracle=fast.oracle)
         assert replay(tr, model).confirmed, (v.property, v.kind)
