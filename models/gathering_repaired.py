@@ -368,6 +368,59 @@ def level_lone_breaker(ctx: Ctx, t: Node, sel: list[Node]) -> list[Node]:
     return lone if len(lone) == 1 else sel
 
 
+def middle_robot_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
+    """Change R25 (the asymmetric I1 finalisation: the robot closest to the multiplicity t moves,
+    one at a time; amends R15's tie-break and R24 there).  After R5-R24 (:func:`free_step_final`):
+    if every robot selected is level-contested (:func:`level_contested`), so is every robot as
+    far from t (held back ones excepted), R24 found no lone breaker, and the level is what is
+    left of mirror pairs through t (:func:`half_pairs_level`: one reflection through t maps every
+    farther robot onto a robot and every robot of the level onto a free node), then the one
+    robot of the level next to a free step of the most other robots of the level, at least two
+    (:func:`middle_of_level`), goes instead.  Each of their steps is next to it: it is the robot
+    that, pending since an earlier Look as the half of a pair, every other choice would walk
+    into; and while it is pending, a Look that selects it moves nobody.  Otherwise the
+    paragraph's choice.  Only the asymmetric finalisation outside I2 (rule ``final-I1-asym``).
+    The robot is as far from t as the paragraph's and moves along a shortest path to t, so only
+    who moves changes."""
+    sel = free_step_final(ctx, t, pool, rank)
+    if (ctx.opts["repairs"] < 25 or not sel or ctx.symmetry != "asymmetric"
+            or algorithm_class(ctx.R) == "I2" or not all(level_contested(ctx, v, t) for v in sel)):
+        return sel
+    d = min(manhattan(v, t) for v in sel)
+    level = [v for v in ctx.nodes if v != t and manhattan(v, t) == d and not held_back(ctx, v, t)]
+    if not all(level_contested(ctx, v, t) for v in level):
+        return sel
+    if sum(1 for v in level if lone_mirror_breaker(ctx, v, t)) == 1:
+        return sel  # R24's lone breaker
+    if not half_pairs_level(ctx, t, d):
+        return sel
+    mid = middle_of_level(ctx, t, level)
+    return [mid] if mid is not None else sel
+
+
+def half_pairs_level(ctx: Ctx, t: Node, d: int) -> bool:
+    """Change R25: whether a reflection through t (vertical, horizontal or diagonal) maps every
+    robot farther than d from t onto a robot and every robot at distance d onto a free node:
+    the level is what is left of mirror pairs whose other robots have joined t."""
+    occ = set(ctx.nodes)
+    for f in reflections_through(t):
+        if all((f(*u) in occ) if manhattan(u, t) > d else (f(*u) not in occ and f(*u) != u)
+               for u in ctx.nodes if u != t):
+            return True
+    return False
+
+
+def middle_of_level(ctx: Ctx, t: Node, level: list[Node]) -> Node | None:
+    """Change R25: the robot of ``level`` next to a free step (towards t) of the most other robots
+    of ``level``, if that number is at least two and one robot alone has it; else None."""
+    def free(u):
+        return [w for w in steps_towards(u, t) if w == t or w not in ctx.occupied]
+    score = {v: sum(1 for u in level if u != v and any(manhattan(v, w) == 1 for w in free(u))) for v in level}
+    best = max(score.values(), default=0)
+    top = [v for v in level if score[v] == best]
+    return top[0] if best >= 2 and len(top) == 1 else None
+
+
 def level_contested(ctx: Ctx, v: Node, t: Node) -> bool:
     """Change R15 (the finalisation's tie-break): whether every free step w of v towards t is
     next to another robot as far from t as v (not on t), which may then be moving onto w too,
@@ -619,6 +672,15 @@ REPAIRS: list[dict] = [
                "asymmetric, the only robot as far that alone breaks a mirror symmetry through the multiplicity "
                "(R12's pending partner) goes instead",
      "rules": FINAL_SELECT_RULES},
+    {"id": "R25", "hook": ("final_select", middle_robot_final),
+     "paragraph": "the asymmetric I1 finalisation: the robot closest to m moves, one at a time (amends R15's "
+                  "tie-break and R24)",
+     "change": "when every robot the paragraph selects, and every robot as far from the multiplicity, has each free "
+               "step next to another robot as far, R24 finds no lone breaker, and one reflection through the "
+               "multiplicity maps the farther robots onto robots and each robot as far onto a free node (halves of "
+               "pairs), the only robot as far that is next to a free step of the most others (at least two), the "
+               "robot between them, goes instead",
+     "rules": ["final-I1-asym"]},
 ]
 
 DEFAULT_REPAIRS = 24

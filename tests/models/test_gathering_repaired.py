@@ -27,7 +27,9 @@ from models.gathering_repaired import (
     held_back,
     level_contested,
     lone_mirror_breaker,
+    half_pairs_level,
     lone_pending_robot,
+    middle_of_level,
     mirror_blocked,
     mirror_restorers,
 )
@@ -37,6 +39,7 @@ from verifier.modelcheck.engine import Checker
 from verifier.modelcheck.sweep import config_key, initial_configurations
 from verifier.paper.configuration import Configuration, parse_config
 from verifier.paper.definitions import minmax_nodes, weber_nodes
+from verifier.paper.grid import SYMMETRIES
 from verifier.paper.impossibility import admits_certificate
 from verifier.paper.symmetry import automorphisms
 
@@ -678,6 +681,73 @@ def test_r24_keeps_the_paragraphs_choice_otherwise():
         assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
 
 
+# R25's losing state: asymmetric I1, m = (2,2) (four robots on it), five robots off it
+R25_STATE = {(0, 2): 1, (1, 0): 1, (1, 1): 1, (2, 0): 1, (2, 2): 2, (4, 3): 1}
+
+
+def test_r25_the_middle_robot_goes_instead_of_a_level_contested_selection():
+    """R25 in its motivating state (the Look at which R1-R24 lose).  I1, asymmetric, m = (2,2):
+        .....
+        ....o       (0,2), (1,1), (2,0) are 2 from m; the only free step of (2,0) is (2,1)
+        o.2..       and that of (0,2) is (1,2), both next to (1,1), whose two steps are those
+        .o...       two nodes: every robot 2 from m is level-contested, none alone breaks a
+        .oo..       mirror symmetry through m (R24 does nothing).  R1-R24 pick (2,0) by the
+    view; in the trace of ``0,2 1,0 1,1 2,0 2,2 2,4 3,3 4,2 4,3`` (1,1) is pending onto (2,1)
+    since its ``I1-sym-diagonal`` look (its partner (3,3) has joined m).  R25 moves (1,1), the
+    robot next to the steps of both others."""
+    before, after = GatheringRepairedModel({"repairs": 24}), GatheringRepairedModel({"repairs": 25})
+    R = Configuration(R25_STATE)
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(2, 0): [[(2, 1)]]}
+    assert set(q.movers) == {(1, 1)}
+    ctx = Ctx(R, dict(after.options))
+    level = [(0, 2), (1, 1), (2, 0)]
+    assert all(level_contested(ctx, v, (2, 2)) for v in level)
+    assert not any(lone_mirror_breaker(ctx, v, (2, 2)) for v in ctx.nodes)
+    # the reflection in x + y = 4 maps (1,0) onto (4,3) and each robot 2 from m onto a free node
+    assert half_pairs_level(ctx, (2, 2), 2)
+    assert middle_of_level(ctx, (2, 2), level) == (1, 1)
+
+
+def test_r25_is_invariant_under_the_grid_symmetries():
+    """The plan of R25's state, computed directly on each of its eight images (and a
+    translate), moves the image of (1,1) towards the image of m."""
+    model = GatheringRepairedModel({"repairs": 25})
+    R = Configuration(R25_STATE)
+    for g in SYMMETRIES:
+        phi = lambda v: (g(v)[0] + 3, g(v)[1] - 2)  # noqa: E731
+        q = model.plan(R.map(g, (3, -2)))
+        assert q.rule == "final-I1-asym" and q.target == phi((2, 2))
+        assert set(q.movers) == {phi((1, 1))}
+
+
+def test_r25_keeps_the_paragraphs_choice_otherwise():
+    """R25 changes nothing (a) in the asymmetric I2 finalisation: R25's state with (4,3) on
+    (4,4) is I2 (``final-I2``), and (1,1) is chosen there already; (b) when a robot as far from m
+    has a step of its own: R25's state with (0,2) on (0,3), 3 from m, so that (1,1)'s step (1,2)
+    is next to no robot as far: (1,1) is not level-contested; (c) when the level is not the rest
+    of mirror pairs: (2,4), (3,3), (4,2) 2 from m, (1,0) and (3,4) farther, every robot of the
+    level level-contested and (3,3) the middle one, but no reflection through m maps (1,0) and
+    (3,4) onto robots.  That state is reached from ``0,2 1,0 1,1 2,0 2,1 2,4 3,3 3,4 4,2`` with
+    (2,4) pending onto (2,3) since an ``I1-sym-rotation`` look (a half-turn pair, not a mirror
+    one); moving (3,3) there, the first version of R25 (without the pairs' test) turned that
+    configuration and ten others of the 5x5 sweep into violations."""
+    before, after = GatheringRepairedModel({"repairs": 24}), GatheringRepairedModel({"repairs": 25})
+    rules = []
+    for cells in ({(0, 2): 1, (1, 0): 1, (1, 1): 1, (2, 0): 1, (2, 2): 2, (4, 4): 1},
+                  {(0, 3): 1, (1, 0): 1, (1, 1): 1, (2, 0): 1, (2, 2): 2, (4, 3): 1},
+                  {(1, 0): 1, (2, 4): 1, (3, 3): 1, (3, 4): 1, (4, 2): 1, (2, 2): 2}):
+        R = Configuration(cells)
+        p, q = before.plan(R), after.plan(R)
+        assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
+        rules.append(p.rule)
+    assert rules == ["final-I2", "final-I1-asym", "final-I1-asym"]
+    ctx = Ctx(Configuration(cells), dict(after.options))
+    assert middle_of_level(ctx, (2, 2), [(2, 4), (3, 3), (4, 2)]) == (3, 3)
+    assert not half_pairs_level(ctx, (2, 2), 2)
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -708,6 +778,7 @@ MOTIVATING = {
     22: "0,1 0,3 1,0 1,4 2,0 2,2 3,4 4,2 4,3",
     23: "0,0 1,0 1,1 2,0 2,2 3,1 3,2 3,3 4,2",
     24: "0,0 1,1 1,3 2,0 2,1 2,4 3,1 3,3 4,4",
+    25: "0,2 1,0 1,1 2,0 2,2 2,4 3,3 4,2 4,3",
 }
 
 
@@ -716,7 +787,8 @@ MOTIVATING = {
 EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MOTIVATING[12], R12_I1],
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
             18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]],
-            22: [MOTIVATING[22]], 23: [MOTIVATING[23]], 24: [MOTIVATING[24]]}
+            22: [MOTIVATING[22]], 23: [MOTIVATING[23]], 24: [MOTIVATING[24]],
+            25: [MOTIVATING[25]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
