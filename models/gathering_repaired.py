@@ -24,6 +24,7 @@ one is ungatherable by any algorithm and is excluded from the claims about this 
 from __future__ import annotations
 
 from verifier.paper.classes import algorithm_class
+from verifier.paper.configuration import Configuration
 from verifier.paper.definitions import central_nodes, minmax_graph, weber_nodes
 from verifier.paper.grid import Node, manhattan, neighbours
 
@@ -38,10 +39,11 @@ from .gathering import (
     interior_movers,
     line_robot_may_step_off,
     no_final_target,
+    plan_configuration,
     step_off_lands,
     unique_interior_approaches,
 )
-from .gathering_core import Ctx, Plan, axis_penalty, i1_guard_sets, steps_towards
+from .gathering_core import Ctx, Plan, axis_penalty, i1_guard_sets, ranked_steps, steps_towards
 
 
 # ---------------------------------------------------------------------------------------------
@@ -248,7 +250,10 @@ def mirror_restorers(ctx: Ctx, t: Node, pool: list[Node]) -> list[Node]:
     horizontal or diagonal) that maps the robots' nodes, v on w, onto themselves (the pair is
     restored by v's step: the other robot of the pair stands on the image of w), or a robot
     that may be the lone pending robot of R13 (:func:`lone_pending_robot`: the other robot of the
-    pair has joined t).  None outside the I2 and I3 classes."""
+    pair has joined t).  None outside the I2 and I3 classes.  Change R26: in an asymmetric
+    configuration, also any robot that alone breaks a mirror symmetry or the half-turn through t
+    (:func:`lone_breaker_pending`), though a robot as far shares its step (unless that robot is
+    on the line of a reflection it breaks)."""
     if algorithm_class(ctx.R) not in ("I2", "I3"):
         return []
     refl = reflections_through(t)
@@ -257,7 +262,9 @@ def mirror_restorers(ctx: Ctx, t: Node, pool: list[Node]) -> list[Node]:
     for v in ctx.nodes:
         if v == t or manhattan(v, t) > reach:
             continue
-        if lone_pending_robot(ctx, v, t):
+        # change R26: in an asymmetric configuration, also a lone breaker of a mirror symmetry or
+        # of the half-turn through t whose step a robot as far shares (R16's exception waived)
+        if lone_pending_robot(ctx, v, t) or lone_breaker_pending(ctx, v, t):
             out.append(v)
             continue
         for w in steps_towards(v, t):
@@ -268,6 +275,36 @@ def mirror_restorers(ctx: Ctx, t: Node, pool: list[Node]) -> list[Node]:
                 out.append(v)
                 break
     return out
+
+
+def lone_breaker_pending(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R26 (the I2 and I3 finalisation, amends R18's use of R13/R16's lone pending robot):
+    in an asymmetric configuration, whether v alone breaks a mirror symmetry through t
+    (:func:`lone_mirror_breaker`) or the half-turn about t (:func:`lone_half_turn_breaker`) --
+    the partner of a pair (an I2/I3 Case 1 pair, an I4 orbit pair) whose other robot has joined
+    t, which may still be pending onto its step since the pair's Look -- and no robot as far
+    from t with one of v's free steps on its shortest path (a rival) lies on the line of a
+    reflection that v breaks.  Unlike R16's lone pending robot, v stays a candidate when a rival
+    off those lines shares its step: that rival waits while v goes (:func:`mirror_restorers`
+    puts v first).  A rival on such a line has two steps that are images of each other and may
+    have been the paragraph's robot on the Looks just before v stepped into place (the
+    configurations a version without the exception broke: `0,0 0,3 0,4 1,0 2,0 3,0 4,0 4,3
+    4,4`, `0,0 0,1 0,2 1,0 2,0 2,4 3,4 4,2 4,3`).  Below 25, or in a symmetric configuration
+    (where a lone breaker of one reflection may lie on the line of another), never."""
+    if ctx.opts["repairs"] < 26 or ctx.symmetry != "asymmetric":
+        return False
+    rest = set(ctx.nodes) - {v}
+    broken = [f for f in reflections_through(t)
+              if f(*v) != v and f(*v) not in rest and all(f(*u) in rest for u in rest)]
+    if not broken and not lone_half_turn_breaker(ctx, v, t):
+        return False
+    d = manhattan(v, t)
+    steps = [w for w in steps_towards(v, t) if w != t and w not in ctx.occupied]
+    rivals = [u for u in rest if u != t and manhattan(u, t) == d
+              and any(manhattan(u, w) + manhattan(w, t) == d for w in steps)]
+    # a rival on the line of a reflection v breaks: its two steps are images of each other, it
+    # may have been sent on a Look before v stepped into place
+    return not any(f(*u) == u for u in rivals for f in broken)
 
 
 def lone_half_turn_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
@@ -308,7 +345,10 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     (:func:`models.gathering.final_select`).  Changes R8, R12 and R13 refine the pool and the
     order (see there); change R14: the robots of :func:`box_corners` go first; change R18: the
     pool of :func:`mirror_restorers` when R12's is empty, and :func:`held_back` for R5's test;
-    change R24: :func:`level_lone_breaker` instead of a selection that is all level-contested."""
+    change R24: :func:`level_lone_breaker` instead of a selection that is all level-contested;
+    change R26: :func:`mirror_restorers` takes any lone breaker of a mirror symmetry or of the
+    half-turn through t in an asymmetric configuration (:func:`lone_breaker_pending`); change
+    R27: :func:`pair_before_line_robot` instead of a selection of line robots between a pair."""
     if ctx.opts["repairs"] < 5:
         return final_select(ctx, t, pool, rank)
     if ctx.opts["repairs"] >= 8:
@@ -342,7 +382,42 @@ def free_step_final(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     sel = final_select(ctx, t, pool, key)
     if ctx.opts["repairs"] >= 24:
         sel = level_lone_breaker(ctx, t, sel)
+    if ctx.opts["repairs"] >= 27:
+        sel = pair_before_line_robot(ctx, t, sel)
     return sel
+
+
+def pair_before_line_robot(ctx: Ctx, t: Node, sel: list[Node]) -> list[Node]:
+    """Change R27 (the I3 finalisation, a single line of symmetry l: the robots closest to the
+    multiplicity t move towards it): if every robot the paragraph selects (``sel``) is on l and
+    each free step w of each of them is next to exactly one other robot as far from t, a robot
+    off l whose only free step towards t is w, then those robots and their mirror images (a
+    mirror pair) go instead.  One robot of such a pair may be pending onto its step since an
+    earlier Look (the rest of an I3 Case 1 pair or of an I4 orbit whose other robots have
+    joined t; the snapshot is symmetric, so nothing shows which one): the line robot's step
+    would meet it, while the fresh step of its mirror image lands on the image of w.  Otherwise
+    the paragraph's choice.  The pair is as far from t as the line robot and steps along a
+    shortest path to t, so only who moves changes."""
+    if not sel or ctx.symmetry != "reflection" or algorithm_class(ctx.R) != "I3":
+        return sel
+    if not all(ctx.on_axis(v) for v in sel):
+        return sel
+
+    def free(u: Node) -> list[Node]:
+        return [w for w in steps_towards(u, t) if w == t or w not in ctx.occupied]
+
+    pair: set = set()
+    for v in sel:
+        d = manhattan(v, t)
+        steps = free(v)
+        if not steps or t in steps:
+            return sel
+        for w in steps:
+            level = [u for u in ctx.nodes if u not in (v, t) and manhattan(u, t) == d and manhattan(u, w) == 1]
+            if len(level) != 1 or ctx.on_axis(level[0]) or free(level[0]) != [w]:
+                return sel
+            pair.add(level[0])
+    return sorted(pair | {ctx.axis(u) for u in pair})
 
 
 def level_lone_breaker(ctx: Ctx, t: Node, sel: list[Node]) -> list[Node]:
@@ -537,6 +612,109 @@ def multiplicity_on_minmax_node(ctx: Ctx, cls: str, how: str) -> Plan:
 #: selects robots): what a change of that hook can alter (R12, R14, R15)
 FINAL_SELECT_RULES = ["final-I1-asym", "final-I1-sym-line", "final-I1-rot", "final-I2", "final-I3", "final-I4-closest"]
 
+def pending_corner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
+    """Change R28 (the I2 and I3 finalisations, amends R14's corners first and R18's pending
+    partner): in an asymmetric configuration of class I2 or I3, if exactly one robot off the
+    paragraph's selection may be the pending corner of a half-moved corner pair
+    (:func:`half_moved_corner`: the finalisation sent a pair of corners of a box centred at t,
+    one has left its corner, the other may still be on its way) and a robot of the selection
+    would step (its first choice) onto that corner's way to t (a node other than t on a shortest
+    path from its restoring step to t), the corner goes instead, whatever its distance to t,
+    by its restoring step (:func:`restoring_step_first`); otherwise the choice of R5-R24
+    (:func:`free_step_final`).  R14 moves corners before robots closer to t, so the pending one
+    of the pair is farther than the paragraph's closest robots and R12/R13/R18's pending-partner
+    rules (no farther than the closest) do not see it.  Not in I1: there the same test fires on
+    corners that face a corner no robot ever stood on (specs/repairs.md, R28, version 3)."""
+    sel = middle_robot_final(ctx, t, pool, rank)
+    if ctx.opts["repairs"] < 28 or ctx.symmetry != "asymmetric" or algorithm_class(ctx.R) == "I1":
+        return sel
+    corners = [v for v in ctx.nodes if v not in sel and half_moved_corner(ctx, v, t)]
+    if len(corners) != 1:
+        return sel
+    (v,) = corners
+    # only if a robot of the paragraph's selection would step onto the corner's way to t: a node
+    # (t excepted) on a shortest path from the corner's restoring step to t
+    way = {x for w in restoring_corner_steps(ctx, v, t) for x in _between(w, t)}
+    way.discard(t)
+    for s in sel:
+        groups = ranked_steps(ctx, s, t, "none")
+        if groups and any(x in way for x in groups[0]):
+            return corners
+    return sel
+
+
+def _between(a: Node, b: Node) -> set:
+    """The nodes on a shortest path from a to b (the box they span), a and b included."""
+    (x0, x1), (y0, y1) = sorted((a[0], b[0])), sorted((a[1], b[1]))
+    return {(x, y) for x in range(x0, x1 + 1) for y in range(y0, y1 + 1)}
+
+
+def half_moved_corner(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Whether v stands on a corner t + (a, b) (a, b != 0, |a| != |b|) of a box centred at t and a symmetry
+    through t (a reflection in the vertical, horizontal or a diagonal line through t, or the
+    half-turn about t) maps v onto another corner u of that box, u is free, the other two corners
+    hold robots, one of v's free steps towards t, w (not fixed by the symmetry), makes the
+    robots' nodes, v on w, symmetric, and the finalisation would send v and u from the state
+    with the robot on the image of w back on u (:func:`sent_as_corner_pair`): v's partner of a
+    corner pair has left u for the image of w, and v may still be pending onto w."""
+    return bool(restoring_corner_steps(ctx, v, t))
+
+
+def restoring_corner_steps(ctx: Ctx, v: Node, t: Node) -> set:
+    """The steps w of :func:`half_moved_corner` (empty if v is not such a corner)."""
+    out: set = set()
+    if v == t:
+        return out
+    a, b = v[0] - t[0], v[1] - t[1]
+    if a == 0 or b == 0 or abs(a) == abs(b):
+        # a corner of a square box lies on a diagonal through t: restoring its pair would give
+        # the configuration both diagonals and the half-turn (R11/R14's square orbits)
+        return out
+    box = {(t[0] + sa * a, t[1] + sb * b) for sa in (1, -1) for sb in (1, -1)}
+    tx, ty = t
+    maps = reflections_through(t) + (lambda x, y: (2 * tx - x, 2 * ty - y),)
+    rest = set(ctx.nodes) - {v}
+    for f in maps:
+        u = f(*v)
+        if u == v or u not in box or u in ctx.occupied:
+            continue
+        if not (box - {u, v}) <= ctx.occupied:
+            continue
+        for w in steps_towards(v, t):
+            if w == t or w in ctx.occupied or f(*w) == w:
+                continue
+            after = rest | {w}
+            if all(f(*x) in after for x in after) and sent_as_corner_pair(ctx, v, u, f(*w), t):
+                out.add(w)
+    return out
+
+
+def restoring_step_first(ctx: Ctx, v: Node, w: Node, t: Node):
+    """Change R28, the step (amends R10/R13's step rule in the state of
+    :func:`pending_corner_first`): in an asymmetric I2 or I3 finalisation state, a half-moved
+    corner v takes the step that restores the symmetry (:func:`restoring_corner_steps`) before
+    the other; otherwise R10/R13's key (:func:`contested_step`)."""
+    key = contested_step(ctx, v, w, t)
+    if (ctx.opts["repairs"] < 28 or ctx.symmetry != "asymmetric" or not ctx.R.has_multiplicity()
+            or t not in ctx.occupied or ctx.R.lam(t) < 2 or algorithm_class(ctx.R) == "I1"):
+        return key
+    if w in restoring_corner_steps(ctx, v, t):
+        return (-1, 0)
+    return key
+
+
+def sent_as_corner_pair(ctx: Ctx, v: Node, u: Node, x: Node, t: Node) -> bool:
+    """Whether, with the robot on x back on the corner u (the state before the partner's move,
+    symmetric by construction), the finalisation itself would send the pair v, u, u onto x: the
+    snapshot is then one the model reaches by sending that pair and moving u first (a corner
+    that merely faces a free corner, with no such pair behind it, does not count)."""
+    cells = {y: ctx.R.lam(y) for y in ctx.nodes if y != x}
+    cells[u] = 1
+    plan = plan_configuration(Configuration(cells), ctx.opts, ctx.overrides)
+    movers = plan.movers or {}
+    return plan.rule in FINAL_SELECT_RULES and v in movers and any(x in path for path in movers.get(u, []))
+
+
 def lone_guards_only(ctx: Ctx, m: Node, M) -> list[Node]:
     """Change R20 (I1, rotational symmetry, which robots may move): when no robot off m is
     movable because every guard set's robots are images of each other (a guard is a robot of
@@ -681,6 +859,34 @@ REPAIRS: list[dict] = [
                "pairs), the only robot as far that is next to a free step of the most others (at least two), the "
                "robot between them, goes instead",
      "rules": ["final-I1-asym"]},
+    # R26 and R27 change free_step_final itself, which R25's middle_robot_final (the hook) calls
+    {"id": "R26", "hook": ("final_select", middle_robot_final),
+     "paragraph": "I2 and I3, finalisation: the robots closest to the multiplicity move towards it (amends R18's "
+                  "pending partner, which took R13/R16's lone pending robot)",
+     "change": "in an asymmetric configuration, a robot no farther than the paragraph's closest that alone breaks a "
+               "mirror symmetry through the multiplicity or the half-turn about it (the partner of a pair whose other "
+               "robot has joined it, possibly pending since the pair's Look) goes first, even when a robot as far has "
+               "its step on a shortest path, unless that robot lies on the line of a reflection it breaks",
+     # mirror_restorers returns nobody outside the I2 and I3 classes
+     "rules": ["final-I2", "final-I3"]},
+    {"id": "R27", "hook": ("final_select", middle_robot_final),
+     "paragraph": "I3, finalisation: the robots closest to the multiplicity move towards it (the interior robots "
+                  "of IR first)",
+     "change": "when the paragraph selects only robots on the line of symmetry and each free step of each of them is "
+               "next to exactly one other robot as far from the multiplicity, a robot off the line whose only free "
+               "step it is, that mirror pair goes instead (one of its robots may be pending onto the step)",
+     # a single line of symmetry with I2/I3 robots is class I3
+     "rules": ["final-I3"]},
+    {"id": "R28", "hook": ("final_select", pending_corner_first),
+     "also": [("step_contest", restoring_step_first)],
+     "paragraph": "I2 and I3, finalisation: the robots closest to the multiplicity move towards it (amends R14: the "
+                  "corners of a box centred at it go first, and R18: the pending partner, no farther than the closest)",
+     "change": "in an asymmetric I2/I3 configuration, the one robot that may be the pending corner of a corner pair "
+               "the finalisation sent (its partner has left its corner of a box centred at the multiplicity, not a "
+               "square one, the other two corners still hold robots, its free step restores the symmetry, and the "
+               "state with the partner back is one where the pair is sent) goes, at whatever distance, by that step, "
+               "instead of a selected robot whose step is on its way to the multiplicity",
+     "rules": FINAL_SELECT_RULES},
 ]
 
 DEFAULT_REPAIRS = 25

@@ -24,14 +24,18 @@ from models.gathering_repaired import (
     REPAIRS,
     GatheringRepairedModel,
     blocked,
+    half_moved_corner,
     held_back,
     level_contested,
+    lone_breaker_pending,
+    lone_half_turn_breaker,
     lone_mirror_breaker,
     half_pairs_level,
     lone_pending_robot,
     middle_of_level,
     mirror_blocked,
     mirror_restorers,
+    pair_before_line_robot,
 )
 from models.registry import load_model
 from verifier.cli import main
@@ -746,6 +750,143 @@ def test_r25_keeps_the_paragraphs_choice_otherwise():
     ctx = Ctx(Configuration(cells), dict(after.options))
     assert middle_of_level(ctx, (2, 2), [(2, 4), (3, 3), (4, 2)]) == (3, 3)
     assert not half_pairs_level(ctx, (2, 2), 2)
+def test_r26_the_lone_breaker_goes_first_though_a_robot_as_far_shares_its_step():
+    """R26 in the two states at which R1-R24 lose (I2 finalisation, m = (2,2), asymmetric).
+        ....o        ....o
+        .o...        .o..o      Left (group A; R26's motivating trace): the I3 Case 1 pair
+        ..2..        o.2..      (0,2), (2,0) was sent; (0,2) has joined m, (2,0) may still be
+        o..o.        .....      pending onto (2,1).  It alone breaks x = y, but (3,1), as far,
+        oo...        o.o..      has (2,1) on its shortest path, so R16's lone pending robot
+    excludes it and R1-R24 move the interior robot (0,1), then (1,0) restores x = y and the
+    interior (1,1), with both steps next to the pair, is sent onto (2,1).  R26 moves (2,0).
+    Right (group B): the I4 orbit pair (1,3), (3,1) was sent, (3,1) has joined m; (1,3), which
+    may be pending onto (2,3), alone breaks the half-turn about m (no mirror symmetry, so R18's
+    tests do not see it): R1-R24 move (3,4), R26 moves (1,3)."""
+    left = Configuration({(0, 0): 1, (0, 1): 1, (1, 0): 1, (1, 3): 1, (2, 0): 1, (2, 2): 2, (3, 1): 1, (4, 4): 1})
+    right = Configuration({(0, 0): 1, (0, 2): 1, (1, 0): 1, (1, 3): 1, (2, 2): 2, (3, 4): 1, (4, 2): 1, (4, 4): 1})
+    before, after = GatheringRepairedModel({"repairs": 25}), GatheringRepairedModel({"repairs": 26})
+    for R, old, new, lone in ((left, {(0, 1): [[(0, 2)], [(1, 1)]]}, {(2, 0): [[(2, 1)]]}, (2, 0)),
+                              (right, {(3, 4): [[(2, 4)], [(3, 3)]]}, {(1, 3): [[(2, 3)], [(1, 2)]]}, (1, 3))):
+        p, q = before.plan(R), after.plan(R)
+        assert p.rule == q.rule == "final-I2"
+        assert (p.movers, q.movers) == (old, new)
+        ctx = Ctx(R, dict(after.options))
+        assert ctx.symmetry == "asymmetric" and not lone_pending_robot(ctx, lone, (2, 2))
+        assert [v for v in ctx.nodes if lone_breaker_pending(ctx, v, (2, 2))] == [lone]
+    ctx = Ctx(left, dict(after.options))
+    assert lone_mirror_breaker(ctx, (2, 0), (2, 2)) and not lone_half_turn_breaker(ctx, (2, 0), (2, 2))
+    ctx = Ctx(right, dict(after.options))
+    assert lone_half_turn_breaker(ctx, (1, 3), (2, 2)) and not lone_mirror_breaker(ctx, (1, 3), (2, 2))
+
+
+def test_r26_keeps_the_paragraphs_choice_in_a_symmetric_configuration():
+    """R26 needs an asymmetric configuration: in `0,0 0,2 2,0 m 2,4 3,1 4,2 4,4` (I3, line
+    x + y = 4) (3,1) alone breaks x = y and the half-turn, but it is on the configuration's own
+    line, and sending it (a first version without the condition) broke two I1 configurations
+    of the seeded 5x5 samples (`0,0 0,1 0,3 1,0 1,4 2,1 3,0 4,3 4,4`: the pair (0,2), (2,4) is
+    the paragraph's, one of them pending)."""
+    R = Configuration({(0, 0): 1, (0, 2): 1, (2, 0): 1, (2, 2): 2, (2, 4): 1, (3, 1): 1, (4, 2): 1, (4, 4): 1})
+    before, after = GatheringRepairedModel({"repairs": 25}), GatheringRepairedModel({"repairs": 26})
+    ctx = Ctx(R, dict(after.options))
+    assert ctx.symmetry == "reflection"
+    assert lone_mirror_breaker(ctx, (3, 1), (2, 2)) and lone_half_turn_breaker(ctx, (3, 1), (2, 2))
+    assert not lone_breaker_pending(ctx, (3, 1), (2, 2))
+    p, q = before.plan(R), after.plan(R)
+    assert (p.rule, p.movers) == (q.rule, q.movers) == ("final-I3", {(0, 2): [[(1, 2)]], (2, 4): [[(2, 3)]]})
+
+
+def test_r26_not_when_a_rival_on_the_line_of_the_broken_reflection_shares_the_step():
+    """R26's exception: in `0,2 0,4 1,1 m 3,4 4,0 4,3` (I2, m = (2,2) holding three robots)
+    (0,2) alone breaks x = y (and x + y = 4), but (1,1), as far from m and on the line x = y,
+    has (0,2)'s step (1,2) on its path; in the trace of `0,0 0,3 0,4 1,0 2,0 3,0 4,0 4,3 4,4`
+    (1,1) looked while (0,2) was still on (0,1) and is pending onto (1,2).  The paragraph's
+    choice stands."""
+    R = Configuration({(0, 2): 1, (0, 4): 1, (1, 1): 1, (2, 2): 3, (3, 4): 1, (4, 0): 1, (4, 3): 1})
+    before, after = GatheringRepairedModel({"repairs": 25}), GatheringRepairedModel({"repairs": 26})
+    ctx = Ctx(R, dict(after.options))
+    assert ctx.symmetry == "asymmetric" and lone_mirror_breaker(ctx, (0, 2), (2, 2))
+    assert not lone_breaker_pending(ctx, (0, 2), (2, 2))
+    p, q = before.plan(R), after.plan(R)
+    assert (p.rule, p.movers) == (q.rule, q.movers) == ("final-I2", {(3, 4): [[(2, 4)], [(3, 3)]]})
+
+
+def test_r27_the_pair_goes_instead_of_the_line_robot_between_it():
+    """R27 in the state at which R1-R26 lose on its motivating configuration (I3, line x = y,
+    m = (2,2) holding four robots):
+        ....o
+        .....       the paragraph's robot is the line robot (1,1); its steps (1,2), (2,1) are
+        o.4..       each next to one robot as far from m, (0,2) and (2,0), whose only step it is.
+        .o...       In the trace (0,2) has been pending onto (1,2) since the I4 Look that sent
+        o.o..       the orbit (0,2), (2,0), (2,4), (4,2); the symmetric snapshot cannot say
+    which of the pair it is.  R27 moves the pair.  Not where a step of the line robot is next to
+    a second robot as far: the 10-robot `0,0 0,2 1,1x2 1,3 2,0 2,2 2,3 3,1 3,2` (m = (1,1); (1,2)
+    is next to (0,2) and (1,3)), where moving the pair (a first version without that condition)
+    broke six configurations of the 10-robot 4x4 box."""
+    before, after = GatheringRepairedModel({"repairs": 26}), GatheringRepairedModel({"repairs": 27})
+    R = Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 1, (2, 0): 1, (2, 2): 4, (4, 4): 1})
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I3"
+    assert p.movers == {(1, 1): [[(1, 2), (2, 1)]]}
+    assert q.movers == {(0, 2): [[(1, 2)]], (2, 0): [[(2, 1)]]}
+    ctx = Ctx(R, dict(after.options))
+    assert pair_before_line_robot(ctx, (2, 2), [(1, 1)]) == [(0, 2), (2, 0)]
+    assert pair_before_line_robot(ctx, (2, 2), [(0, 2), (2, 0)]) == [(0, 2), (2, 0)]
+    S = Configuration({(0, 0): 1, (0, 2): 1, (1, 1): 2, (1, 3): 1, (2, 0): 1, (2, 2): 1, (2, 3): 1, (3, 1): 1, (3, 2): 1})
+    p, q = before.plan(S), after.plan(S)
+    assert (p.rule, p.movers) == (q.rule, q.movers) == ("final-I3", {(2, 2): [[(1, 2), (2, 1)]]})
+def test_r28_the_pending_corner_of_a_half_moved_pair_goes_first():
+    """R28 in its motivating state (the Look at which R1-R24 lose).  I2, asymmetric, m = (2,2):
+        o.o.o
+        .o...       R14 sent the corner pair (1,0), (1,4) of the box m + (+-1, +-2) from the
+        ..2.o       state symmetric in y = 2; (1,4) has reached (2,4), (1,0) is still pending
+        .o...       onto (2,0).  R1-R24: the closest robot (1,1), 2 from m, steps onto (2,1)
+        o.o.o       (or (1,2)); once (1,0) is on (2,0) its only step is (2,1).  (1,0) is 3
+    from m, farther than R18's restorers may be.  R28: (1,0) stands on a corner whose mirror
+    corner (1,4) is free, the other two corners (3,0), (3,4) hold robots, and its step (2,0)
+    restores the symmetry in y = 2, and with (2,4)'s robot back on (1,4) the finalisation sends
+    the pair (1,0), (1,4): it goes, by that step.  The same state with (3,2) still out (R1-R24:
+    (3,2) onto m, which does not cross the corner's way: R1-R24's choice is kept), and the
+    losing state of ``0,0 0,4 1,0 1,3 1,4 2,0 3,0 3,1 3,3 3,4 4,2`` ((1,4) has reached (1,3),
+    (1,0) is pending onto (1,1), R1-R24 send (3,1) onto (2,1)) too."""
+    before, after = GatheringRepairedModel({"repairs": 27}), GatheringRepairedModel({"repairs": 28})
+    m = (2, 2)
+    cases = [("0,0 0,4 1,0 1,1 1,3 2,4 3,0 3,4 4,2", "final-I2", (1, 0), (2, 0), {(1, 1): [[(2, 1)], [(1, 2)]]}),
+             ("0,0 0,4 1,0 1,3 3,0 3,1 3,3 3,4 4,2", "final-I2", (1, 0), (1, 1), {(3, 1): [[(2, 1)], [(3, 2)]]})]
+    for text, rule, corner, step, old in cases:
+        R = Configuration({**{v: 1 for v in C(text).nodes}, m: 2})
+        p, q = before.plan(R), after.plan(R)
+        assert p.rule == q.rule == rule
+        assert p.movers == old
+        if old == {(3, 2): [[(2, 2)]]}:
+            assert q.movers == old  # the step onto m crosses nobody's way
+            continue
+        assert list(q.movers) == [corner] and q.movers[corner][0] == [step]
+        ctx = Ctx(R, dict(after.options))
+        ctx.overrides = dict(after.OVERRIDES)
+        assert [v for v in ctx.nodes if half_moved_corner(ctx, v, m)] == [corner]
+
+
+def test_r28_keeps_the_paragraphs_choice_otherwise():
+    """R28 changes nothing (a) in the symmetric state before the pair moves (the motivating
+    state with (1,4) still on its corner: R14's pair (1,0), (1,4) goes, as under R1-R24), (b)
+    when the other two corners are not both held (the first state of the test above with (3,0)
+    on (3,1): no box is left), and (c) at a corner of a square box: the state of the 12-robot
+    ``0,0 0,1 0,3 1,0 1,1 1,4 3,0 3,1 3,4 4,0 4,3 4,4`` (m = (2,2)) in which (4,0) faces the free
+    corner (0,4) of the 5x5 box, (1,4) would restore the diagonal x = y, and R1-R24 send (3,0);
+    no robot ever stood on (0,4) there, and moving (4,0) broke that configuration; and (d) in
+    the I1 classes: the half-turn state of ``0,0 1,0 1,2 1,3 1,4 2,2 3,0 3,1 3,4 4,4`` ((1,0)
+    has reached (1,1), (3,4) is pending onto (3,3)), where the same test fires but, in other
+    I1 configurations, on robots that never had a partner (specs/repairs.md, R28)."""
+    before, after = GatheringRepairedModel({"repairs": 27}), GatheringRepairedModel({"repairs": 28})
+    m = (2, 2)
+    for text in ("0,0 0,4 1,0 1,1 1,3 1,4 3,0 3,2 3,4 4,2", "0,0 0,4 1,0 1,1 1,3 2,4 3,1 3,4 4,2",
+                 "0,0 0,1 0,3 1,0 1,4 3,0 3,4 4,0 4,3 4,4", "0,0 1,1 1,3 1,4 3,0 3,1 3,4 4,4"):
+        R = Configuration({**{v: 1 for v in C(text).nodes}, m: 2})
+        p, q = before.plan(R), after.plan(R)
+        assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
+        ctx = Ctx(R, dict(after.options))
+        ctx.overrides = dict(after.OVERRIDES)
+        assert not any(half_moved_corner(ctx, v, m) for v in ctx.nodes) or text == "0,0 1,1 1,3 1,4 3,0 3,1 3,4 4,4"
 
 
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
@@ -779,6 +920,9 @@ MOTIVATING = {
     23: "0,0 1,0 1,1 2,0 2,2 3,1 3,2 3,3 4,2",
     24: "0,0 1,1 1,3 2,0 2,1 2,4 3,1 3,3 4,4",
     25: "0,2 1,0 1,1 2,0 2,2 2,4 3,3 4,2 4,3",
+    26: "0,0 0,1 0,2 1,0 1,3 2,0 2,2 3,1 4,4",
+    27: "0,0 0,2 1,1 2,0 2,1 2,4 3,3 4,2 4,4",
+    28: "0,0 0,4 1,0 1,1 1,3 1,4 2,1 2,2 3,0 3,2 3,4 4,2",
 }
 
 
@@ -788,7 +932,9 @@ EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MO
             14: [MOTIVATING[14]], 15: [MOTIVATING[15]], 16: [MOTIVATING[16]], 17: [MOTIVATING[17]],
             18: [MOTIVATING[18]], 19: [MOTIVATING[19]], 20: [MOTIVATING[20]], 21: [MOTIVATING[21]],
             22: [MOTIVATING[22]], 23: [MOTIVATING[23]], 24: [MOTIVATING[24]],
-            25: [MOTIVATING[25]]}
+            25: [MOTIVATING[25]],
+            26: [MOTIVATING[26], "0,0 0,2 1,0 1,3 2,1 3,1 3,4 4,2 4,4"], 27: [MOTIVATING[27]],
+            28: [MOTIVATING[28]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
