@@ -889,7 +889,7 @@ REPAIRS: list[dict] = [
      "rules": FINAL_SELECT_RULES},
 ]
 
-DEFAULT_REPAIRS = 25
+DEFAULT_REPAIRS = 28
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""
