@@ -117,6 +117,31 @@ def test_an_interrupt_in_a_destructor_is_remembered_not_printed(monkeypatch, cap
         interrupts.reset()
 
 
+def test_after_the_report_a_further_sigint_is_ignored(capsys):
+    """Once the command line has reported an interrupt it ignores SIGINT while it exits: a
+    second Ctrl-C (or one z3 hands back to Python) raised in a destructor during shutdown was
+    once printed after the one-line report (CI)."""
+    import signal
+
+    from verifier.cli import _interrupted
+
+    before = signal.getsignal(signal.SIGINT)
+    try:
+        interrupts.install()
+        assert signal.getsignal(signal.SIGINT) is interrupts._handler
+        with pytest.raises(SystemExit) as exit_:
+            _interrupted(KeyboardInterrupt())
+        assert exit_.value.code == interrupts.EXIT_STATUS
+        assert capsys.readouterr().err == "Interrupted (Ctrl-C): nothing was written.\n"
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+        signal.raise_signal(signal.SIGINT)  # ignored: no KeyboardInterrupt
+    finally:
+        signal.signal(signal.SIGINT, before)
+        import sys
+        sys.unraisablehook = sys.__unraisablehook__
+        interrupts.reset()
+
+
 def test_shrinking_cut_short_keeps_the_counterexample(monkeypatch):
     """Every query after the first ends at the time cap: the first counterexample is kept,
     re-checked, and marked not proven minimal (stopped by the time cap)."""

@@ -61,6 +61,17 @@ def install() -> None:
         sys.unraisablehook = _unraisable
 
 
+def ignore_from_now() -> None:
+    """The interrupt has been reported and the process is exiting: ignore any further SIGINT
+    (a second Ctrl-C, or a signal z3 hands back to Python once its own handler is removed),
+    which would otherwise raise KeyboardInterrupt at the next bytecode, possibly in a
+    destructor run while the interpreter shuts down, when the hook of :func:`install` may be
+    gone and Python prints "Exception ignored in ..." (seen once in CI after the one-line
+    report).  Only the main thread can change the handler; elsewhere this does nothing."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def raise_now() -> None:
     """An interrupt reached us in another form (z3's "interrupted from keyboard"): remember it
     and raise KeyboardInterrupt."""

@@ -48,6 +48,7 @@ class OneLineErrors(click.Group):
 
 def _interrupted(exc: KeyboardInterrupt) -> None:
     """Ctrl-C: one line saying what was kept, exit status 130 (never a verdict)."""
+    interrupts.ignore_from_now()
     msg = getattr(exc, "message", "") or "nothing was written"
     click.echo(f"Interrupted (Ctrl-C): {msg}.", err=True)
     sys.exit(interrupts.EXIT_STATUS)
