@@ -26,7 +26,7 @@ from __future__ import annotations
 from verifier.paper.classes import algorithm_class
 from verifier.paper.configuration import Configuration
 from verifier.paper.definitions import central_nodes, minmax_graph, weber_nodes
-from verifier.paper.grid import Node, manhattan, neighbours
+from verifier.paper.grid import Node, bounding_box, box_nodes, manhattan, neighbours
 
 from .gathering import OPTIONS as PAPER_OPTIONS
 from .gathering import RULES as PAPER_RULES
@@ -315,9 +315,15 @@ def lone_half_turn_breaker(ctx: Ctx, v: Node, t: Node) -> bool:
     return image != v and image not in rest and all((2 * t[0] - x, 2 * t[1] - y) in rest for x, y in rest)
 
 
+def free_steps(ctx: Ctx, v: Node, t: Node) -> list[Node]:
+    """The steps of v towards t (Definition 3's neighbours on a shortest path) that land on t or
+    on a free node: the steps the finalisation's changes (R5, R15, R25, R27) call free."""
+    return [w for w in steps_towards(v, t) if w == t or w not in ctx.occupied]
+
+
 def blocked(ctx: Ctx, v: Node, t: Node) -> bool:
     """Whether every step of v towards t lands on a robot other than on t."""
-    return not any(w == t or w not in ctx.occupied for w in steps_towards(v, t))
+    return not free_steps(ctx, v, t)
 
 
 def mirror_blocked(ctx: Ctx, v: Node, t: Node) -> bool:
@@ -403,18 +409,15 @@ def pair_before_line_robot(ctx: Ctx, t: Node, sel: list[Node]) -> list[Node]:
     if not all(ctx.on_axis(v) for v in sel):
         return sel
 
-    def free(u: Node) -> list[Node]:
-        return [w for w in steps_towards(u, t) if w == t or w not in ctx.occupied]
-
     pair: set = set()
     for v in sel:
         d = manhattan(v, t)
-        steps = free(v)
+        steps = free_steps(ctx, v, t)
         if not steps or t in steps:
             return sel
         for w in steps:
             level = [u for u in ctx.nodes if u not in (v, t) and manhattan(u, t) == d and manhattan(u, w) == 1]
-            if len(level) != 1 or ctx.on_axis(level[0]) or free(level[0]) != [w]:
+            if len(level) != 1 or ctx.on_axis(level[0]) or free_steps(ctx, level[0], t) != [w]:
                 return sel
             pair.add(level[0])
     return sorted(pair | {ctx.axis(u) for u in pair})
@@ -488,9 +491,8 @@ def half_pairs_level(ctx: Ctx, t: Node, d: int) -> bool:
 def middle_of_level(ctx: Ctx, t: Node, level: list[Node]) -> Node | None:
     """Change R25: the robot of ``level`` next to a free step (towards t) of the most other robots
     of ``level``, if that number is at least two and one robot alone has it; else None."""
-    def free(u):
-        return [w for w in steps_towards(u, t) if w == t or w not in ctx.occupied]
-    score = {v: sum(1 for u in level if u != v and any(manhattan(v, w) == 1 for w in free(u))) for v in level}
+    score = {v: sum(1 for u in level if u != v and any(manhattan(v, w) == 1 for w in free_steps(ctx, u, t)))
+             for v in level}
     best = max(score.values(), default=0)
     top = [v for v in level if score[v] == best]
     return top[0] if best >= 2 and len(top) == 1 else None
@@ -502,7 +504,7 @@ def level_contested(ctx: Ctx, v: Node, t: Node) -> bool:
     on this look or on an earlier one.  A robot with a step onto t, or with no free step at
     all (:func:`blocked`, ordered by R5), is not level-contested."""
     d = manhattan(v, t)
-    free = [w for w in steps_towards(v, t) if w == t or w not in ctx.occupied]
+    free = free_steps(ctx, v, t)
     if not free or t in free:
         return False
     return all(any(u != v and u != t and manhattan(u, t) == d and manhattan(u, w) == 1 for u in ctx.nodes)
@@ -634,19 +636,13 @@ def pending_corner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node
     (v,) = corners
     # only if a robot of the paragraph's selection would step onto the corner's way to t: a node
     # (t excepted) on a shortest path from the corner's restoring step to t
-    way = {x for w in restoring_corner_steps(ctx, v, t) for x in _between(w, t)}
+    way = {x for w in restoring_corner_steps(ctx, v, t) for x in box_nodes(*bounding_box((w, t)))}
     way.discard(t)
     for s in sel:
         groups = ranked_steps(ctx, s, t, "none")
         if groups and any(x in way for x in groups[0]):
             return corners
     return sel
-
-
-def _between(a: Node, b: Node) -> set:
-    """The nodes on a shortest path from a to b (the box they span), a and b included."""
-    (x0, x1), (y0, y1) = sorted((a[0], b[0])), sorted((a[1], b[1]))
-    return {(x, y) for x in range(x0, x1 + 1) for y in range(y0, y1 + 1)}
 
 
 def half_moved_corner(ctx: Ctx, v: Node, t: Node) -> bool:

@@ -19,6 +19,7 @@ from verifier.paper.frozen import (
     explore_frozen_axis,
     fixing_involutions,
     frozen_axis_certificate,
+    frozen_axis_certificate_found,
     invariant_successors,
 )
 from verifier.paper.impossibility import minmax_certificates
@@ -144,3 +145,17 @@ def test_node_fixing_minmax_certificates_are_frozen_certificates():
             res = frozen_axis_certificate(R)
             assert res is not None and res.fixed_robots == ()
     assert seen == 6  # counted when the test was written (deterministic enumeration)
+
+
+def test_found_says_none_where_the_certificate_cannot_answer():
+    """frozen_axis_certificate_found: the certificate where it answers, None where the
+    exploration is stopped by its bound (frozen_axis_certificate raises there) or the
+    configuration has a multiplicity."""
+    R = parse_config(F1_SHAPE)
+    assert frozen_axis_certificate_found(R).describe() == frozen_axis_certificate(R).describe()
+    assert frozen_axis_certificate_found(parse_config(F1_FREE)) is None
+    with pytest.raises(ValueError):
+        frozen_axis_certificate(R, max_states=1)
+    assert frozen_axis_certificate_found(R, max_states=1) is None
+    assert frozen_axis_certificate_found(parse_config(F1_SHAPE + " 4,2")) is None
+

@@ -39,7 +39,7 @@ from contextlib import contextmanager
 from typing import Iterable
 
 from ..paper.configuration import Configuration, parse_config
-from ..paper.frozen import frozen_axis_certificate
+from ..paper.frozen import frozen_axis_certificate_found
 from ..paper.impossibility import partitive_certificates
 from ..paper.symmetry import automorphisms, canonical_form
 from .engine import StateProperty
@@ -201,7 +201,7 @@ def mechanism(line: dict, traces: list[dict], ungatherable: dict | None = None) 
         # that multiplicity becomes unavoidable for every algorithm (the other failing records
         # have the turning point of their trace into an ungatherable state, when they reach one)
         out["multiplicity_turning_point"] = losing_look(mult, budget, multiplicity_on_target=True)
-    frozen = frozen_axis_certificate(parse_config(line["config"]))
+    frozen = frozen_axis_certificate_found(parse_config(line["config"]))
     if frozen is not None:
         out["frozen_axis"] = frozen.describe()
     out["label"] = label(out)

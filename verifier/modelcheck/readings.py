@@ -444,18 +444,14 @@ def certificate_category(R) -> str:
     "no certificate", which the exploration did not refute: none of the committed sweeps has
     such a line)."""
     from ..paper.classes import in_U_literal
-    from ..paper.frozen import frozen_axis_certificate
+    from ..paper.frozen import frozen_axis_certificate_found
     from ..paper.impossibility import ungatherable
 
     u = ungatherable(R)
     if u["partitive"] or u["minmax"]:
         return IN_U if in_U_literal(R) else UNGATHERABLE
-    if not R.has_multiplicity():
-        try:
-            if frozen_axis_certificate(R) is not None:
-                return FROZEN_AXIS
-        except ValueError:  # the exploration reached its state bound: no certificate found
-            pass
+    if frozen_axis_certificate_found(R) is not None:
+        return FROZEN_AXIS
     return ALGORITHM_FLAW
 
 

@@ -200,3 +200,16 @@ def frozen_axis_certificate(R: Configuration, max_states: int = 200_000) -> Froz
         if res.certified:
             return res
     return None
+
+
+def frozen_axis_certificate_found(R: Configuration, max_states: int = 200_000) -> FrozenAxis | None:
+    """:func:`frozen_axis_certificate` where a stopped exploration must not stop the caller:
+    None also when R has a multiplicity (the certificate is for initial configurations) or
+    when ``max_states`` invariant states do not suffice -- "no certificate found", which a
+    verdict must not read as "none exists" (the sweep categories and failure records say so)."""
+    if R.has_multiplicity():
+        return None
+    try:
+        return frozen_axis_certificate(R, max_states)
+    except ValueError:  # the exploration reached its state bound
+        return None

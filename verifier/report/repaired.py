@@ -203,12 +203,12 @@ def frozen_lines(lines: list[dict]) -> list[str]:
     (:func:`verifier.paper.frozen.frozen_axis_certificate`): no algorithm gathers them on a
     min-max node within k with multiplicities only where it gathers, so no change of the rules
     makes them pass gathering, optimality and the multiplicity property together."""
-    from ..paper.frozen import frozen_axis_certificate
+    from ..paper.frozen import frozen_axis_certificate_found
 
     found = []
     for ln in lines:
         if ln["verdict"] == "violation":
-            res = frozen_axis_certificate(parse_config(ln["config"]))
+            res = frozen_axis_certificate_found(parse_config(ln["config"]))
             if res is not None:
                 found.append((ln["config"], res))
     if not found:
