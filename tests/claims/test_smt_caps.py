@@ -142,6 +142,55 @@ def test_after_the_report_a_further_sigint_is_ignored(capsys):
         interrupts.reset()
 
 
+def test_an_interrupt_wrapped_by_ctypes_is_the_interrupt(monkeypatch, capsys):
+    """z3 calls C through ctypes; a SIGINT landing in an argument's conversion comes out as
+    ``ctypes.ArgumentError: argument 2: KeyboardInterrupt`` (reproduced under load): in a
+    destructor it is silenced once the signal was seen, and out of a command it is reported as
+    the interrupt, exit 130, one line."""
+    import ctypes
+    import gc
+    import sys
+
+    import click
+    from click.testing import CliRunner
+
+    from verifier.cli import OneLineErrors
+
+    class Raises:
+        def __del__(self):
+            raise ctypes.ArgumentError("argument 2: KeyboardInterrupt: ")
+
+    monkeypatch.setattr(sys, "unraisablehook", interrupts._unraisable)
+    interrupts.reset()
+    try:
+        Raises()
+        gc.collect()
+        assert "ArgumentError" in capsys.readouterr().err  # no SIGINT seen: printed as Python does
+        interrupts._seen.set()
+        Raises()
+        gc.collect()
+        assert capsys.readouterr().err == ""
+
+        @click.group(cls=OneLineErrors)
+        def grp():
+            pass
+
+        @grp.command()
+        def boom():
+            raise ctypes.ArgumentError("argument 2: KeyboardInterrupt: ")
+
+        monkeypatch.setattr(interrupts, "install", lambda: None)
+        monkeypatch.setattr(interrupts, "ignore_from_now", lambda: None)
+        res = CliRunner().invoke(grp, ["boom"])
+        assert res.exit_code == interrupts.EXIT_STATUS
+        assert res.output.strip().splitlines() == ["Interrupted (Ctrl-C): nothing was written."]
+        interrupts.reset()
+        res = CliRunner().invoke(grp, ["boom"])  # no SIGINT seen: the error stays an error
+        assert res.exit_code == 1 and isinstance(res.exception, ctypes.ArgumentError)
+    finally:
+        interrupts.reset()
+
+
 def test_shrinking_cut_short_keeps_the_counterexample(monkeypatch):
     """Every query after the first ends at the time cap: the first counterexample is kept,
     re-checked, and marked not proven minimal (stopped by the time cap)."""

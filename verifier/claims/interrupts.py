@@ -49,6 +49,11 @@ def _unraisable(info) -> None:
     if isinstance(info.exc_value, KeyboardInterrupt):
         _seen.set()
         return
+    if _seen.is_set():
+        # the interrupt was raised inside a ctypes call's argument conversion, which wraps it
+        # as ``ctypes.ArgumentError: argument 2: KeyboardInterrupt`` (seen in CI, in z3's
+        # Z3_dec_ref): it is the remembered interrupt, not an error of its own
+        return
     sys.__unraisablehook__(info)
 
 

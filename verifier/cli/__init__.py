@@ -41,6 +41,13 @@ class OneLineErrors(click.Group):
                 _interrupted(exc.__cause__)
             click.echo("Aborted!", err=True)
             sys.exit(1)
+        except Exception:
+            # a KeyboardInterrupt raised inside a ctypes call's argument conversion (z3) comes out
+            # as ``ctypes.ArgumentError: ... KeyboardInterrupt``; once a SIGINT was seen, any
+            # error is its consequence, reported as the interrupt (never a verdict)
+            if interrupts.seen():
+                _interrupted(KeyboardInterrupt())
+            raise
         if isinstance(rv, int):  # --help / --version end with click's Exit code
             sys.exit(rv)
         return rv
