@@ -134,7 +134,7 @@ SMALL = [
 
 
 @pytest.mark.parametrize("pairs,m,budget", SMALL)
-@pytest.mark.parametrize("scheduler", ["ssync", "async", "fsync", "centralized"])
+@pytest.mark.parametrize("scheduler", ["ssync", "async", "fsync", "centralized", "pairs"])
 def test_solver_agrees_with_the_lazy_search(pairs, m, budget, scheduler):
     q = q_of(pairs, m, budget, scheduler)
     res, strategy = eg.search_lazy(q)
@@ -142,6 +142,27 @@ def test_solver_agrees_with_the_lazy_search(pairs, m, budget, scheduler):
     assert eg.decide(q, engine=False).answer == res
     if res == "yes":
         assert eg.recheck(q, strategy).ok if scheduler != "async" else eg.recheck_async(q, strategy).ok
+
+
+@pytest.mark.parametrize("pairs,m,budget", SMALL + [("0,0 2,0 0,2 2,2", (1, 1), None), ("0,0 0,2 2,0 1,1", (1, 1), 3)])
+def test_the_pairs_adversary_is_a_sub_adversary_of_ssync(pairs, m, budget):
+    # one or two robots a round are SSYNC rounds: a strategy that beats SSYNC beats pairs,
+    # and a pairs "no" is an SSYNC "no"
+    ss = eg.decide(q_of(pairs, m, budget, "ssync"), engine=False).answer
+    pa = eg.decide(q_of(pairs, m, budget, "pairs"), engine=False).answer
+    assert ss != "unknown" and pa != "unknown"
+    assert not (ss == "yes" and pa == "no")
+
+
+def test_the_pairs_adversary_loses_the_square_end_state_but_wins_its_start_with_the_demand():
+    # at the end state two corners moving together are not enough (SSYNC needs more at once);
+    # from C(0), with every multiplicity on m demanded, two at a time already defeat every
+    # algorithm: the square (finding F7) has no algorithm that keeps every property
+    assert eg.decide(eg.named_question("square-end", "pairs")).answer == "yes"
+    square = parse_config("0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2")
+    strict = eg.Question.of(square, (1, 1), 2, None, "pairs", multiplicity_on_target=True)
+    assert eg.decide(strict).answer == "no"
+    assert eg.decide(eg.Question.of(square, (1, 1), 2, None, "ssync", multiplicity_on_target=True)).answer == "no"
 
 
 def test_lazy_search_on_the_square_end_state():

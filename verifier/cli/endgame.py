@@ -38,8 +38,9 @@ def _budget_at(text: str) -> tuple[Node, int]:
               help="Every robot's remaining travel budget (default: its distance to the nearest target, no slack).")
 @click.option("--budget-at", "budget_at", multiple=True, metavar="X,Y=B",
               help="The budget of every robot on node X,Y (overrides --budget); repeatable.")
-@click.option("--scheduler", type=click.Choice(["ssync", "async", "fsync", "centralized"]), default="ssync",
-              show_default=True, help="The adversary (fsync and centralized are sub-schedulers of SSYNC).")
+@click.option("--scheduler", type=click.Choice(["ssync", "async", "fsync", "centralized", "pairs"]), default="ssync",
+              show_default=True, help="The adversary (fsync, centralized and pairs, one or two robots a round, are "
+                                      "sub-schedulers of SSYNC: their 'no' is an SSYNC 'no').")
 @click.option("--max-states", type=click.IntRange(min=1), default=400_000, show_default=True,
               help="States of the game expanded before answering unknown.")
 @click.option("--timeout", type=click.FloatRange(min=0.1), default=900.0, show_default=True,
@@ -118,7 +119,8 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
             click.echo(f"note: the robot on {x},{y} has budget {b} < its distance {d} to the nearest target: "
                        "the answer is no at once", err=True)
             break
-    v = eg.decide(q, max_states=max_states, timeout_s=timeout)
+    progress = None if as_json else (lambda msg: click.echo(f"... {msg}", err=True))
+    v = eg.decide(q, max_states=max_states, timeout_s=timeout, progress=progress)
     if as_json:
         click.echo(json.dumps(v.to_json(), sort_keys=True))
         return
@@ -129,8 +131,11 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
         click.echo("demanded too: no multiplicity off the targets, and never multiplicities on two targets at once")
     click.echo(f"answer: {v.answer.upper()}: {v.reason}")
     click.echo(f"game: {v.states} states, {v.observations} observations, {v.clauses} clauses, {v.seconds:.1f} s")
-    if scheduler in ("ssync", "fsync", "centralized") and v.answer == "no":
-        click.echo("so no algorithm of the class gathers it under ASYNC either (an SSYNC execution is an ASYNC one)")
+    if scheduler in ("ssync",) + eg.SUB_SSYNC and v.answer == "no":
+        sub = "" if scheduler == "ssync" else f", a {scheduler} execution is an SSYNC one,"
+        click.echo(f"so no algorithm of the class gathers it under SSYNC{sub} or ASYNC either (an SSYNC execution is an ASYNC one)")
+    if scheduler in eg.SUB_SSYNC and v.answer == "yes":
+        click.echo(f"(a 'yes' against the {scheduler} adversary says nothing about SSYNC or ASYNC)")
     if v.answer == "yes":
         click.echo(f"re-check: {v.recheck.message} ({v.recheck.states} states)")
         if v.engine:

@@ -45,7 +45,10 @@ whose observation has a non-trivial stabiliser executes any of the images of its
 activated eventually, so a fair execution stops only in a state where every robot's decision
 is "stay": it wins iff that state is gathered on m.  Two sub-schedulers, whose executions are
 SSYNC executions, so that their "no" is stronger and their "yes" weaker: ``fsync`` (every
-robot every round) and ``centralized`` (one robot a round).  SSYNC executions are ASYNC
+robot every round), ``centralized`` (one robot a round) and ``pairs`` (one or two robots a
+round: the smallest adversary that still moves two mirror images together, so its game has
+few transitions per state and its "no" is an SSYNC "no"; a fair ``pairs`` execution stops
+where an SSYNC one does, every robot deciding "stay").  SSYNC executions are ASYNC
 executions (a Look followed at once by its Move), so **"no algorithm under SSYNC" implies "no
 algorithm under ASYNC"; a "yes" under SSYNC says nothing about ASYNC.**
 
@@ -87,7 +90,8 @@ from ..paper.grid import SYMMETRIES, Node, manhattan, translate
 from ..paper.impossibility import admits_certificate
 from ..paper.symmetry import admits_partitive_automorphism, automorphisms
 
-SCHEDULERS = ("ssync", "fsync", "centralized", "async")
+SCHEDULERS = ("ssync", "fsync", "centralized", "pairs", "async")
+SUB_SSYNC = ("fsync", "centralized", "pairs")  # sub-schedulers of SSYNC: their "no" is an SSYNC "no"
 
 CLASS_TEXT = (
     "every algorithm whose robots are oblivious, anonymous, deterministic and disoriented (no common "
@@ -369,6 +373,10 @@ def activations(info: StateInfo, decided: dict, scheduler: str):
             for w in info.dests((r[0], r[1]), decided[key]):
                 yield frozenset([key]), [(r, w)]
         return
+    if scheduler == "pairs":
+        yield from _pair_rounds([(r, c, key, info.dests((r[0], r[1]), decided[key])) for r, key, _ in per
+                                 for c in [info.groups[r]]])
+        return
     for combo in product(*[p[2] for p in per]):
         moved, keys = [], set()
         for (r, key, _), choice in zip(per, combo):
@@ -378,6 +386,22 @@ def activations(info: StateInfo, decided: dict, scheduler: str):
                     keys.add(key)
         if moved:
             yield frozenset(keys), moved
+
+
+def _pair_rounds(movers):
+    """The rounds of the ``pairs`` adversary: one robot, or two (of one node or of two), each
+    stepping to any image of its decision.  ``movers``: (robot, how many robots share it, its
+    key, its destinations).  Yields (keys of the activated robots, [(robot, destination), ...])."""
+    for i, (r, c, key, dests) in enumerate(movers):
+        for w in dests:
+            yield frozenset([key]), [(r, w)]
+        if c >= 2:
+            for w1, w2 in combinations_with_replacement(dests, 2):
+                yield frozenset([key]), [(r, w1), (r, w2)]
+        for r2, _c2, key2, dests2 in movers[i + 1:]:
+            for w1 in dests:
+                for w2 in dests2:
+                    yield frozenset([key, key2]), [(r, w1), (r2, w2)]
 
 
 # ---------------------------------------------------------------------------------------
@@ -420,11 +444,15 @@ class Encoding:
         return "\n".join(lines) + "\n"
 
 
-def encode(q: Question, max_states: int = 200_000) -> Encoding:
+PROGRESS_EVERY = 10_000  # expanded states between two progress reports
+
+
+def encode(q: Question, max_states: int = 200_000, progress=None) -> Encoding:
     """The game from ``q`` as CNF (see the module docstring).  States beyond ``max_states``
-    are not expanded and the encoding is marked incomplete."""
+    are not expanded and the encoding is marked incomplete.  ``progress(msg)``, if given, hears
+    the number of states expanded and found every :data:`PROGRESS_EVERY` expansions."""
     if q.scheduler == "async":
-        return encode_async(q, max_states)
+        return encode_async(q, max_states, progress)
     m0, syms = q.relative_targets(), q.symmetries()
     cache = WeakCache()
     enc = Encoding(q)
@@ -435,8 +463,12 @@ def encode(q: Question, max_states: int = 200_000) -> Encoding:
     if strict and spoils_multiplicity(start, m0):
         enc.clauses.add((-r0,))
     queue = [start]
+    expanded = 0
     while queue:
         s = queue.pop()
+        expanded += 1
+        if progress and expanded % PROGRESS_EVERY == 0:
+            progress(f"{expanded} states expanded, {len(enc.states)} found (bound {max_states})")
         rs = enc.states[s]
         info = StateInfo.of(s, cache)
         keys = info.observations()
@@ -490,6 +522,14 @@ def _choices(keys, feasible: dict, scheduler: str):
     if scheduler == "fsync":
         for combo in product(*[[STAY] + feasible[k] for k in keys]):
             yield dict(zip(keys, combo))
+        return
+    if scheduler == "pairs":  # at most two robots move, so at most two observations decide
+        for i, k in enumerate(keys):
+            for d in feasible[k]:
+                yield {k: d}
+                for k2 in keys[i + 1:]:
+                    for d2 in feasible[k2]:
+                        yield {k: d, k2: d2}
         return
     opts = [[None] + feasible[k] for k in keys]
     for combo in product(*opts):
@@ -547,7 +587,7 @@ def async_successors(state, decide_node):
             yield key, tuple(sorted(rest + ((x, y, b, w[0] - x, w[1] - y),)))
 
 
-def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
+def encode_async(q: Question, max_states: int = 200_000, progress=None) -> Encoding:
     """The ASYNC game as CNF: as :func:`encode`, with Looks and Moves as transitions."""
     m0, syms = q.relative_targets(), q.symmetries()
     cache = WeakCache()
@@ -559,8 +599,12 @@ def encode_async(q: Question, max_states: int = 200_000) -> Encoding:
     if strict and spoils_multiplicity(start, m0):
         enc.clauses.add((-r0,))
     queue = [start]
+    expanded = 0
     while queue:
         s = queue.pop()
+        expanded += 1
+        if progress and expanded % PROGRESS_EVERY == 0:
+            progress(f"{expanded} states expanded, {len(enc.states)} found (bound {max_states})")
         rs = enc.states[s]
         info = StateInfo.of(_positions(s), cache)
         idle = {(x, y) for x, y, _, dx, dy in s if not (dx or dy)}
@@ -761,6 +805,9 @@ def recheck(q: Question, strategy: dict, max_states: int = 500_000) -> Recheck:
                             for ch in combinations_with_replacement((None,) + decided[v], c)])
         if q.scheduler == "centralized":
             rounds = [[(r, w)] for r, c in robots if (r[0], r[1]) in decided for w in decided[(r[0], r[1])]]
+        elif q.scheduler == "pairs":
+            rounds = [moved for _, moved in _pair_rounds([(r, c, None, decided[(r[0], r[1])]) for r, c in robots
+                                                          if (r[0], r[1]) in decided])]
         else:
             rounds = [sum(ch, []) for ch in product(*per)]
         for moved in rounds:
@@ -898,12 +945,15 @@ class Verdict:
         return d
 
 
-def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, engine: bool = True) -> Verdict:
+def decide(q: Question, max_states: int = 200_000, timeout_s: float = 600.0, engine: bool = True,
+           progress=None) -> Verdict:
     """Encode, solve, decode, re-check.  "no" only from UNSAT of a complete encoding;
     "yes" only with a strategy that :func:`recheck` confirms; otherwise "unknown"."""
     t0 = time.perf_counter()
-    enc = encode(q, max_states)
+    enc = encode(q, max_states, progress)
     stats = dict(states=len(enc.states), observations=len(enc.classes), clauses=len(enc.clauses))
+    if progress:
+        progress(f"encoded: {stats['states']} states, {stats['clauses']} clauses; solving")
     if not enc.complete:
         return Verdict(q, "unknown", f"state bound {max_states} reached", seconds=time.perf_counter() - t0, **stats)
     res, true = solve(enc, timeout_s)
@@ -1054,7 +1104,7 @@ ALL = ("ssync", "async", "fsync", "centralized")
 NAMED: tuple[tuple, ...] = (
     ("square-end", "F7's end state: the 3x3 square's five inner robots on m = (1,1), the four corners left; "
      "budgets = distances (robots on m stay)",
-     _robots("1,1 1,1 1,1 1,1 1,1 0,0 0,2 2,0 2,2", _no_slack((1, 1))), (1, 1), ALL),
+     _robots("1,1 1,1 1,1 1,1 1,1 0,0 0,2 2,0 2,2", _no_slack((1, 1))), (1, 1), ALL + ("pairs",)),
     ("square-end-trace", "the same with the budgets of the trace: the centre robot never moved (budget 2), "
      "the four edge robots walked one edge (budget 1)",
      tuple(sorted([(1, 1, 2)] + [(1, 1, 1)] * 4 + [(0, 0, 2), (0, 2, 2), (2, 0, 2), (2, 2, 2)])), (1, 1),
@@ -1072,6 +1122,10 @@ NAMED: tuple[tuple, ...] = (
      tuple(sorted(_M_5X3 + [(1, 0, 3), (3, 2, 3)] + _CORNERS_5X3)), (2, 1), ("ssync",)),
     ("square-c0", "C(0) of the 3x3 square (Theorem 3's counterexample, finding F7): every robot budget k = 2",
      _robots(SQUARE, lambda _i, _v: 2), (1, 1), ("ssync", "fsync", "centralized", "async")),
+    ("square-c0-on-target", "C(0) of the 3x3 square, every robot budget k = 2, and no multiplicity off m: "
+     "the demand the checker's multiplicity property makes of a configuration without a rotation (the "
+     "square has one, so the checker exempts it, as Lemma 27's rotational case allows)",
+     _robots(SQUARE, lambda _i, _v: 2), (1, 1), ("ssync", "pairs"), {"multiplicity_on_target": True}),
     ("frozen-five", f"C(0) = `{FROZEN_FIVE}`, the smallest configuration with a frozen-axis certificate "
      "(verifier/paper/frozen.py): targets both min-max nodes (1,2) and (2,1), every budget k = 3, and no "
      "multiplicity off the targets (never on two at once); the certificate says no",
@@ -1190,14 +1244,19 @@ def render_named(records: list[dict], command: str) -> str:
         "a bound was hit.",
         "",
         "**Schedulers.** `ssync`: any non-empty set of robots each round; `async`: Looks and Moves "
-        "interleaved, a robot moving on an old snapshot; `fsync` and `centralized` (one robot a round): "
-        "sub-schedulers of SSYNC.  Every SSYNC execution is an ASYNC one, and every FSYNC or centralized "
-        "execution an SSYNC one, so a `no` carries over to every larger scheduler "
-        "(centralized/fsync -> ssync -> async) and a `yes` to every smaller one; nothing else follows.",
+        "interleaved, a robot moving on an old snapshot; `fsync`, `centralized` (one robot a round) and "
+        "`pairs` (one or two robots a round): sub-schedulers of SSYNC.  Every SSYNC execution is an ASYNC "
+        "one, and every FSYNC, centralized or pairs execution an SSYNC one, so a `no` carries over to every "
+        "larger scheduler (centralized/pairs/fsync -> ssync -> async) and a `yes` to every smaller one; "
+        "nothing else follows.",
         "",
-        "| state | robots (x,y,budget) | m | scheduler | answer | states | observations | clauses | "
+        "**Demand** `on m`: also no multiplicity off the targets, never multiplicities on two targets at "
+        "once (what the checker's multiplicity property asks of a configuration without a rotation, read "
+        "for every algorithm: multiplicities only where the robots gather).",
+        "",
+        "| state | robots (x,y,budget) | m | demand | scheduler | answer | states | observations | clauses | "
         "strategy: observations with a move | re-check: states | model checker | seconds |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in records:
         robots = " ".join(f"{x},{y},{b}" for x, y, b in r["robots"])
@@ -1205,7 +1264,8 @@ def render_named(records: list[dict], command: str) -> str:
         rc = r["recheck"]["states"] if "recheck" in r else ""
         eng = r.get("engine_recheck", {}).get("verdict", "") if r["answer"] == "yes" else ""
         m = " or ".join(str(tuple(t)) for t in [r["target"], *r.get("other_targets", [])])
-        lines.append(f"| {r['name']} | {robots} | {m} | {r['scheduler']} | **{r['answer']}** | "
+        demand = "on m" if r.get("multiplicity_on_target") else ""
+        lines.append(f"| {r['name']} | {robots} | {m} | {demand} | {r['scheduler']} | **{r['answer']}** | "
                      f"{r['states']} | {r['observations']} | {r['clauses']} | {moves} | {rc} | {eng} | {r['seconds']} |")
     lines += ["", "## The states", ""]
     seen = set()
