@@ -333,3 +333,32 @@ def test_a_state_past_a_robots_budget_is_lost_without_a_game():
     tp = eg.turning_point(trace, max_states=2_000)
     assert tp.decided[0]["answer"] == "no" and "more than k" in tp.decided[0]["reason"]
     assert tp.decided[0]["states"] == 0
+
+
+# -- the question the checker's properties put to every algorithm (--checked) ---------------
+def test_the_checked_question_of_the_frozen_five_is_the_named_one():
+    q = eg.checked_question(parse_config(eg.FROZEN_FIVE))
+    named = eg.named_question("frozen-five", "ssync")
+    assert q.targets == named.targets == ((1, 2), (2, 1))
+    assert sorted(q.robots) == sorted(named.robots) and {b for *_, b in q.robots} == {3}
+    assert q.multiplicity_on_target
+
+
+def test_the_checked_question_exempts_a_rotational_configuration_from_the_demand():
+    q = eg.checked_question(parse_config(eg.SQUARE), "pairs")
+    assert q.targets == ((1, 1),) and {b for *_, b in q.robots} == {2} and q.scheduler == "pairs"
+    assert not q.multiplicity_on_target  # the square has a rotation: property 5 is exempt
+    with pytest.raises(ValueError):
+        eg.checked_question(parse_config("0,0 0,0 1,0"))
+
+
+def test_endgame_checked_command():
+    runner = CliRunner()
+    res = runner.invoke(main, ["endgame", eg.FROZEN_FIVE, "--checked", "--scheduler", "pairs", "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.output)
+    assert doc["answer"] == "no" and doc["multiplicity_on_target"] and doc["other_targets"] == [[2, 1]]
+    bad = runner.invoke(main, ["endgame", eg.FROZEN_FIVE, "--checked", "--target", "1,2"])
+    assert bad.exit_code != 0 and "--checked sets the targets" in bad.output and "Traceback" not in bad.output
+    multi = runner.invoke(main, ["endgame", "0,0 0,0 1,0", "--checked"])
+    assert multi.exit_code != 0 and "one robot per node" in multi.output

@@ -56,9 +56,13 @@ def _budget_at(text: str) -> tuple[Node, int]:
 @click.option("--multiplicity-on-target", "on_target", is_flag=True,
               help="Also demand that no state has a multiplicity off the targets, or multiplicities on two of them "
                    "(with --trace too).")
+@click.option("--checked", is_flag=True,
+              help="Ask what the model checker's properties ask of CONFIG (C(0)): every min-max node a target, "
+                   "every budget the radius k, multiplicities only on the meeting node unless CONFIG has a "
+                   "rotation (no --target, --budget or --multiplicity then).")
 @click.option("--json", "as_json", is_flag=True, help="One JSON document.")
 def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, max_states, timeout, all_named,
-                only, out_dir, trace_file, on_target, as_json):
+                only, out_dir, trace_file, on_target, checked, as_json):
     """Does ANY algorithm gather CONFIG on --target within the robots' budgets?
 
     Decided exactly over every oblivious, anonymous, disoriented algorithm with weak
@@ -97,6 +101,16 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
         raise UserError("--out and --only go with --all-named")
     if config is None:
         raise UserError("give a CONFIG and --target (or --all-named)")
+    if checked:
+        if target_texts or mult_texts or budget is not None or budget_at or on_target:
+            raise UserError("--checked sets the targets, budgets and demand itself: no --target, --multiplicity, "
+                            "--budget, --budget-at or --multiplicity-on-target")
+        try:
+            q = eg.checked_question(config, scheduler)
+        except ValueError as exc:
+            raise UserError(str(exc)) from None
+        _decide_and_show(eg, q, scheduler, max_states, timeout, as_json)
+        return
     if not target_texts:
         raise UserError("--target X,Y is required")
     m, *others = [_node(t, "--target") for t in target_texts]
@@ -119,15 +133,21 @@ def endgame_cmd(config, target_texts, mult_texts, budget, budget_at, scheduler, 
             click.echo(f"note: the robot on {x},{y} has budget {b} < its distance {d} to the nearest target: "
                        "the answer is no at once", err=True)
             break
+    _decide_and_show(eg, q, scheduler, max_states, timeout, as_json)
+
+
+def _decide_and_show(eg, q, scheduler: str, max_states: int, timeout: float, as_json: bool) -> None:
+    """Decide the question ``q`` and print the answer (one JSON document with ``as_json``)."""
     progress = None if as_json else (lambda msg: click.echo(f"... {msg}", err=True))
     v = eg.decide(q, max_states=max_states, timeout_s=timeout, progress=progress)
     if as_json:
         click.echo(json.dumps(v.to_json(), sort_keys=True))
         return
-    where = f"m = {m}" if not q.others else f"targets {', '.join(map(str, q.targets))} (any one, all robots on it)"
+    where = f"m = {q.target}" if not q.others else \
+        f"targets {', '.join(map(str, q.targets))} (any one, all robots on it)"
     click.echo(f"state: {' '.join(f'{x},{y}(budget {b})' for x, y, b in q.robots)}; {where}; scheduler {scheduler}")
     click.echo(f"class: {eg.CLASS_TEXT}")
-    if on_target:
+    if q.multiplicity_on_target:
         click.echo("demanded too: no multiplicity off the targets, and never multiplicities on two targets at once")
     click.echo(f"answer: {v.answer.upper()}: {v.reason}")
     click.echo(f"game: {v.states} states, {v.observations} observations, {v.clauses} clauses, {v.seconds:.1f} s")

@@ -183,6 +183,31 @@ class Question:
         return tuple(sorted((x - mx, y - my, b) for x, y, b in self.robots))
 
 
+def checked_question(config: Configuration, scheduler: str = "ssync") -> Question:
+    """The question the model checker's properties put to EVERY algorithm from C(0) = ``config``
+    (one robot per node): gather (property 1) on a node no robot walks more than the radius k
+    to (property 2), so on a min-max node of C(0) (the targets: all of them, any one will do),
+    every robot with budget k; and, unless C(0) has a rotational symmetry (property 5 is exempt
+    there, as Lemma 27's rotational case and the I4 finalisation allow), no multiplicity off
+    the meeting node.
+
+    Reading: property 5 asks that a multiplicity lie on a node the algorithm itself reports as
+    its target, which only names something for an algorithm that reports targets; for every
+    algorithm we read it as the frozen-axis certificate does (:mod:`verifier.paper.frozen`):
+    multiplicities only where the robots gather.  The game demands less (a multiplicity on any
+    min-max node, never on two at once, :func:`spoils_multiplicity`), so its "no" holds for that
+    reading.  Lemma 41 (never-U) is not demanded: a "no" holds without it."""
+    from ..paper.definitions import minmax_nodes, radius
+    from ..paper.symmetry import automorphisms
+
+    if any(config.multiplicity(v) > 1 for v in config.nodes):
+        raise ValueError("the checker's question is asked of an initial configuration (one robot per node)")
+    targets = sorted(minmax_nodes(config))
+    rotational = any(a.kind == "rotation" for a in automorphisms(config))
+    return Question.of(config, targets[0], radius(config), None, scheduler, tuple(targets[1:]),
+                       multiplicity_on_target=not rotational)
+
+
 # ---------------------------------------------------------------------------------------
 # Observations and decisions (Section 2: snapshot, lambda, automorphisms)
 # ---------------------------------------------------------------------------------------
