@@ -299,7 +299,22 @@ def canonical_state(state: State, syms=SYMMETRIES) -> State:
     or those keeping the target set, :meth:`Question.symmetries`): the least sorted image.
     Exact: the class of algorithms is equivariant, so a state and its image have the same
     executions up to that image."""
-    return min(tuple(sorted((*g((x, y)), b) for x, y, b in state)) for g in syms)
+    return min(tuple(sorted((g.a * x + g.b * y, g.c * x + g.d * y, b) for x, y, b in state)) for g in syms)
+
+
+class CanonicalCache:
+    """:func:`canonical_state` memoised for one game (a state is met again from many
+    predecessors; the encoding spent most of its time re-canonicalising them)."""
+
+    def __init__(self, syms):
+        self.syms = list(syms)
+        self._memo: dict = {}
+
+    def __call__(self, state: State) -> State:
+        out = self._memo.get(state)
+        if out is None:
+            out = self._memo[state] = canonical_state(state, self.syms)
+        return out
 
 
 class WeakCache:
@@ -480,8 +495,9 @@ def encode(q: Question, max_states: int = 200_000, progress=None) -> Encoding:
         return encode_async(q, max_states, progress)
     m0, syms = q.relative_targets(), q.symmetries()
     cache = WeakCache()
+    canon = CanonicalCache(syms)
     enc = Encoding(q)
-    start = canonical_state(q.relative(), syms)
+    start = canon(q.relative())
     r0, _ = enc.reach(start)
     enc.clauses.add((r0,))
     strict = q.multiplicity_on_target
@@ -522,7 +538,7 @@ def encode(q: Question, max_states: int = 200_000, progress=None) -> Encoding:
             for used, moved in activations(info, decided, q.scheduler):
                 if q.scheduler != "fsync" and used != decided.keys():
                     continue  # the same clause comes from the choice of the activated alone
-                s2 = canonical_state(apply_moves(s, moved), syms)
+                s2 = canon(apply_moves(s, moved))
                 ante = used if q.scheduler != "fsync" else choice.keys()
                 if strict and spoils_multiplicity(s2, m0):
                     # the adversary may reach a spoiled state: these decisions are forbidden here
