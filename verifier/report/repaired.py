@@ -249,21 +249,26 @@ def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
     through = Counter(e["shape"] for e in map(record_orbit_entry, records) if e)
     names: dict = {}
     for r in data["records"]:
-        row = names.setdefault(r["name"], {"shape": shape(parse_config(r["configuration"])), "answers": {}})
+        row = names.setdefault(r["name"], {"shape": shape(parse_config(r["configuration"])), "answers": {},
+                                           "demand": bool(r.get("multiplicity_on_target"))})
         row["answers"][r["scheduler"]] = r["answer"]
-    scheds = ("ssync", "async", "fsync", "centralized")
+    scheds = ("ssync", "async", "fsync", "centralized", "pairs")
     out = [f"Can any algorithm gather from these states? (`checker/endgame.md`, made by `{data['command']}`: an exact "
            "game over every algorithm of the paper's robot model, within the robots' travel budgets; `no` under SSYNC "
-           "implies `no` under ASYNC, `yes` under ASYNC implies `yes` under SSYNC and below.)", "",
+           "implies `no` under ASYNC, `yes` under ASYNC implies `yes` under SSYNC and below; `pairs`, one or two robots "
+           "a round, is below SSYNC, so its `no` is an SSYNC `no`; a state marked *on m* is asked with every "
+           "multiplicity on the meeting node demanded too.)", "",
            "| state | shape | failing configurations of the largest mechanism file above passing through it last | " + " | ".join(scheds) + " |",
            "|---|---|---|" + "---|" * len(scheds)]
     for name, row in names.items():
         cells = [row["answers"].get(sc, "") for sc in scheds]
-        if not cells[1] and cells[0] == "no":
-            cells[1] = "no (from SSYNC)"
-        out.append(f"| {name} | `{row['shape']}` | {through.get(row['shape'], 0)} | " + " | ".join(cells) + " |")
-    lost = {row["shape"] for row in names.values()
-            if row["answers"].get("async") == "no" or row["answers"].get("ssync") == "no"}
+        if not cells[1] and (cells[0] == "no" or cells[4] == "no"):
+            cells[1] = "no (from SSYNC)" if cells[0] == "no" else "no (from pairs)"
+        shown = f"{name} (*on m*)" if row["demand"] else name
+        out.append(f"| {shown} | `{row['shape']}` | {through.get(row['shape'], 0)} | " + " | ".join(cells) + " |")
+    # a state decided with the multiplicity demand says nothing of the traces without it
+    lost = {row["shape"] for row in names.values() if not row["demand"]
+            and any(row["answers"].get(sc) == "no" for sc in ("async", "ssync", "pairs"))}
     n_lost = sum(through.get(sh, 0) for sh in lost)
     if records:
         made = (records[0].get("model") or {}).get("options") or {}
