@@ -3,9 +3,10 @@ line of a sweep; answered once per configuration, kept as it is answered, resume
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
+
+from benchmark_scripts import load
 
 import pytest
 
@@ -15,10 +16,7 @@ LINE = "0,0 1,0 2,0"  # three on a line: gatherable by some algorithm
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("checked_game", ROOT / "benchmarks" / "checked_game.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load("checked_game")
 
 
 def _sweep(path: Path) -> Path:

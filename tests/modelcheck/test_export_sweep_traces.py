@@ -6,9 +6,10 @@ the model does not reproduce is refused."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
+
+from benchmark_scripts import load
 
 from verifier.modelcheck.trace import replay
 
@@ -17,10 +18,7 @@ SWEEP = ROOT / "results" / "checker" / "algorithm-gathering-repaired-n9-b4-async
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("export_sweep_traces", ROOT / "benchmarks" / "export_sweep_traces.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load("export_sweep_traces")
 
 
 def _kinds(path: Path) -> set:

@@ -4,9 +4,10 @@ sweep whose category was the old one restores the file, its Markdown table inclu
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
+
+from benchmark_scripts import load
 
 from verifier.modelcheck import readings as rd
 from verifier.paper.configuration import parse_config
@@ -17,10 +18,7 @@ FROZEN_10 = "0,0 0,1 0,2 1,0 1,2 2,0 2,1 2,3 3,2 3,3"  # one of the two 10-robot
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("recategorise", ROOT / "benchmarks" / "recategorise.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load("recategorise")
 
 
 def test_committed_categories_are_current():

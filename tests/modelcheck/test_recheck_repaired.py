@@ -5,9 +5,10 @@ violation) is a regression: the driver exits 1 and adopts nothing."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
+
+from benchmark_scripts import load
 
 ROOT = Path(__file__).resolve().parents[2]
 SWEEP = ROOT / "results" / "checker" / "algorithm-gathering-repaired-n9-b4-async.jsonl"
@@ -16,10 +17,7 @@ SQUARE = "0,0 0,1 0,2 1,0 1,1 1,2 2,0 2,1 2,2"  # the one violation of the commi
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("recheck_repaired", ROOT / "benchmarks" / "recheck_repaired.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load("recheck_repaired")
 
 
 def _slice(tmp_path: Path, edit=None) -> Path:
