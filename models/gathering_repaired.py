@@ -716,6 +716,8 @@ def pending_half_turn_corner_first(ctx: Ctx, t: Node, pool: list[Node], rank) ->
     mirror corner no robot ever stood on; the half-turn form is the one the rotational
     finalisation (R14's corner orbit) produces."""
     sel = pending_corner_first(ctx, t, pool, rank)
+    if R29_VARIANT == "step":
+        return sel
     if ctx.opts["repairs"] < 29 or ctx.symmetry != "asymmetric" or algorithm_class(ctx.R) != "I1":
         return sel
     corners = [v for v in ctx.nodes if v not in sel and restoring_corner_steps(ctx, v, t, half_turn_only=True)]
@@ -741,7 +743,18 @@ def half_turn_restoring_step_first(ctx: Ctx, v: Node, w: Node, t: Node):
         return key
     if w in restoring_corner_steps(ctx, v, t, half_turn_only=True):
         return (-1, 0)
+    if R29_VARIANT == "step":
+        corners = {c: restoring_corner_steps(ctx, c, t, half_turn_only=True) for c in ctx.nodes if c != t}
+        corners = {c: ws for c, ws in corners.items() if ws}
+        if len(corners) == 1 and v not in corners:
+            (ws,) = corners.values()
+            way = {x for u in ws for x in box_nodes(*bounding_box((u, t)))} - {t}
+            if w in way:
+                return (2, 0)
     return key
+
+
+R29_VARIANT = "step"
 
 
 def sent_as_corner_pair(ctx: Ctx, v: Node, u: Node, x: Node, t: Node) -> bool:
