@@ -702,59 +702,29 @@ def restoring_step_first(ctx: Ctx, v: Node, w: Node, t: Node):
     return key
 
 
-def pending_half_turn_corner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
-    """Change R29 (the asymmetric I1 finalisation, amends R14's corners first; R28 in I1 for the
-    half-turn only): in an asymmetric configuration of class I1, if exactly one robot off the
-    paragraph's selection may be the pending corner of a corner orbit of the half-turn about t
-    that has half moved (:func:`restoring_corner_steps` with ``half_turn_only``: its half-turn
-    partner has left the opposite corner of a box centred at t, the other two corners hold
-    robots, one of its free steps restores the half-turn, and with the partner put back the
-    rotational finalisation sends the pair), and a robot of the selection would step (its first
-    choice) onto that corner's way to t, the corner goes instead, by its restoring step
-    (:func:`half_turn_restoring_step_first`); otherwise R28's choice
-    (:func:`pending_corner_first`).  R28 leaves out I1 because there a corner may face a free
-    mirror corner no robot ever stood on; the half-turn form is the one the rotational
-    finalisation (R14's corner orbit) produces."""
-    sel = pending_corner_first(ctx, t, pool, rank)
-    if R29_VARIANT == "step":
-        return sel
-    if ctx.opts["repairs"] < 29 or ctx.symmetry != "asymmetric" or algorithm_class(ctx.R) != "I1":
-        return sel
-    corners = [v for v in ctx.nodes if v not in sel and restoring_corner_steps(ctx, v, t, half_turn_only=True)]
-    if len(corners) != 1:
-        return sel
-    (v,) = corners
-    way = {x for w in restoring_corner_steps(ctx, v, t, half_turn_only=True) for x in box_nodes(*bounding_box((w, t)))}
-    way.discard(t)
-    for s in sel:
-        groups = ranked_steps(ctx, s, t, "none")
-        if groups and any(x in way for x in groups[0]):
-            return corners
-    return sel
-
-
-def half_turn_restoring_step_first(ctx: Ctx, v: Node, w: Node, t: Node):
-    """Change R29, the step: in an asymmetric I1 finalisation state, a half-moved corner of a
-    half-turn orbit (:func:`pending_half_turn_corner_first`) takes the step that restores the
-    half-turn before the other; otherwise R28's key (:func:`restoring_step_first`)."""
+def half_turn_corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
+    """Change R29 (the asymmetric I1 finalisation, the step; amends R10/R13's step rule): in an
+    asymmetric I1 state whose target t holds a multiplicity, if exactly one robot c may be the
+    pending corner of a half-moved corner orbit of the half-turn about t
+    (:func:`restoring_corner_steps` with ``half_turn_only``: R28's test, for the half-turn only),
+    a step w of another robot v onto c's way to t (a node other than t on a shortest path from
+    c's restoring step to t) comes after a step off it; otherwise R28's key
+    (:func:`restoring_step_first`).  Who moves is unchanged: the robot the paragraph selects
+    goes round the corner's way instead of into it, where it has a choice.  Below 29, and in
+    every other state, R28's key."""
     key = restoring_step_first(ctx, v, w, t)
     if (ctx.opts["repairs"] < 29 or ctx.symmetry != "asymmetric" or not ctx.R.has_multiplicity()
             or t not in ctx.occupied or ctx.R.lam(t) < 2 or algorithm_class(ctx.R) != "I1"):
         return key
-    if w in restoring_corner_steps(ctx, v, t, half_turn_only=True):
-        return (-1, 0)
-    if R29_VARIANT == "step":
-        corners = {c: restoring_corner_steps(ctx, c, t, half_turn_only=True) for c in ctx.nodes if c != t}
-        corners = {c: ws for c, ws in corners.items() if ws}
-        if len(corners) == 1 and v not in corners:
-            (ws,) = corners.values()
-            way = {x for u in ws for x in box_nodes(*bounding_box((u, t)))} - {t}
-            if w in way:
-                return (2, 0)
+    corners = {c: restoring_corner_steps(ctx, c, t, half_turn_only=True) for c in ctx.nodes if c != t}
+    corners = {c: ws for c, ws in corners.items() if ws}
+    if len(corners) != 1 or v in corners:
+        return key
+    (ws,) = corners.values()
+    way = {x for u in ws for x in box_nodes(*bounding_box((u, t)))} - {t}
+    if w in way:
+        return (2, 0)
     return key
-
-
-R29_VARIANT = "step"
 
 
 def sent_as_corner_pair(ctx: Ctx, v: Node, u: Node, x: Node, t: Node) -> bool:
@@ -941,16 +911,15 @@ REPAIRS: list[dict] = [
                "state with the partner back is one where the pair is sent) goes, at whatever distance, by that step, "
                "instead of a selected robot whose step is on its way to the multiplicity",
      "rules": FINAL_SELECT_RULES},
-    {"id": "R29", "hook": ("final_select", pending_half_turn_corner_first),
-     "also": [("step_contest", half_turn_restoring_step_first)],
-     "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it (amends R14: the "
-                  "corners of a box centred at m go first; R28 in I1, for the half-turn only)",
-     "change": "in an asymmetric I1 configuration, the one robot that may be the pending corner of a corner orbit "
-               "of the half-turn about m that the rotational finalisation sent (its partner has left the opposite "
-               "corner of a box centred at m, not a square one, the other two corners still hold robots, its free "
-               "step restores the half-turn, and the state with the partner back is one where the pair is sent) "
-               "goes, at whatever distance, by that step, instead of a selected robot whose step is on its way",
-     "rules": FINAL_SELECT_RULES},
+    {"id": "R29", "hook": ("step_contest", half_turn_corner_way_last),
+     "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it, by which step "
+                  "(amends R10/R13's step rule; R28's pending corner, in I1 for the half-turn only)",
+     "change": "in an asymmetric I1 finalisation state with exactly one robot that may be the pending corner of a "
+               "corner orbit of the half-turn about m that the rotational finalisation sent (its partner has left "
+               "the opposite corner of a box centred at m, not a square one, the other two corners still hold "
+               "robots, its free step restores the half-turn, and the state with the partner back is one where the "
+               "pair is sent), another robot's step onto that corner's way to m comes after a step off it",
+     "rules": ["final-I1-asym"]},
 ]
 
 DEFAULT_REPAIRS = 28
