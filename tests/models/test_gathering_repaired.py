@@ -36,6 +36,7 @@ from models.gathering_repaired import (
     mirror_blocked,
     mirror_restorers,
     pair_before_line_robot,
+    restoring_corner_steps,
 )
 from models.registry import load_model
 from verifier.cli import main
@@ -889,6 +890,62 @@ def test_r28_keeps_the_paragraphs_choice_otherwise():
         assert not any(half_moved_corner(ctx, v, m) for v in ctx.nodes) or text == "0,0 1,1 1,3 1,4 3,0 3,1 3,4 4,4"
 
 
+# R29's losing state: (1,0) of the corner orbit (1,0), (3,4) has reached (1,1), (3,4) may be pending
+R29_STATE = "0,0 1,1 1,3 1,4 3,0 3,1 3,4 4,4"
+
+
+def test_r29_the_step_off_the_half_moved_corners_way_first():
+    """R29 in its motivating state (the Look at which R1-R28 lose).  I1, asymmetric, m = (2,2):
+        .o.oo
+        .o...       R14 sent the half-turn corner orbit (1,0), (3,4) of the box m + (+-1, +-2)
+        ..2..       from the state symmetric under the half-turn; (1,0) has reached (1,1), (3,4)
+        .o.o.       is still pending onto (3,3).  R1-R28: the closest robot (1,3), 2 from m,
+        o..o.       steps first to (2,3), on the corner's way from (3,3) to m, where (3,4)'s
+    partner (1,1) in the half-turn state that follows sends it.  R29: (3,4) is the one robot
+    whose free step (3,3) restores the half-turn (its partner corner (1,0) free, (3,0), (1,4)
+    held, and with (1,1)'s robot back on (1,0) the rotational finalisation sends the pair), so
+    (1,3)'s step (2,3) on its way comes after (1,2), off it; who moves is unchanged."""
+    before, after = GatheringRepairedModel({"repairs": 28}), GatheringRepairedModel({"repairs": 29})
+    m = (2, 2)
+    R = Configuration({**{v: 1 for v in C(R29_STATE).nodes}, m: 2})
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(1, 3): [[(2, 3)], [(1, 2)]]}
+    assert q.movers == {(1, 3): [[(1, 2)], [(2, 3)]]}
+    ctx = Ctx(R, dict(after.options))
+    ctx.overrides = dict(after.OVERRIDES)
+    corners = {v: restoring_corner_steps(ctx, v, m, half_turn_only=True) for v in ctx.nodes}
+    assert {v: ws for v, ws in corners.items() if ws} == {(3, 4): {(3, 3)}}
+
+
+def test_r29_is_invariant_under_the_grid_symmetries():
+    """The plan of R29's state, computed directly on each of its eight images (and a
+    translate), sends the image of (1,3) first to the image of (1,2)."""
+    model = GatheringRepairedModel({"repairs": 29})
+    R = Configuration({**{v: 1 for v in C(R29_STATE).nodes}, (2, 2): 2})
+    for g in SYMMETRIES:
+        phi = lambda v: (g(v)[0] + 3, g(v)[1] - 2)  # noqa: E731
+        q = model.plan(R.map(g, (3, -2)))
+        assert q.rule == "final-I1-asym" and q.target == phi((2, 2))
+        assert q.movers == {phi((1, 3)): [[phi((1, 2))], [phi((2, 3))]]}
+
+
+def test_r29_keeps_the_plans_otherwise():
+    """R29 changes nothing (a) in the half-turn states around its state (the orbit (1,0), (3,4)
+    before it moves; both corners moved, (1,1) and (3,3)): the rotational finalisation is not
+    asymmetric; (b) where the half-moved corner is a mirror one (the I1 state of the three R1
+    configurations of the 10-12-robot samples, ``0,1 1,0 1,1 1,2 1,3 1,4 2,0 2,4 3,0 3,3 3,4
+    4,1``: (1,0) of the pair (1,0), (3,0) has reached (1,1), (3,0) is pending; in I1 a free
+    mirror corner may never have held a robot, R28's version 3); (c) in I2 (R28's state)."""
+    before, after = GatheringRepairedModel({"repairs": 28}), GatheringRepairedModel({"repairs": 29})
+    m = (2, 2)
+    for text, lam in (("0,0 1,0 1,3 1,4 3,0 3,1 3,4 4,4", 2), ("0,0 1,1 1,3 1,4 3,0 3,1 3,3 4,4", 2),
+                      ("0,1 1,1 4,1 3,0 1,3 3,3 1,4 2,4 3,4", 3), ("0,0 0,4 1,0 1,1 1,3 2,4 3,0 3,4 4,2", 2)):
+        R = Configuration({**{v: 1 for v in C(text).nodes}, m: lam})
+        p, q = before.plan(R), after.plan(R)
+        assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -923,6 +980,7 @@ MOTIVATING = {
     26: "0,0 0,1 0,2 1,0 1,3 2,0 2,2 3,1 4,4",
     27: "0,0 0,2 1,1 2,0 2,1 2,4 3,3 4,2 4,4",
     28: "0,0 0,4 1,0 1,1 1,3 1,4 2,1 2,2 3,0 3,2 3,4 4,2",
+    29: "0,0 1,0 1,2 1,3 1,4 2,2 3,0 3,1 3,4 4,4",
 }
 
 
@@ -934,7 +992,7 @@ EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MO
             22: [MOTIVATING[22]], 23: [MOTIVATING[23]], 24: [MOTIVATING[24]],
             25: [MOTIVATING[25]],
             26: [MOTIVATING[26], "0,0 0,2 1,0 1,3 2,1 3,1 3,4 4,2 4,4"], 27: [MOTIVATING[27]],
-            28: [MOTIVATING[28]]}
+            28: [MOTIVATING[28]], 29: [MOTIVATING[29]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
