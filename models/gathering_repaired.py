@@ -727,6 +727,43 @@ def half_turn_corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
     return key
 
 
+def pending_mirror_partner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
+    """Change R30 (the asymmetric I1 finalisation, amends R13/R16's lone pending robot): in an
+    asymmetric configuration of class I1, if exactly one robot off the paragraph's selection and
+    no farther from t than it is the half of a mirror pair the symmetric finalisation sent
+    (:func:`sent_mirror_partner`: it alone breaks a reflection through t, and with its image put
+    back the finalisation sends it and its image), it goes instead, though robots as far share
+    its steps (R16's exception); otherwise R28's choice (:func:`pending_corner_first`).  Its
+    partner has joined t; it may still be pending since the pair's Look."""
+    sel = pending_corner_first(ctx, t, pool, rank)
+    if ctx.opts["repairs"] < 30 or not sel or ctx.symmetry != "asymmetric" or algorithm_class(ctx.R) != "I1":
+        return sel
+    d = min(manhattan(v, t) for v in sel)
+    cands = [v for v in ctx.nodes
+             if v != t and v not in sel and manhattan(v, t) <= d and sent_mirror_partner(ctx, v, t)]
+    return cands if len(cands) == 1 else sel
+
+
+def sent_mirror_partner(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R30: whether a reflection f through t (vertical, horizontal or diagonal) maps the
+    robots' nodes other than v onto themselves and v onto a free node u (v alone breaks it,
+    :func:`lone_mirror_breaker`), and in the state with a robot on u as well (t keeps its
+    multiplicity: u's robot is one of those on t) the finalisation sends v and u: the snapshot
+    is one the model reaches by sending that pair and letting u's robot reach t first."""
+    rest = set(ctx.nodes) - {v}
+    for f in reflections_through(t):
+        u = f(*v)
+        if u == v or u in ctx.occupied or not all(f(*x) in rest for x in rest):
+            continue
+        cells = {y: ctx.R.lam(y) for y in ctx.nodes}
+        cells[u] = 1
+        plan = plan_configuration(Configuration(cells), ctx.opts, ctx.overrides)
+        movers = plan.movers or {}
+        if plan.rule in FINAL_SELECT_RULES and v in movers and u in movers:
+            return True
+    return False
+
+
 def sent_as_corner_pair(ctx: Ctx, v: Node, u: Node, x: Node, t: Node) -> bool:
     """Whether, with the robot on x back on the corner u (the state before the partner's move,
     symmetric by construction), the finalisation itself would send the pair v, u, u onto x: the
@@ -919,6 +956,14 @@ REPAIRS: list[dict] = [
                "the opposite corner of a box centred at m, not a square one, the other two corners still hold "
                "robots, its free step restores the half-turn, and the state with the partner back is one where the "
                "pair is sent), another robot's step onto that corner's way to m comes after a step off it",
+     "rules": ["final-I1-asym"]},
+    {"id": "R30", "hook": ("final_select", pending_mirror_partner_first),
+     "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it (amends R13/R16's "
+                  "lone pending robot)",
+     "change": "in an asymmetric I1 configuration, the one robot no farther from m than the paragraph's closest "
+               "that alone breaks a reflection through m and, with its image put back, would be sent with it by "
+               "the finalisation (the half of a pair whose other robot has joined m, possibly pending since the "
+               "pair's Look) goes first, though a robot as far shares its step",
      "rules": ["final-I1-asym"]},
 ]
 
