@@ -37,6 +37,7 @@ from models.gathering_repaired import (
     mirror_restorers,
     pair_before_line_robot,
     restoring_corner_steps,
+    sent_mirror_partner,
 )
 from models.registry import load_model
 from verifier.cli import main
@@ -946,6 +947,58 @@ def test_r29_keeps_the_plans_otherwise():
         assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
 
 
+# R30's losing state: (1,3) of the mirror pair (1,1), (1,3) has joined m, (1,1) may be pending
+R30_STATE = "0,2 1,0 1,1 1,4 2,0 2,4 4,1 4,3"
+
+
+def test_r30_the_sent_mirror_partner_goes_first():
+    """R30 in its motivating state (the Look at which R1-R29 lose).  I1, asymmetric, m = (2,2):
+        .oo..
+        ....o       the finalisation sent the pair (1,1), (1,3) from the state symmetric in
+        o.2..       y = 2; (1,3) has joined m, (1,1) may be pending onto (2,1).  (1,1) alone
+        .o..o       breaks y = 2, but each of its steps is on the shortest path of a robot as far
+        .oo..       ((2,0) for (2,1), (0,2) for (1,2)), so R16 does not count it as the lone
+    pending robot, and R1-R29 take (2,4); once it has joined m no robot alone breaks a symmetry
+    and (2,0) is sent onto (2,1).  R30: with (1,3) put back the symmetric finalisation sends
+    (1,1) and (1,3), so (1,1) goes first."""
+    before, after = GatheringRepairedModel({"repairs": 29}), GatheringRepairedModel({"repairs": 30})
+    m = (2, 2)
+    R = Configuration({**{v: 1 for v in C(R30_STATE).nodes}, m: 2})
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(2, 4): [[(2, 3)]]}
+    assert q.movers == {(1, 1): [[(2, 1)], [(1, 2)]]}
+    ctx = Ctx(R, dict(after.options))
+    ctx.overrides = dict(after.OVERRIDES)
+    assert [v for v in ctx.nodes if v != m and sent_mirror_partner(ctx, v, m)] == [(1, 1)]
+
+
+def test_r30_is_invariant_under_the_grid_symmetries():
+    """The plan of R30's state, computed directly on each of its eight images (and a
+    translate), moves the image of (1,1) only."""
+    model = GatheringRepairedModel({"repairs": 30})
+    R = Configuration({**{v: 1 for v in C(R30_STATE).nodes}, (2, 2): 2})
+    for g in SYMMETRIES:
+        phi = lambda v: (g(v)[0] + 3, g(v)[1] - 2)  # noqa: E731
+        q = model.plan(R.map(g, (3, -2)))
+        assert q.rule == "final-I1-asym" and q.target == phi((2, 2))
+        assert set(q.movers) == {phi((1, 1))}
+
+
+def test_r30_keeps_the_plans_otherwise():
+    """R30 changes nothing (a) in the symmetric state before the pair moves (R30's state with
+    (1,3) still out: the finalisation sends (1,1), (1,3), as under R1-R29), (b) once another
+    robot has left its mirror place (R30's state with (2,4) on (2,3): no robot alone breaks
+    y = 2), and (c) in I2 (R28's state)."""
+    before, after = GatheringRepairedModel({"repairs": 29}), GatheringRepairedModel({"repairs": 30})
+    m = (2, 2)
+    for text in ("0,2 1,0 1,1 1,3 1,4 2,0 2,4 4,1 4,3", "0,2 1,0 1,1 1,4 2,0 2,3 4,1 4,3",
+                 "0,0 0,4 1,0 1,1 1,3 2,4 3,0 3,4 4,2"):
+        R = Configuration({**{v: 1 for v in C(text).nodes}, m: 2})
+        p, q = before.plan(R), after.plan(R)
+        assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -981,6 +1034,7 @@ MOTIVATING = {
     27: "0,0 0,2 1,1 2,0 2,1 2,4 3,3 4,2 4,4",
     28: "0,0 0,4 1,0 1,1 1,3 1,4 2,1 2,2 3,0 3,2 3,4 4,2",
     29: "0,0 1,0 1,2 1,3 1,4 2,2 3,0 3,1 3,4 4,4",
+    30: "0,2 1,0 1,1 1,2 1,3 1,4 2,0 2,4 3,1 3,2 4,1 4,3",
 }
 
 
@@ -992,7 +1046,8 @@ EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MO
             22: [MOTIVATING[22]], 23: [MOTIVATING[23]], 24: [MOTIVATING[24]],
             25: [MOTIVATING[25]],
             26: [MOTIVATING[26], "0,0 0,2 1,0 1,3 2,1 3,1 3,4 4,2 4,4"], 27: [MOTIVATING[27]],
-            28: [MOTIVATING[28]], 29: [MOTIVATING[29]]}
+            28: [MOTIVATING[28]], 29: [MOTIVATING[29]],
+            30: [MOTIVATING[30]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
