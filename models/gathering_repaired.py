@@ -748,8 +748,10 @@ def sent_mirror_partner(ctx: Ctx, v: Node, t: Node) -> bool:
     """Change R30: whether a reflection f through t (vertical, horizontal or diagonal) maps the
     robots' nodes other than v onto themselves and v onto a free node u (v alone breaks it,
     :func:`lone_mirror_breaker`), and in the state with a robot on u as well (t keeps its
-    multiplicity: u's robot is one of those on t) the finalisation sends v and u: the snapshot
-    is one the model reaches by sending that pair and letting u's robot reach t first."""
+    multiplicity: u's robot is one of those on t) the finalisation sends exactly v and u: the
+    snapshot is one the model reaches by sending that pair and letting u's robot reach t first.
+    (Not when it sends more: a robot that alone breaks one reflection of an orbit of four, the
+    others still out, is not the rest of a pair.)"""
     rest = set(ctx.nodes) - {v}
     for f in reflections_through(t):
         u = f(*v)
@@ -759,7 +761,7 @@ def sent_mirror_partner(ctx: Ctx, v: Node, t: Node) -> bool:
         cells[u] = 1
         plan = plan_configuration(Configuration(cells), ctx.opts, ctx.overrides)
         movers = plan.movers or {}
-        if plan.rule in FINAL_SELECT_RULES and v in movers and u in movers:
+        if plan.rule in FINAL_SELECT_RULES and set(movers) == {v, u}:
             return True
     return False
 
