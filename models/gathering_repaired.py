@@ -727,19 +727,20 @@ def corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
 
 def pending_mirror_partner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     """Change R30 (the asymmetric I1 finalisation, amends R13/R16's lone pending robot): in an
-    asymmetric configuration of class I1, if exactly one robot off the paragraph's selection and
-    no farther from t than it is the half of a mirror pair the symmetric finalisation sent
+    asymmetric configuration of class I1, if exactly one robot no farther from t than the
+    paragraph's selection is the half of a mirror pair the symmetric finalisation sent
     (:func:`sent_mirror_partner`: it alone breaks a reflection through t, and with its image put
-    back the finalisation sends it and its image), it goes instead, though robots as far share
-    its steps (R16's exception); otherwise R28's choice (:func:`pending_corner_first`).  Its
-    partner has joined t; it may still be pending since the pair's Look."""
+    back the finalisation sends exactly it and its image) and it is not of the selection, it
+    goes instead, though robots as far share its steps (R16's exception); otherwise R28's choice
+    (:func:`pending_corner_first`).  Its partner has joined t; it may still be pending since the
+    pair's Look.  (Two such robots, or one the paragraph moves already: the paragraph's choice.)"""
     sel = pending_corner_first(ctx, t, pool, rank)
     if ctx.opts["repairs"] < 30 or not sel or ctx.symmetry != "asymmetric" or algorithm_class(ctx.R) != "I1":
         return sel
     d = min(manhattan(v, t) for v in sel)
-    cands = [v for v in ctx.nodes
-             if v != t and v not in sel and manhattan(v, t) <= d and sent_mirror_partner(ctx, v, t)]
-    return cands if len(cands) == 1 else sel
+    # the paragraph's robots count too: if one of them may be such a half, it is left to go
+    cands = [v for v in ctx.nodes if v != t and manhattan(v, t) <= d and sent_mirror_partner(ctx, v, t)]
+    return cands if len(cands) == 1 and cands[0] not in sel else sel
 
 
 def sent_mirror_partner(ctx: Ctx, v: Node, t: Node) -> bool:
