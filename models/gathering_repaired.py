@@ -656,8 +656,9 @@ def half_moved_corner(ctx: Ctx, v: Node, t: Node) -> bool:
     return bool(restoring_corner_steps(ctx, v, t))
 
 
-def restoring_corner_steps(ctx: Ctx, v: Node, t: Node) -> set:
-    """The steps w of :func:`half_moved_corner` (empty if v is not such a corner)."""
+def restoring_corner_steps(ctx: Ctx, v: Node, t: Node, half_turn_only: bool = False) -> set:
+    """The steps w of :func:`half_moved_corner` (empty if v is not such a corner); with
+    ``half_turn_only`` (change R29), those that restore the half-turn about t."""
     out: set = set()
     if v == t:
         return out
@@ -669,6 +670,8 @@ def restoring_corner_steps(ctx: Ctx, v: Node, t: Node) -> set:
     box = {(t[0] + sa * a, t[1] + sb * b) for sa in (1, -1) for sb in (1, -1)}
     tx, ty = t
     maps = reflections_through(t) + (lambda x, y: (2 * tx - x, 2 * ty - y),)
+    if half_turn_only:
+        maps = maps[-1:]
     rest = set(ctx.nodes) - {v}
     for f in maps:
         u = f(*v)
@@ -699,22 +702,23 @@ def restoring_step_first(ctx: Ctx, v: Node, w: Node, t: Node):
     return key
 
 
-def corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
+def half_turn_corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
     """Change R29 (the asymmetric I1 finalisation, the step; amends R10/R13's step rule): in an
     asymmetric I1 state whose target t holds a multiplicity, if exactly one robot c may be the
-    pending corner of a half-moved corner pair (:func:`half_moved_corner`, R28's test, which
-    R28 applies in I2 and I3 only), a step w of another robot v onto c's way to t (a node other
+    pending corner of a half-moved corner orbit of the half-turn about t
+    (:func:`restoring_corner_steps` with ``half_turn_only``: R28's test, which R28 applies in I2
+    and I3 only, for the half-turn), a step w of another robot v onto c's way to t (a node other
     than t on a shortest path from c's restoring step to t) comes after a step off it; otherwise
     R28's key (:func:`restoring_step_first`).  Who moves is unchanged: the robot the paragraph
     selects goes round the corner's way instead of into it, where it has a choice.  In I1 the
     snapshot does not tell a corner whose partner moved from one facing a corner nobody stood on
-    (R28's version 3), so the corner is not sent ahead (R29's version 1); stepping round its way
-    costs nothing in either history."""
+    (R28's version 3), so the corner is not sent ahead (R29's version 1); the mirror pairs of
+    R28's test are left out (version 3: two 10-robot lines broke)."""
     key = restoring_step_first(ctx, v, w, t)
     if (ctx.opts["repairs"] < 29 or ctx.symmetry != "asymmetric" or not ctx.R.has_multiplicity()
             or t not in ctx.occupied or ctx.R.lam(t) < 2 or algorithm_class(ctx.R) != "I1"):
         return key
-    corners = {c: restoring_corner_steps(ctx, c, t) for c in ctx.nodes if c != t}
+    corners = {c: restoring_corner_steps(ctx, c, t, half_turn_only=True) for c in ctx.nodes if c != t}
     corners = {c: ws for c, ws in corners.items() if ws}
     if len(corners) != 1 or v in corners:
         return key
@@ -949,14 +953,15 @@ REPAIRS: list[dict] = [
                "state with the partner back is one where the pair is sent) goes, at whatever distance, by that step, "
                "instead of a selected robot whose step is on its way to the multiplicity",
      "rules": FINAL_SELECT_RULES},
-    {"id": "R29", "hook": ("step_contest", corner_way_last),
+    {"id": "R29", "hook": ("step_contest", half_turn_corner_way_last),
      "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it, by which step "
                   "(amends R10/R13's step rule; R28's pending corner, which R28 sends only in I2 and I3)",
      "change": "in an asymmetric I1 finalisation state with exactly one robot that may be the pending corner of a "
-               "corner pair the finalisation sent (R28's test: its partner has left its corner of a box centred at "
-               "m, not a square one, the other two corners still hold robots, its free step restores the symmetry, "
-               "and the state with the partner back is one where the pair is sent), another robot's step onto that "
-               "corner's way to m comes after a step off it; who moves is unchanged",
+               "corner orbit of the half-turn about m that the finalisation sent (R28's test for the half-turn: "
+               "its partner has left the opposite corner of a box centred at m, not a square one, the other two "
+               "corners still hold robots, its free step restores the half-turn, and the state with the partner "
+               "back is one where the pair is sent), another robot's step onto that corner's way to m comes after "
+               "a step off it; who moves is unchanged",
      "rules": ["final-I1-asym"]},
     {"id": "R30", "hook": ("final_select", pending_mirror_partner_first),
      "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it (amends R13/R16's "
