@@ -903,27 +903,20 @@ def test_r29_the_step_off_the_half_moved_corners_way_first():
         .o.o.       is still pending onto (3,3).  R1-R28: the closest robot (1,3), 2 from m,
         o..o.       steps first to (2,3), on the corner's way from (3,3) to m, where (3,4)'s
     partner (1,1) in the half-turn state that follows sends it.  R29: (3,4) is the one robot
-    whose free step (3,3) restores a symmetry (the half-turn; its partner corner (1,0) free,
-    (3,0), (1,4) held, and with (1,1)'s robot back on (1,0) the rotational finalisation sends
-    the pair), so (1,3)'s step (2,3) on its way comes after (1,2), off it; who moves is
-    unchanged.  The same with a mirror pair: the I1 state of the three R1 configurations of the
-    10-12-robot samples (``0,1 1,0 1,1 1,2 1,3 1,4 2,0 2,4 3,0 3,3 3,4 4,1``, m = (2,2), three
-    robots on m): R14 sent the pair (1,0), (3,0) from the state symmetric in x = 2, (1,0) has
-    reached (1,1), (3,0) is pending onto (3,1); (3,3) steps to (2,3), not to (3,2) on its way."""
+    whose free step (3,3) restores the half-turn (its partner corner (1,0) free, (3,0), (1,4)
+    held, and with (1,1)'s robot back on (1,0) the rotational finalisation sends the pair), so
+    (1,3)'s step (2,3) on its way comes after (1,2), off it; who moves is unchanged."""
     before, after = GatheringRepairedModel({"repairs": 28}), GatheringRepairedModel({"repairs": 29})
     m = (2, 2)
-    cases = [(R29_STATE, 2, (1, 3), (1, 2), (2, 3), (3, 4), {(3, 3)}),
-             ("0,1 1,1 4,1 3,0 1,3 3,3 1,4 2,4 3,4", 3, (3, 3), (2, 3), (3, 2), (3, 0), {(3, 1)})]
-    for text, lam, robot, step, old_step, corner, restoring in cases:
-        R = Configuration({**{v: 1 for v in C(text).nodes}, m: lam})
-        p, q = before.plan(R), after.plan(R)
-        assert p.rule == q.rule == "final-I1-asym"
-        assert p.movers == {robot: [[old_step], [step]]}
-        assert q.movers == {robot: [[step], [old_step]]}
-        ctx = Ctx(R, dict(after.options))
-        ctx.overrides = dict(after.OVERRIDES)
-        corners = {v: restoring_corner_steps(ctx, v, m) for v in ctx.nodes}
-        assert {v: ws for v, ws in corners.items() if ws} == {corner: restoring}
+    R = Configuration({**{v: 1 for v in C(R29_STATE).nodes}, m: 2})
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(1, 3): [[(2, 3)], [(1, 2)]]}
+    assert q.movers == {(1, 3): [[(1, 2)], [(2, 3)]]}
+    ctx = Ctx(R, dict(after.options))
+    ctx.overrides = dict(after.OVERRIDES)
+    corners = {v: restoring_corner_steps(ctx, v, m, half_turn_only=True) for v in ctx.nodes}
+    assert {v: ws for v, ws in corners.items() if ws} == {(3, 4): {(3, 3)}}
 
 
 def test_r29_is_invariant_under_the_grid_symmetries():
@@ -941,11 +934,15 @@ def test_r29_is_invariant_under_the_grid_symmetries():
 def test_r29_keeps_the_plans_otherwise():
     """R29 changes nothing (a) in the half-turn states around its state (the orbit (1,0), (3,4)
     before it moves; both corners moved, (1,1) and (3,3)): the rotational finalisation is not
-    asymmetric; (b) in I2 (R28's state, where R28 sends the corner itself)."""
+    asymmetric; (b) where the half-moved corner is a mirror one (the I1 state of the three R1
+    configurations of the 10-12-robot samples, ``0,1 1,0 1,1 1,2 1,3 1,4 2,0 2,4 3,0 3,3 3,4
+    4,1``: (1,0) of the pair (1,0), (3,0) has reached (1,1), (3,0) is pending; R29 with the mirror
+    pairs too broke two 10-robot lines, specs/repairs.md, R29, version 3); (c) in I2 (R28's
+    state, where R28 sends the corner itself)."""
     before, after = GatheringRepairedModel({"repairs": 28}), GatheringRepairedModel({"repairs": 29})
     m = (2, 2)
     for text, lam in (("0,0 1,0 1,3 1,4 3,0 3,1 3,4 4,4", 2), ("0,0 1,1 1,3 1,4 3,0 3,1 3,3 4,4", 2),
-                      ("0,0 0,4 1,0 1,1 1,3 2,4 3,0 3,4 4,2", 2)):
+                      ("0,1 1,1 4,1 3,0 1,3 3,3 1,4 2,4 3,4", 3), ("0,0 0,4 1,0 1,1 1,3 2,4 3,0 3,4 4,2", 2)):
         R = Configuration({**{v: 1 for v in C(text).nodes}, m: lam})
         p, q = before.plan(R), after.plan(R)
         assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
