@@ -656,8 +656,9 @@ def half_moved_corner(ctx: Ctx, v: Node, t: Node) -> bool:
     return bool(restoring_corner_steps(ctx, v, t))
 
 
-def restoring_corner_steps(ctx: Ctx, v: Node, t: Node) -> set:
-    """The steps w of :func:`half_moved_corner` (empty if v is not such a corner)."""
+def restoring_corner_steps(ctx: Ctx, v: Node, t: Node, half_turn_only: bool = False) -> set:
+    """The steps w of :func:`half_moved_corner` (empty if v is not such a corner); with
+    ``half_turn_only`` (change R29), those that restore the half-turn about t."""
     out: set = set()
     if v == t:
         return out
@@ -669,6 +670,8 @@ def restoring_corner_steps(ctx: Ctx, v: Node, t: Node) -> set:
     box = {(t[0] + sa * a, t[1] + sb * b) for sa in (1, -1) for sb in (1, -1)}
     tx, ty = t
     maps = reflections_through(t) + (lambda x, y: (2 * tx - x, 2 * ty - y),)
+    if half_turn_only:
+        maps = maps[-1:]
     rest = set(ctx.nodes) - {v}
     for f in maps:
         u = f(*v)
@@ -697,6 +700,73 @@ def restoring_step_first(ctx: Ctx, v: Node, w: Node, t: Node):
     if w in restoring_corner_steps(ctx, v, t):
         return (-1, 0)
     return key
+
+
+def half_turn_corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
+    """Change R29 (the asymmetric I1 finalisation, the step; amends R10/R13's step rule): in an
+    asymmetric I1 state whose target t holds a multiplicity, if exactly one robot c may be the
+    pending corner of a half-moved corner orbit of the half-turn about t
+    (:func:`restoring_corner_steps` with ``half_turn_only``: R28's test, which R28 applies in I2
+    and I3 only, for the half-turn), a step w of another robot v onto c's way to t (a node other
+    than t on a shortest path from c's restoring step to t) comes after a step off it; otherwise
+    R28's key (:func:`restoring_step_first`).  Who moves is unchanged: the robot the paragraph
+    selects goes round the corner's way instead of into it, where it has a choice.  In I1 the
+    snapshot does not tell a corner whose partner moved from one facing a corner nobody stood on
+    (R28's version 3), so the corner is not sent ahead (R29's version 1); the mirror pairs of
+    R28's test are left out (version 3: two 10-robot lines broke)."""
+    key = restoring_step_first(ctx, v, w, t)
+    if (ctx.opts["repairs"] < 29 or ctx.symmetry != "asymmetric" or not ctx.R.has_multiplicity()
+            or t not in ctx.occupied or ctx.R.lam(t) < 2 or algorithm_class(ctx.R) != "I1"):
+        return key
+    corners = {c: restoring_corner_steps(ctx, c, t, half_turn_only=True) for c in ctx.nodes if c != t}
+    corners = {c: ws for c, ws in corners.items() if ws}
+    if len(corners) != 1 or v in corners:
+        return key
+    (ws,) = corners.values()
+    way = {x for u in ws for x in box_nodes(*bounding_box((u, t)))} - {t}
+    if w in way:
+        return (2, 0)
+    return key
+
+
+def pending_mirror_partner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
+    """Change R30 (the asymmetric I1 finalisation, amends R13/R16's lone pending robot): in an
+    asymmetric configuration of class I1, if exactly one robot no farther from t than the
+    paragraph's selection is the half of a mirror pair the symmetric finalisation sent
+    (:func:`sent_mirror_partner`: it alone breaks a reflection through t, and with its image put
+    back the finalisation sends exactly it and its image) and it is not of the selection, it
+    goes instead, though robots as far share its steps (R16's exception); otherwise R28's choice
+    (:func:`pending_corner_first`).  Its partner has joined t; it may still be pending since the
+    pair's Look.  (Two such robots, or one the paragraph moves already: the paragraph's choice.)"""
+    sel = pending_corner_first(ctx, t, pool, rank)
+    if ctx.opts["repairs"] < 30 or not sel or ctx.symmetry != "asymmetric" or algorithm_class(ctx.R) != "I1":
+        return sel
+    d = min(manhattan(v, t) for v in sel)
+    # the paragraph's robots count too: if one of them may be such a half, it is left to go
+    cands = [v for v in ctx.nodes if v != t and manhattan(v, t) <= d and sent_mirror_partner(ctx, v, t)]
+    return cands if len(cands) == 1 and cands[0] not in sel else sel
+
+
+def sent_mirror_partner(ctx: Ctx, v: Node, t: Node) -> bool:
+    """Change R30: whether a reflection f through t (vertical, horizontal or diagonal) maps the
+    robots' nodes other than v onto themselves and v onto a free node u (v alone breaks it,
+    :func:`lone_mirror_breaker`), and in the state with a robot on u as well (t keeps its
+    multiplicity: u's robot is one of those on t) the finalisation sends exactly v and u: the
+    snapshot is one the model reaches by sending that pair and letting u's robot reach t first.
+    (Not when it sends more: a robot that alone breaks one reflection of an orbit of four, the
+    others still out, is not the rest of a pair.)"""
+    rest = set(ctx.nodes) - {v}
+    for f in reflections_through(t):
+        u = f(*v)
+        if u == v or u in ctx.occupied or not all(f(*x) in rest for x in rest):
+            continue
+        cells = {y: ctx.R.lam(y) for y in ctx.nodes}
+        cells[u] = 1
+        plan = plan_configuration(Configuration(cells), ctx.opts, ctx.overrides)
+        movers = plan.movers or {}
+        if plan.rule in FINAL_SELECT_RULES and set(movers) == {v, u}:
+            return True
+    return False
 
 
 def sent_as_corner_pair(ctx: Ctx, v: Node, u: Node, x: Node, t: Node) -> bool:
@@ -883,6 +953,24 @@ REPAIRS: list[dict] = [
                "state with the partner back is one where the pair is sent) goes, at whatever distance, by that step, "
                "instead of a selected robot whose step is on its way to the multiplicity",
      "rules": FINAL_SELECT_RULES},
+    {"id": "R29", "hook": ("step_contest", half_turn_corner_way_last),
+     "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it, by which step "
+                  "(amends R10/R13's step rule; R28's pending corner, which R28 sends only in I2 and I3)",
+     "change": "in an asymmetric I1 finalisation state with exactly one robot that may be the pending corner of a "
+               "corner orbit of the half-turn about m that the finalisation sent (R28's test for the half-turn: "
+               "its partner has left the opposite corner of a box centred at m, not a square one, the other two "
+               "corners still hold robots, its free step restores the half-turn, and the state with the partner "
+               "back is one where the pair is sent), another robot's step onto that corner's way to m comes after "
+               "a step off it; who moves is unchanged",
+     "rules": ["final-I1-asym"]},
+    {"id": "R30", "hook": ("final_select", pending_mirror_partner_first),
+     "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it (amends R13/R16's "
+                  "lone pending robot)",
+     "change": "in an asymmetric I1 configuration, the one robot no farther from m than the paragraph's closest "
+               "that alone breaks a reflection through m and, with its image put back, would be sent with it by "
+               "the finalisation (the half of a pair whose other robot has joined m, possibly pending since the "
+               "pair's Look) goes first, though a robot as far shares its step",
+     "rules": ["final-I1-asym"]},
 ]
 
 DEFAULT_REPAIRS = 28
