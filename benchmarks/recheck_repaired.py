@@ -135,7 +135,9 @@ def main(argv=None) -> int:
     if a.adopt:
         for name, row in summary.items():
             if row["differ"]:
-                src = next(out.glob(f"{name}.jsonl*"))
+                src = out / f"{name}.jsonl.gz"
+                if not src.exists():
+                    src = out / f"{name}.jsonl"
                 shutil.copy(src, checker / src.name)
                 shutil.copy(out / f"{name}.md", checker / f"{name}.md")
                 print(f"adopted {src.name}")

@@ -50,16 +50,27 @@ def test_compare_counts_differing_lines_and_verdict_changes():
 
 def test_the_current_model_reproduces_the_committed_slice(tmp_path, monkeypatch, capsys):
     mod = _script()
-    checker = _slice(tmp_path)
+    stale = {"n": 0}
+
+    def stale_count(ln):  # one line recorded with a wrong state count: the re-check corrects it
+        if ln["verdict"] == "verified" and not stale["n"]:
+            stale["n"] += 1
+            return {**ln, "states": ln["states"] + 1}
+        return ln
+
+    checker = _slice(tmp_path, stale_count)
     monkeypatch.chdir(ROOT)
     out = tmp_path / "out"
     rc = mod.main(["--change", "R28", "--out", str(out), "--checker", str(checker), "--adopt"])
     assert rc == 0
     assert capsys.readouterr().out.count(f"== {NAME}") == 1
     summary = json.loads((out / "summary.json").read_text())
-    assert summary[NAME]["lines"] == 12 and summary[NAME]["verdicts"] == {}
+    assert summary[NAME]["lines"] == 12 and summary[NAME]["verdicts"] == {} and summary[NAME]["differ"] >= 1
     # the re-checked report keeps the committed report's sample sentence
     assert "drawn with seed 3." in (out / f"{NAME}.md").read_text()
+    # adopted: the re-checked sweep itself (not the re-run file beside it) replaces the committed one
+    assert sorted(q.name for q in checker.iterdir()) == [f"{NAME}.jsonl", f"{NAME}.md"]
+    assert (checker / f"{NAME}.jsonl").read_text() == (out / f"{NAME}.jsonl").read_text()
     # a second run finds the sweep done and re-runs nothing
     assert mod.main(["--change", "R28", "--out", str(out), "--checker", str(checker)]) == 0
     assert f"== {NAME}" not in capsys.readouterr().out
