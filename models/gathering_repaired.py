@@ -729,6 +729,76 @@ def half_turn_corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
     return key
 
 
+def close_mirror_corner_steps(ctx: Ctx, v: Node, t: Node) -> set:
+    """Change R31: the steps of :func:`restoring_corner_steps` that restore a reflection in the
+    vertical or the horizontal line through t across which v's corner pair lies close to that line
+    (v = t + (a, b); for the vertical line |a| < |b|, for the horizontal |b| < |a|: the pair's two
+    corners are nearer each other than either is to its other corner across the other line)."""
+    out: set = set()
+    if v == t:
+        return out
+    a, b = v[0] - t[0], v[1] - t[1]
+    if a == 0 or b == 0 or abs(a) == abs(b):
+        return out
+    tx, ty = t
+    # the pair lies across the vertical line if |a| < |b|, across the horizontal one otherwise
+    f = (lambda x, y: (2 * tx - x, y)) if abs(a) < abs(b) else (lambda x, y: (x, 2 * ty - y))
+    u = f(*v)
+    box = {(t[0] + sa * a, t[1] + sb * b) for sa in (1, -1) for sb in (1, -1)}
+    if u in ctx.occupied or not (box - {u, v}) <= ctx.occupied:
+        return out
+    rest = set(ctx.nodes) - {v}
+    for w in steps_towards(v, t):
+        if w == t or w in ctx.occupied or f(*w) == w:
+            continue
+        after = rest | {w}
+        if all(f(*x) in after for x in after) and sent_as_corner_pair(ctx, v, u, f(*w), t):
+            out.add(w)
+    return out
+
+
+def close_mirror_corner_way_last(ctx: Ctx, v: Node, w: Node, t: Node):
+    """Change R31 (the asymmetric I1 finalisation, the step; amends R10/R13's step rule, extends
+    R29 to mirror pairs): in an asymmetric I1 state whose target t holds a multiplicity, if
+    exactly one robot c may be the pending corner of a half-moved corner pair (R29's half-turn
+    orbits, or a mirror pair across the vertical or horizontal line through t that lies close to
+    that line, :func:`close_mirror_corner_steps`), and the configuration with c on its restoring
+    step is still of class I1 (the symmetric I1 finalisation that sent the pair would go on
+    there), a step w of another robot v onto c's way to t (a node other than t on a shortest path
+    from c's restoring step to t) comes after a step off it; otherwise R29's key
+    (:func:`half_turn_corner_way_last`).  Who moves is unchanged.  Without the class test the
+    mirror pairs broke two 10-robot lines (R29's version 3): there the corner's arrival makes the
+    configuration I3, and the I3 finalisation's order, not I1's, follows."""
+    key = half_turn_corner_way_last(ctx, v, w, t)
+    if (ctx.opts["repairs"] < 31 or ctx.symmetry != "asymmetric" or not ctx.R.has_multiplicity()
+            or t not in ctx.occupied or ctx.R.lam(t) < 2 or algorithm_class(ctx.R) != "I1"):
+        return key
+    if key != restoring_step_first(ctx, v, w, t):
+        return key  # R29 has ranked this step already
+    corners = {c: restoring_corner_steps(ctx, c, t, half_turn_only=True) | close_mirror_corner_steps(ctx, c, t)
+               for c in ctx.nodes if c != t}
+    corners = {c: ws for c, ws in corners.items() if ws}
+    if len(corners) != 1 or v in corners:
+        return key
+    ((c, ws),) = corners.items()
+    # the symmetric state the corner's arrival restores must be an I1 one (where the symmetric
+    # finalisation that sent the pair goes on); if the class changes there, the paragraph's order
+    # is left alone (the two 10-robot lines R29's version 3 broke)
+    if not all(algorithm_class(_moved(ctx, c, u)) == "I1" for u in ws):
+        return key
+    way = {x for u in ws for x in box_nodes(*bounding_box((u, t)))} - {t}
+    if w in way:
+        return (2, 0)
+    return key
+
+
+def _moved(ctx: Ctx, c: Node, u: Node) -> Configuration:
+    """The configuration of ``ctx`` with the robot on c moved to the free node u."""
+    cells = {y: ctx.R.lam(y) for y in ctx.nodes if y != c}
+    cells[u] = 1
+    return Configuration(cells)
+
+
 def pending_mirror_partner_first(ctx: Ctx, t: Node, pool: list[Node], rank) -> list[Node]:
     """Change R30 (the asymmetric I1 finalisation, amends R13/R16's lone pending robot): in an
     asymmetric configuration of class I1, if exactly one robot no farther from t than the
@@ -970,6 +1040,15 @@ REPAIRS: list[dict] = [
                "that alone breaks a reflection through m and, with its image put back, would be sent with it by "
                "the finalisation (the half of a pair whose other robot has joined m, possibly pending since the "
                "pair's Look) goes first, though a robot as far shares its step",
+     "rules": ["final-I1-asym"]},
+    {"id": "R31", "hook": ("step_contest", close_mirror_corner_way_last),
+     "paragraph": "I1, the asymmetric finalisation: the robot closest to m moves towards it, by which step "
+                  "(amends R29: the pending corner of a half-turn corner orbit)",
+     "change": "as R29, with the pending corner of a mirror corner pair counted too when the pair lies across the "
+               "vertical or horizontal line through m and close to it (the box m + (a, b) with the pair's offset "
+               "across the line smaller than along it), provided the configuration with the corner on its "
+               "restoring step is still of class I1: another robot's step onto that corner's way to m comes "
+               "after a step off it; who moves is unchanged",
      "rules": ["final-I1-asym"]},
 ]
 

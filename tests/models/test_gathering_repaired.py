@@ -24,6 +24,7 @@ from models.gathering_repaired import (
     REPAIRS,
     GatheringRepairedModel,
     blocked,
+    close_mirror_corner_steps,
     half_moved_corner,
     held_back,
     level_contested,
@@ -1000,6 +1001,69 @@ def test_r30_keeps_the_plans_otherwise():
         assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
 
 
+# R31's losing state: (3,0) of the mirror corner pair (1,0), (3,0) has reached (3,1), (1,0) may be pending
+R31_STATE = "0,1 1,0 1,3 1,4 3,1 3,3 3,4 4,1"
+
+
+def test_r31_the_step_off_the_half_moved_mirror_corners_way_first():
+    """R31 in its motivating state (the Look at which R1-R30 lose).  I1, asymmetric, m = (2,2)
+    holding 3:
+        .o.o.
+        .o.o.       the finalisation sent the corner pair (1,0), (3,0) of the box m + (+-1, +-2)
+        ..3..       from the state symmetric in x = 2; (3,0) has reached (3,1), (1,0) is still
+        o..oo       pending onto (1,1).  R1-R30: the closest robot (1,3), 2 from m, steps first
+        .o...       to (1,2) (R13: the nearest rival of (2,3), (3,3), is 1 away, those of (1,2)
+    2), on the corner's way from (1,1) to m, where (1,0)'s stale move and the pair's next step
+    meet.  R31: (1,0) is the one pending corner of a mirror pair across x = 2 lying close to it
+    (|a| = 1 < |b| = 2), the state with it on (1,1) is of class I1, so (1,3) takes (2,3) first;
+    who moves is unchanged.  The same in the 12-robot R1 state (the one of R29's test), where
+    (3,0) of the pair is pending onto (3,1) and (3,3) takes (2,3) before (3,2)."""
+    before, after = GatheringRepairedModel({"repairs": 30}), GatheringRepairedModel({"repairs": 31})
+    m = (2, 2)
+    R = Configuration({**{v: 1 for v in C(R31_STATE).nodes}, m: 3})
+    p, q = before.plan(R), after.plan(R)
+    assert p.rule == q.rule == "final-I1-asym"
+    assert p.movers == {(1, 3): [[(1, 2)], [(2, 3)]]}
+    assert q.movers == {(1, 3): [[(2, 3)], [(1, 2)]]}
+    ctx = Ctx(R, dict(after.options))
+    ctx.overrides = dict(after.OVERRIDES)
+    corners = {v: close_mirror_corner_steps(ctx, v, m) for v in ctx.nodes}
+    assert {v: ws for v, ws in corners.items() if ws} == {(1, 0): {(1, 1)}}
+    R = Configuration({**{v: 1 for v in C("0,1 1,1 4,1 3,0 1,3 3,3 1,4 2,4 3,4").nodes}, m: 3})
+    p, q = before.plan(R), after.plan(R)
+    assert p.movers == {(3, 3): [[(3, 2)], [(2, 3)]]} and q.movers == {(3, 3): [[(2, 3)], [(3, 2)]]}
+
+
+def test_r31_is_invariant_under_the_grid_symmetries():
+    """The plan of R31's state, computed directly on each of its eight images (and a
+    translate), sends the image of (1,3) first to the image of (2,3)."""
+    model = GatheringRepairedModel({"repairs": 31})
+    R = Configuration({**{v: 1 for v in C(R31_STATE).nodes}, (2, 2): 3})
+    for g in SYMMETRIES:
+        phi = lambda v: (g(v)[0] + 3, g(v)[1] - 2)  # noqa: E731
+        q = model.plan(R.map(g, (3, -2)))
+        assert q.rule == "final-I1-asym" and q.target == phi((2, 2))
+        assert q.movers == {phi((1, 3)): [[phi((2, 3))], [phi((1, 2))]]}
+
+
+def test_r31_keeps_the_plans_otherwise():
+    """R31 changes nothing (a) where the corner's arrival leaves class I1: the state of the
+    10-robot line ``0,0 0,1 0,2 1,0 1,1 1,2 2,0 3,1 4,0 4,2`` (m = (2,1); (4,0) of the pair
+    (4,0), (4,2) across y = 1 has reached (3,0), (4,2) is pending onto (3,2); with it there the
+    configuration is of class I3; R29's version 3, without this test, sent (1,2) onto (1,1) and
+    broke that line), and (b) in I2 (R28's state)."""
+    before, after = GatheringRepairedModel({"repairs": 30}), GatheringRepairedModel({"repairs": 31})
+    for text, m, lam in (("0,0 0,1 0,2 1,0 1,2 3,0 4,2", (2, 1), 3),
+                         ("0,0 0,4 1,0 1,1 1,3 2,4 3,0 3,4 4,2", (2, 2), 2)):
+        R = Configuration({**{v: 1 for v in C(text).nodes}, m: lam})
+        p, q = before.plan(R), after.plan(R)
+        assert (p.rule, p.target, p.movers) == (q.rule, q.target, q.movers)
+    ctx = Ctx(Configuration({**{v: 1 for v in C("0,0 0,1 0,2 1,0 1,2 3,0 4,2").nodes}, (2, 1): 3}),
+              dict(after.options))
+    ctx.overrides = dict(after.OVERRIDES)
+    assert {v: close_mirror_corner_steps(ctx, v, (2, 1)) for v in ctx.nodes}[(4, 2)] == {(3, 2)}
+
+
 # R12's second motivating configuration: the I1 part (R8 no longer overrides R11's order)
 R12_I1 = "0,0 0,2 1,0 1,1 2,0 2,1 2,2 4,0 4,2"
 
@@ -1036,6 +1100,7 @@ MOTIVATING = {
     28: "0,0 0,4 1,0 1,1 1,3 1,4 2,1 2,2 3,0 3,2 3,4 4,2",
     29: "0,0 1,0 1,2 1,3 1,4 2,2 3,0 3,1 3,4 4,4",
     30: "0,2 1,0 1,1 1,2 1,3 1,4 2,0 2,4 3,1 3,2 4,1 4,3",
+    31: "0,1 0,2 1,0 1,1 1,3 1,4 2,0 3,0 3,3 3,4 4,1",
 }
 
 
@@ -1048,7 +1113,7 @@ EXPLORED = {11: [MOTIVATING[11], "0,0 0,1 0,2 1,0 1,1 1,3 2,0 2,1 3,1"], 12: [MO
             25: [MOTIVATING[25]],
             26: [MOTIVATING[26], "0,0 0,2 1,0 1,3 2,1 3,1 3,4 4,2 4,4"], 27: [MOTIVATING[27]],
             28: [MOTIVATING[28]], 29: [MOTIVATING[29]],
-            30: [MOTIVATING[30]]}
+            30: [MOTIVATING[30]], 31: [MOTIVATING[31]]}
 
 # A change whose plans carry a rule of their own (R21: final-no-target states become final-multi-minmax)
 NEW_RULE = {21: "final-multi-minmax"}
