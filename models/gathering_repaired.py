@@ -1052,7 +1052,7 @@ REPAIRS: list[dict] = [
      "rules": ["final-I1-asym"]},
 ]
 
-DEFAULT_REPAIRS = 30
+DEFAULT_REPAIRS = 31
 """How many of :data:`REPAIRS` the model applies by default (``--option repairs=N`` for another
 number): the changes after it are checked on the sets of ``specs/repairs.md`` but not on every
 committed sweep yet."""
