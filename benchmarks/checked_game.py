@@ -20,6 +20,7 @@ import argparse
 import json
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 from verifier.modelcheck import endgame as eg
@@ -62,8 +63,6 @@ def ask(line: dict, scheduler: str, max_states: int, timeout_s: float) -> dict:
 
 def render(records: list[dict], command: str) -> str:
     """checked-game.md: one row per configuration, and the counts."""
-    from collections import Counter
-
     counts = Counter((r["class"], r["answer"]) for r in records)
     lines = [
         "# The checker's question, put to every algorithm: the failing configurations (issue 17)",

@@ -5,8 +5,7 @@ sweep (the small ones first, the full 5x5 box last), then a table of what change
     python benchmarks/recheck_repaired.py --change R29[,R30...] --out DIR [--workers 2]
         [--option repairs=29] [--only SUBSTRING ...] [--adopt]
 
-For each sweep NAME it writes DIR/NAME.jsonl[.gz] and DIR/NAME.md (the report, its "Sample:"
-sentence carried over from the committed one) and prints one row: the lines re-run, the lines
+For each sweep NAME it writes DIR/NAME.jsonl[.gz] and DIR/NAME.md (the report) and prints one row: the lines re-run, the lines
 whose record changed (the ``seconds`` field ignored), and the verdict changes by class
 (``I2 violation -> verified``).  DIR/summary.json keeps the rows; a sweep already in it is not
 re-run (interrupt and run the same command again to go on; recheck_sweep.py resumes inside a
@@ -72,18 +71,6 @@ def regressions(row: dict) -> int:
     return sum(n for k, n in row["verdicts"].items() if k.endswith("verified -> violation"))
 
 
-def carry_sample_sentence(old_md: Path, new_md: Path) -> None:
-    """Put the committed report's "Sample: ... seed K." sentence into the re-checked report
-    (the re-check does not know how the sample was drawn)."""
-    if not old_md.exists() or not new_md.exists():
-        return
-    m = re.search(r"  Sample: [^\n]*?seed \d+\.", old_md.read_text(encoding="utf-8"))
-    text = new_md.read_text(encoding="utf-8")
-    if m and "Sample:" not in text:
-        text = re.sub(r"(Options: [^\n]*?wall time [\d.]+ s\.)", lambda k: k.group(1) + m.group(0), text, count=1)
-        new_md.write_text(text, encoding="utf-8")
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--change", required=True, help="Rk[,Rj...]: the changes whose rules are re-run")
@@ -121,7 +108,6 @@ def main(argv=None) -> int:
         if not new.exists():
             print(f"Error: {name} did not finish; run the same command again to resume", file=sys.stderr)
             return 1
-        carry_sample_sentence(checker / f"{name}.md", md)
         row = compare(load_lines(path), load_lines(new))
         summary[name] = row
         summary_path.write_text(json.dumps(summary, indent=1, sort_keys=True) + "\n")

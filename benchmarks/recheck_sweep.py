@@ -12,14 +12,17 @@ line; the new file has the old order.
 ``--option``: a model option for the re-run lines (e.g. ``repairs=14`` before that change is the
 model's default; the report then names it).
 Interrupted, it resumes from ``--rerun`` (default NEW + ``.rerun.jsonl.gz``); NEW and the
-report are written only once every line is re-run."""
+report are written only once every line is re-run.  The report keeps the "Sample: ..." sentence
+of OLD's report (OLD without ``.jsonl``/``.gz``, plus ``.md``) when OLD is a sample."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import time
+from pathlib import Path
 
 from verifier.modelcheck.sweep import model_rules, read_done, recheck, render_report, summarise
 
@@ -78,9 +81,22 @@ def main(argv=None) -> int:
                 f"{shown} were re-run with the current model; the others "
                 f"keep their line, since their explorations are unchanged.{took} Verdicts changed: "
                 f"{info['changed'] or 'none'}.")
+        text = head + "\n\n" + note + "\n\n" + rest
+        old_md = Path(re.sub(r"\.jsonl(\.gz)?$", "", a.old) + ".md")
+        if old_md.exists():
+            text = with_sample_sentence(text, old_md.read_text(encoding="utf-8"))
         with open(a.report, "w") as fh:
-            fh.write(head + "\n\n" + note + "\n\n" + rest)
+            fh.write(text)
     return 0
+
+
+def with_sample_sentence(text: str, old_report: str) -> str:
+    """The re-checked report with the committed report's "Sample: ... seed K." sentence put back
+    after its options line (the re-check does not know how the sample was drawn)."""
+    m = re.search(r"  Sample: [^\n]*?seed \d+\.", old_report)
+    if not m or "Sample:" in text:
+        return text
+    return re.sub(r"(Options: [^\n]*?wall time [\d.]+ s\.)", lambda k: k.group(1) + m.group(0), text, count=1)
 
 
 if __name__ == "__main__":

@@ -197,15 +197,14 @@ def checked_question(config: Configuration, scheduler: str = "ssync") -> Questio
     multiplicities only where the robots gather.  The game demands less (a multiplicity on any
     min-max node, never on two at once, :func:`spoils_multiplicity`), so its "no" holds for that
     reading.  Lemma 41 (never-U) is not demanded: a "no" holds without it."""
+    from ..paper.classes import rotations
     from ..paper.definitions import minmax_nodes, radius
-    from ..paper.symmetry import automorphisms
 
     if any(config.multiplicity(v) > 1 for v in config.nodes):
         raise ValueError("the checker's question is asked of an initial configuration (one robot per node)")
     targets = sorted(minmax_nodes(config))
-    rotational = any(a.kind == "rotation" for a in automorphisms(config))
     return Question.of(config, targets[0], radius(config), None, scheduler, tuple(targets[1:]),
-                       multiplicity_on_target=not rotational)
+                       multiplicity_on_target=not rotations(config))
 
 
 # ---------------------------------------------------------------------------------------
@@ -397,26 +396,21 @@ def activations(info: StateInfo, decided: dict, scheduler: str):
     [(robot, destination), ...]).  ``ssync``: any non-empty set, each robot any image of its
     decision (robots on one node independently); ``centralized``: one robot; ``fsync``:
     every robot of ``decided`` (the caller passes every observation)."""
-    movers = [(r, c) for r, c in info.groups.items() if info.node_obs[(r[0], r[1])][0] in decided]
-    per = []
-    for r, c in movers:
+    movers = []  # (robot, how many share it, its key, the images of its decision)
+    for r, c in info.groups.items():
         key = info.node_obs[(r[0], r[1])][0]
-        d = decided[key]
-        dests = info.dests((r[0], r[1]), d)
-        if scheduler == "fsync":
-            opts = list(combinations_with_replacement(dests, c))
-        else:
-            opts = list(combinations_with_replacement((None,) + dests, c))
-        per.append((r, key, opts))
+        if key in decided:
+            movers.append((r, c, key, info.dests((r[0], r[1]), decided[key])))
     if scheduler == "centralized":
-        for r, key, _ in per:
-            for w in info.dests((r[0], r[1]), decided[key]):
+        for r, _c, key, dests in movers:
+            for w in dests:
                 yield frozenset([key]), [(r, w)]
         return
     if scheduler == "pairs":
-        yield from _pair_rounds([(r, c, key, info.dests((r[0], r[1]), decided[key])) for r, key, _ in per
-                                 for c in [info.groups[r]]])
+        yield from _pair_rounds(movers)
         return
+    per = [(r, key, list(combinations_with_replacement(dests if scheduler == "fsync" else (None,) + dests, c)))
+           for r, c, key, dests in movers]
     for combo in product(*[p[2] for p in per]):
         moved, keys = [], set()
         for (r, key, _), choice in zip(per, combo):

@@ -627,13 +627,11 @@ class Result:
 
 
 def initial_context(initial: Configuration, scheduler: str, options: dict) -> RunContext:
-    from ..paper.classes import configuration_class
+    from ..paper.classes import configuration_class, rotations
     from ..paper.definitions import radius
 
-    from ..paper.symmetry import automorphisms
-
     cls = configuration_class(initial)
-    rot = any(a.kind == "rotation" for a in automorphisms(initial))
+    rot = bool(rotations(initial))
     return RunContext(initial, radius(initial), cls, cls == "U", scheduler, dict(options), rot)
 
 

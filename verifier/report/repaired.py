@@ -261,9 +261,12 @@ def endgame_lines(checker: Path, records: list[dict]) -> list[str]:
            "| state | shape | failing configurations of the largest mechanism file above passing through it last | " + " | ".join(scheds) + " |",
            "|---|---|---|" + "---|" * len(scheds)]
     for name, row in names.items():
-        cells = [row["answers"].get(sc, "") for sc in scheds]
-        if not cells[1] and (cells[0] == "no" or cells[4] == "no"):
-            cells[1] = "no (from SSYNC)" if cells[0] == "no" else "no (from pairs)"
+        answers = dict(row["answers"])
+        if not answers.get("async"):  # an SSYNC no, or a no of its sub-scheduler pairs, holds under ASYNC
+            below = next((sc for sc in ("ssync", "pairs") if answers.get(sc) == "no"), None)
+            if below:
+                answers["async"] = f"no (from {'SSYNC' if below == 'ssync' else below})"
+        cells = [answers.get(sc, "") for sc in scheds]
         shown = f"{name} (*on m*)" if row["demand"] else name
         out.append(f"| {shown} | `{row['shape']}` | {through.get(row['shape'], 0)} | " + " | ".join(cells) + " |")
     # a state decided with the multiplicity demand says nothing of the traces without it
